@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(fracdem VERSION 0.1.0 DESCRIPTION "Granular dynamics with the fractional interaction law" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(FRACDEM_WERROR "Treat warnings as errors (CI)" OFF)
+option(FRACDEM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(FRACDEM_BUILD_TESTS "Build the test suite" ON)
+option(FRACDEM_BUILD_BENCH "Build the benchmarks" ON)
+
+# Warnings for the project's own targets only.
+add_library(fracdem_warnings INTERFACE)
+target_compile_options(fracdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion -Wnon-virtual-dtor -Woverloaded-virtual)
+if(FRACDEM_WERROR)
+  target_compile_options(fracdem_warnings INTERFACE -Werror)
+endif()
+if(FRACDEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(fmt REQUIRED)
+
+configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/fracdem/version.hpp @ONLY)
+
+add_subdirectory(src)
+add_subdirectory(apps/fracdem)
+add_subdirectory(examples)
+
+if(FRACDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FRACDEM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,34 @@
+# fracdem: the user's entry point. Every target installs what is missing, then uses CMake presets.
+PRESET        ?= release
+BUILD_DIR     ?= build
+FRACDEM_WERROR ?= OFF
+JOBS          ?= $(shell nproc 2>/dev/null || echo 2)
+
+.PHONY: all setup configure build test run bench figures format clean
+
+all: build
+
+setup:
+	@bash scripts/setup.sh
+
+configure: setup
+	@cmake --preset $(PRESET) -DFRACDEM_WERROR=$(FRACDEM_WERROR) >/dev/null
+
+build: configure
+	@cmake --build --preset $(PRESET) -j $(JOBS)
+
+test: build
+	@ctest --preset $(PRESET) -j $(JOBS)
+
+run: build
+	@$(BUILD_DIR)/bin/caputo-demo
+
+bench: build
+	@cmake --build --preset $(PRESET) -j $(JOBS) --target benchmarks
+	@$(BUILD_DIR)/bin/bench-fractional --benchmark_min_time=0.2
+
+format:
+	@find include src apps tests bench examples -name '*.[ch]pp' | xargs clang-format -i
+
+clean:
+	@rm -rf $(BUILD_DIR) build-debug build-asan

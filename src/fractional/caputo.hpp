@@ -1,0 +1,83 @@
+#pragma once
+// The Caputo derivative D^a f of a contact's overlap on its own local, non-uniform time grid
+// (MODEL.md section 3, eq. 7-11 of the paper), 0 <= a <= 1:
+//   D^a f(t) = 1/Gamma(1-a) int_{t*}^t f'(s) (t-s)^(-a) ds,
+// so D^0 f = f - f(t*) and D^1 f = f'. One Caputo object serves every contact of one law; the
+// per-contact memory is a History (history.hpp) owned by the contact table.
+//
+// Usage per contact: begin(h, f(t*)); then each step evaluate(h, dt, f) any number of times
+// (Runge-Kutta stages, event location) and commit(h, dt, f) once.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string_view>
+
+#include "fractional/history.hpp"
+#include "fractional/soe_kernel.hpp"
+
+namespace fracdem::fractional {
+
+enum class Scheme : std::uint8_t {
+  DirectL1,      // eq. 8: f' constant on each interval, error O(h^(2-a)), O(m) per evaluation
+  DirectLinear,  // eq. 10-11: f' linear on each interval, error O(h^(3-a)), O(m) per evaluation
+  Fast,          // eq. 8 with the old history in a sum of exponentials: O(1) per step
+};
+std::string_view to_string(Scheme s);
+std::optional<Scheme> parse_scheme(std::string_view name);  // "direct-l1" | "direct-linear" | "fast"
+
+/// Parameters of the fast scheme.
+struct FastOptions {
+  double step = 0.0;            // the integrator's step, s: the shortest interval merged
+  double tolerance = 1e-9;      // bound on the kernel's relative error
+  double horizon_steps = 1e9;   // contact length, in steps, up to which the bound holds
+  std::int64_t switch_after = -1;  // direct sum until this many intervals; -1: the measured default
+};
+
+class Caputo {
+ public:
+  /// alpha in [0, 1]. The fast scheme needs fast.step > 0. Throws std::invalid_argument.
+  explicit Caputo(double alpha, Scheme scheme = Scheme::DirectL1, const FastOptions& fast = {});
+
+  double alpha() const { return alpha_; }
+  Scheme scheme() const { return scheme_; }
+  /// The fast scheme's kernel (nullptr for the direct schemes).
+  const SoeKernel* kernel() const { return kernel_.get(); }
+  /// Intervals after which a fast history leaves the direct sum.
+  std::int64_t switch_after() const { return switch_after_; }
+
+  /// Start a history at the contact's begin t* with f(t*) = f0.
+  void begin(History& hist, double f0) const;
+  /// D^a f at t = t_m + h (t_m the newest committed point) with trial value f, without committing.
+  /// Precondition: h > 0.
+  double evaluate(const History& hist, double h, double f) const;
+  /// Append the sample f at t_m + h. Precondition: h > 0.
+  void commit(History& hist, double h, double f) const;
+  /// Bytes the history holds (its vectors' sizes), for memory accounting.
+  static std::size_t bytes(const History& hist);
+
+ private:
+  double alpha_;
+  Scheme scheme_;
+  double rg2_;  // 1/Gamma(2-a)
+  double rg1_;  // 1/Gamma(1-a) = (1-a)/Gamma(2-a), 0 at a = 1
+  std::shared_ptr<const SoeKernel> kernel_;
+  std::int64_t switch_after_ = 0;
+
+  double evaluate_fast(const History& hist, double h, double f) const;
+  void commit_fast(History& hist, double h, double f) const;
+  void compress(History& hist) const;
+  void fold_old_intervals(History& hist) const;
+};
+
+namespace detail {
+// Sums over the committed intervals in (hist.h, hist.f) plus the trial interval (h, f), newest
+// first; f_start is f at the left end of hist.h[0]. Both return the sum before the 1/Gamma(2-a).
+double l1_sum(double one_minus_a, double f_start, const std::vector<double>& hs, const std::vector<double>& fs,
+              double h, double f);
+double linear_sum(double a, double f_start, const std::vector<double>& hs, const std::vector<double>& fs, double h,
+                  double f);
+/// Intervals after which the fast scheme's direct sum costs more than its compressed form.
+std::int64_t default_switch_after(std::size_t kernel_nodes);
+}  // namespace detail
+
+}  // namespace fracdem::fractional

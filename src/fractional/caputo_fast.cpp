@@ -1,0 +1,101 @@
+// The fast scheme: eq. 8 (L1) with the old part of the history held as a sum of exponentials,
+// in the manner of the fast L1 of Jiang, Zhang, Zhang & Zhang, Commun. Comput. Phys. 21 (2017).
+// With the kernel t^(-a) ~ w_c + sum_j w_j exp(-s_j t) (soe_kernel.hpp), the intervals folded so
+// far (ending at t_L) contribute
+//   1/Gamma(1-a) [ w_c (f_L - f0) + sum_j exp(-s_j (t - t_L)) V_j ],
+//   V_j = w_j sum_{l<L} q_l int_{t_l}^{t_{l+1}} exp(-s_j (t_L - s)) ds,
+// and folding one more interval of length h is V_j <- exp(-s_j h) V_j + w_j (1-e^{-s_j h})/(s_j h) df.
+// An interval is folded only once it ends at least one step before the newest committed point,
+// so every kernel argument the exponentials see is >= step, where the kernel's bound holds.
+// Error against direct L1 on the same grid (tested in test_caputo_fast.cpp):
+//   |D_fast - D_L1| <= eps_K * 1/Gamma(1-a) sum_l |q_l| int (t-s)^(-a) ds,
+// eps_K = SoeKernel::max_relative_error(): a relative error eps_K of L1 applied to |f'|.
+#include <cmath>
+
+#include "fractional/caputo.hpp"
+
+namespace fracdem::fractional {
+namespace {
+constexpr double kFoldSlack = 1e-12;  // relative slack on "one step old" against rounding of sums
+}
+
+namespace detail {
+std::int64_t default_switch_after(std::size_t kernel_nodes) {
+  // measured (docs/performance.md): a direct-sum interval costs about as much as four kernel
+  // nodes of the compressed step, so the direct sum stops paying at m ~ nodes / 4
+  return static_cast<std::int64_t>(kernel_nodes / 4) + 2;
+}
+}  // namespace detail
+
+double Caputo::evaluate_fast(const History& hist, double h, double f) const {
+  if (!hist.compressed) return rg2_ * detail::l1_sum(1.0 - alpha_, hist.f0, hist.h, hist.f, h, f);
+  const SoeKernel& k = *kernel_;
+  double window = 0.0;
+  for (double hl : hist.h) window += hl;
+  const double* table = k.decay_table(hist.h.size() == 1 ? hist.h[0] : -1.0, h);
+  const std::size_t n = k.size();
+  double tail = 0.0;
+  if (table != nullptr) {
+    for (std::size_t j = 0; j < n; ++j) tail += hist.soe[j] * table[j];
+  } else {
+    const double dt = window + h;
+    for (std::size_t j = 0; j < n; ++j) tail += hist.soe[j] * std::exp(-k.node(j) * dt);
+  }
+  tail += k.constant() * (hist.f_merged - hist.f0);
+  return rg2_ * detail::l1_sum(1.0 - alpha_, hist.f_merged, hist.h, hist.f, h, f) + rg1_ * tail;
+}
+
+void Caputo::commit_fast(History& hist, double h, double f) const {
+  hist.h.push_back(h);
+  hist.f.push_back(f);
+  if (!hist.compressed) {
+    if (hist.intervals() > switch_after_) compress(hist);
+    return;
+  }
+  fold_old_intervals(hist);
+}
+
+void Caputo::compress(History& hist) const {
+  hist.compressed = true;
+  hist.merged = 0;
+  hist.f_merged = hist.f0;
+  hist.soe.assign(kernel_->size(), 0.0);
+  fold_old_intervals(hist);
+}
+
+// Fold every interval that ends at least one step before the newest committed point.
+void Caputo::fold_old_intervals(History& hist) const {
+  const SoeKernel& k = *kernel_;
+  const double min_age = k.step() * (1.0 - kFoldSlack);
+  // count = how many leading intervals are old enough: their newer neighbours span >= step
+  std::size_t count = 0;
+  double newer = 0.0;
+  for (std::size_t i = hist.h.size(); i-- > 1;) {
+    newer += hist.h[i];
+    if (newer >= min_age) {
+      count = i;
+      break;
+    }
+  }
+  const std::size_t n = k.size();
+  double* v = hist.soe.data();
+  for (std::size_t i = 0; i < count; ++i) {
+    const double hl = hist.h[i], df = hist.f[i] - hist.f_merged;
+    if (hl == k.step()) {
+      const double* e = k.decay_step();
+      const double* g = k.gain_step();
+      for (std::size_t j = 0; j < n; ++j) v[j] = e[j] * v[j] + g[j] * df;
+    } else {
+      for (std::size_t j = 0; j < n; ++j) {
+        const double sh = k.node(j) * hl;
+        v[j] = std::exp(-sh) * v[j] + k.weight(j) * (-std::expm1(-sh) / sh) * df;
+      }
+    }
+    hist.f_merged = hist.f[i];
+  }
+  hist.merged += static_cast<std::int64_t>(count);
+  hist.h.erase(hist.h.begin(), hist.h.begin() + static_cast<std::ptrdiff_t>(count));
+  hist.f.erase(hist.f.begin(), hist.f.begin() + static_cast<std::ptrdiff_t>(count));
+}
+
+}  // namespace fracdem::fractional

@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per folder of src/, each test file mirroring a source file.
+function(fracdem_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE fracdem GTest::gtest GTest::gtest_main fracdem_warnings)
+  target_compile_definitions(${name} PRIVATE FRACDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+fracdem_test(test_fractional
+  fractional/test_mittag_leffler.cpp
+  fractional/test_soe_kernel.cpp
+  fractional/test_caputo.cpp
+  fractional/test_caputo_convergence.cpp
+  fractional/test_caputo_fast.cpp
+)

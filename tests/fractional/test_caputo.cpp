@@ -1,0 +1,151 @@
+// Properties of the Caputo schemes that hold exactly (to round-off) on any grid.
+#include "fractional/caputo.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "fractional/mittag_leffler.hpp"
+
+namespace fracdem::fractional {
+namespace {
+
+constexpr Scheme kSchemes[] = {Scheme::DirectL1, Scheme::DirectLinear, Scheme::Fast};
+
+// A random grid on [0, T]: a partial first interval, then steps of `step` jittered unless uniform.
+std::vector<double> random_grid(std::mt19937_64& rng, double step, int n, bool jitter) {
+  std::uniform_real_distribution<double> u(0.05, 1.0), j(0.5, 1.5);
+  std::vector<double> h{u(rng) * step};
+  for (int i = 1; i < n; ++i) h.push_back(jitter ? j(rng) * step : step);
+  return h;
+}
+
+// D^a f at the end of the grid hs: commit all but the last interval, evaluate the last.
+template <class F>
+double derivative_at_end(const Caputo& op, const std::vector<double>& hs, F f) {
+  History hist;
+  op.begin(hist, f(0.0));
+  double t = 0.0;
+  for (std::size_t i = 0; i + 1 < hs.size(); ++i) {
+    t += hs[i];
+    op.commit(hist, hs[i], f(t));
+  }
+  return op.evaluate(hist, hs.back(), f(t + hs.back()));
+}
+
+double grid_end(const std::vector<double>& hs) {
+  double t = 0.0;
+  for (double h : hs) t += h;
+  return t;
+}
+
+TEST(Caputo, ExactForLinearFunctionsOnAnyGrid) {
+  std::mt19937_64 rng(1);
+  for (Scheme s : kSchemes) {
+    for (double a : {0.0, 0.3, 0.7, 1.0}) {
+      for (bool jitter : {false, true}) {
+        const double step = 1e-3;
+        const auto hs = random_grid(rng, step, 300, jitter);
+        const Caputo op(a, s, FastOptions{.step = 0.5 * step});
+        const double t = grid_end(hs);
+        const double want = 2.5 * std::pow(t, 1.0 - a) * rgamma(2.0 - a);
+        // exact to round-off; the fast scheme to its kernel's relative bound
+        const double tol = s == Scheme::Fast ? op.kernel()->max_relative_error() + 1e-13 : 1e-12;
+        EXPECT_NEAR(derivative_at_end(op, hs, [](double x) { return 2.5 * x; }), want, tol * want)
+            << to_string(s) << " a = " << a << " jitter = " << jitter;
+      }
+    }
+  }
+}
+
+TEST(Caputo, LinearSchemeExactForQuadraticsOnAnyGrid) {
+  std::mt19937_64 rng(2);
+  for (double a : {0.0, 0.1, 0.5, 0.9, 1.0}) {
+    for (bool jitter : {false, true}) {
+      const auto hs = random_grid(rng, 1e-2, 150, jitter);
+      const Caputo op(a, Scheme::DirectLinear);
+      const double t = grid_end(hs);
+      const double want = 2.0 * std::pow(t, 2.0 - a) * rgamma(3.0 - a) + 3.0 * std::pow(t, 1.0 - a) * rgamma(2.0 - a);
+      EXPECT_NEAR(derivative_at_end(op, hs, [](double x) { return x * x + 3.0 * x - 1.0; }), want, 1e-12 * want)
+          << "a = " << a << " jitter = " << jitter;
+    }
+  }
+}
+
+// a = 0 is f - f(t*) and a = 1 is the derivative, through the same code as 0 < a < 1, and the
+// result is continuous as a approaches either end.
+TEST(Caputo, EndpointsAreTheLimitsOfTheSameCode) {
+  std::mt19937_64 rng(3);
+  const auto hs = random_grid(rng, 1e-2, 200, true);
+  const auto f = [](double x) { return std::sin(3.0 * x) + 0.2; };
+  const double t = grid_end(hs), t_prev = t - hs.back();
+  for (Scheme s : kSchemes) {
+    const auto d = [&](double a) { return derivative_at_end(Caputo(a, s, FastOptions{.step = 2e-3}), hs, f); };
+    EXPECT_NEAR(d(0.0), f(t) - f(0.0), 1e-14) << to_string(s);
+    EXPECT_NEAR(d(1e-9), d(0.0), 1e-8) << to_string(s);
+    EXPECT_NEAR(d(1.0 - 1e-9), d(1.0), 1e-7 * std::abs(d(1.0))) << to_string(s);
+    // a = 1: L1 and fast give the newest difference quotient; the linear scheme adds half the
+    // previous slope times h, the first-order extrapolation of f' to t
+    const double q = (f(t) - f(t_prev)) / hs.back();
+    if (s != Scheme::DirectLinear) {
+      EXPECT_NEAR(d(1.0), q, 1e-12 * std::abs(q)) << to_string(s);
+    }
+    EXPECT_NEAR(d(1.0), 3.0 * std::cos(3.0 * t), 0.05) << to_string(s);
+  }
+}
+
+TEST(Caputo, EvaluateDoesNotCommitAndBeginResets) {
+  for (Scheme s : kSchemes) {
+    const Caputo op(0.4, s, FastOptions{.step = 0.01});
+    History a, b;
+    op.begin(a, 0.0);
+    for (int i = 1; i <= 80; ++i) {
+      const double t = 0.01 * i;
+      // trial evaluations in between (as Runge-Kutta stages and event location do)
+      (void)op.evaluate(a, 0.005, std::sin(t - 0.005));
+      (void)op.evaluate(a, 0.0031, 42.0);
+      op.commit(a, 0.01, std::sin(t));
+    }
+    // a reused history, restarted, gives bit-identical results to a fresh one
+    op.begin(a, 0.0);
+    op.begin(b, 0.0);
+    for (int i = 1; i <= 80; ++i) {
+      const double t = 0.01 * i;
+      EXPECT_EQ(op.evaluate(a, 0.01, std::sin(t)), op.evaluate(b, 0.01, std::sin(t))) << to_string(s);
+      op.commit(a, 0.01, std::sin(t));
+      op.commit(b, 0.01, std::sin(t));
+    }
+  }
+}
+
+TEST(Caputo, FastIsDirectL1BitForBitBeforeItSwitches) {
+  const Caputo fast(0.35, Scheme::Fast, FastOptions{.step = 1e-3}), l1(0.35, Scheme::DirectL1);
+  History hf, hl;
+  fast.begin(hf, 0.0);
+  l1.begin(hl, 0.0);
+  for (std::int64_t i = 0; i < fast.switch_after(); ++i) {
+    const double t = 1e-3 * static_cast<double>(i + 1);
+    EXPECT_EQ(fast.evaluate(hf, 1e-3, t * t), l1.evaluate(hl, 1e-3, t * t));
+    fast.commit(hf, 1e-3, t * t);
+    l1.commit(hl, 1e-3, t * t);
+    EXPECT_FALSE(hf.compressed);
+  }
+  fast.commit(hf, 1e-3, 1.0);
+  EXPECT_TRUE(hf.compressed);
+}
+
+TEST(Caputo, SchemeNamesRoundTrip) {
+  for (Scheme s : kSchemes) EXPECT_EQ(parse_scheme(to_string(s)), s);
+  EXPECT_FALSE(parse_scheme("direct").has_value());
+}
+
+TEST(Caputo, RejectsBadArguments) {
+  EXPECT_THROW(Caputo(1.5, Scheme::DirectL1), std::invalid_argument);
+  EXPECT_THROW(Caputo(-0.1, Scheme::DirectL1), std::invalid_argument);
+  EXPECT_THROW(Caputo(0.5, Scheme::Fast), std::invalid_argument);  // the fast scheme needs a step
+}
+
+}  // namespace
+}  // namespace fracdem::fractional
