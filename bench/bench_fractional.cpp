@@ -1,2 +1,66 @@
+// Cost of one evaluate + commit of a contact's Caputo history, against the contact's length m.
+// The history is prefilled to m intervals; it grows during timing and is restored from the
+// prefilled copy once it passes m + max(16, m/8), so each figure is for lengths in that range and
+// includes the restore's copy, amortized (at most a few ns).
 #include <benchmark/benchmark.h>
-int main(int argc, char** argv) { benchmark::Initialize(&argc, argv); benchmark::RunSpecifiedBenchmarks(); }
+
+#include <cmath>
+
+#include "fractional/caputo.hpp"
+
+using namespace fracdem::fractional;
+
+namespace {
+
+constexpr double kStep = 1e-6;
+
+double sample(std::int64_t i) { return std::sin(1e-3 * static_cast<double>(i)) + 1e-4 * static_cast<double>(i); }
+
+void run(benchmark::State& state, const Caputo& op) {
+  const std::int64_t m = state.range(0);
+  History prefilled;
+  op.begin(prefilled, 0.0);
+  op.commit(prefilled, 0.37 * kStep, sample(0));
+  for (std::int64_t i = 1; i < m; ++i) op.commit(prefilled, kStep, sample(i));
+  const std::int64_t limit = m + std::max<std::int64_t>(16, m / 8);
+  History hist = prefilled;
+  std::int64_t i = m;
+  for (auto _ : state) {
+    const double f = sample(i++);
+    benchmark::DoNotOptimize(op.evaluate(hist, kStep, f));
+    op.commit(hist, kStep, f);
+    if (hist.intervals() >= limit) {
+      hist = prefilled;
+      i = m;
+    }
+  }
+  state.counters["bytes"] = static_cast<double>(Caputo::bytes(prefilled));
+  state.counters["nodes"] = op.kernel() ? static_cast<double>(op.kernel()->size()) : 0.0;
+}
+
+void BM_DirectL1(benchmark::State& state) { run(state, Caputo(0.5, Scheme::DirectL1)); }
+void BM_DirectLinear(benchmark::State& state) { run(state, Caputo(0.5, Scheme::DirectLinear)); }
+void BM_Fast(benchmark::State& state) { run(state, Caputo(0.5, Scheme::Fast, FastOptions{.step = kStep})); }
+
+// The switch point: the fast scheme held in its direct phase, or compressed from the start.
+void BM_FastDirectPhase(benchmark::State& state) {
+  run(state, Caputo(0.5, Scheme::Fast, FastOptions{.step = kStep, .switch_after = std::int64_t{1} << 40}));
+}
+void BM_FastCompressed(benchmark::State& state) {
+  run(state, Caputo(0.5, Scheme::Fast, FastOptions{.step = kStep, .switch_after = 0}));
+}
+
+void BM_KernelBuild(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(SoeKernel(0.5, kStep, 1e-9, 1e9));
+}
+
+}  // namespace
+
+BENCHMARK(BM_DirectL1)->RangeMultiplier(10)->Range(10, 1'000'000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DirectLinear)->RangeMultiplier(10)->Range(10, 1'000'000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Fast)->RangeMultiplier(10)->Range(10, 1'000'000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FastDirectPhase)->RangeMultiplier(2)->Range(4, 128)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_FastCompressed)->RangeMultiplier(2)->Range(4, 128)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_KernelBuild)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

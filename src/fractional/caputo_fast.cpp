@@ -17,32 +17,54 @@
 namespace fracdem::fractional {
 namespace {
 constexpr double kFoldSlack = 1e-12;  // relative slack on "one step old" against rounding of sums
+
+// sum_j a_j b_j in four interleaved partial sums combined in a fixed order: the same bits on every
+// run and thread count, without the serial dependency of one accumulator
+double dot(const double* a, const double* b, std::size_t n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  std::size_t j = 0;
+  for (; j + 4 <= n; j += 4) {
+    s0 += a[j] * b[j];
+    s1 += a[j + 1] * b[j + 1];
+    s2 += a[j + 2] * b[j + 2];
+    s3 += a[j + 3] * b[j + 3];
+  }
+  for (; j < n; ++j) s0 += a[j] * b[j];
+  return (s0 + s1) + (s2 + s3);
 }
+}  // namespace
 
 namespace detail {
-std::int64_t default_switch_after(std::size_t kernel_nodes) {
-  // measured (docs/performance.md): a direct-sum interval costs about as much as four kernel
-  // nodes of the compressed step, so the direct sum stops paying at m ~ nodes / 4
-  return static_cast<std::int64_t>(kernel_nodes / 4) + 2;
+std::int64_t default_switch_after(std::size_t /*kernel_nodes*/) {
+  // measured (bench/bench_fractional.cpp, docs/performance.md): the compressed step costs the same
+  // at every length (~75 ns for ~90 nodes), the direct sum ~180 ns + 20 ns per interval, so the
+  // direct sum never pays beyond the first interval; keeping that one direct spares the state's
+  // allocation to contacts that end within their first step
+  return 1;
 }
 }  // namespace detail
 
 double Caputo::evaluate_fast(const History& hist, double h, double f) const {
   if (!hist.compressed) return rg2_ * detail::l1_sum(1.0 - alpha_, hist.f0, hist.h, hist.f, h, f);
   const SoeKernel& k = *kernel_;
-  double window = 0.0;
-  for (double hl : hist.h) window += hl;
-  const double* table = k.decay_table(hist.h.size() == 1 ? hist.h[0] : -1.0, h);
   const std::size_t n = k.size();
-  double tail = 0.0;
-  if (table != nullptr) {
-    for (std::size_t j = 0; j < n; ++j) tail += hist.soe[j] * table[j];
+  const double window = hist.h.size() == 1 ? hist.h[0] : -1.0;
+  double tail = k.constant() * (hist.f_merged - hist.f0);
+  if (const double* table = k.decay_table(window, h)) {
+    tail += dot(hist.soe.data(), table, n);
   } else {
-    const double dt = window + h;
-    for (std::size_t j = 0; j < n; ++j) tail += hist.soe[j] * std::exp(-k.node(j) * dt);
+    double span = h;
+    for (double hl : hist.h) span += hl;
+    for (std::size_t j = 0; j < n; ++j) tail += hist.soe[j] * std::exp(-k.node(j) * span);
   }
-  tail += k.constant() * (hist.f_merged - hist.f0);
-  return rg2_ * detail::l1_sum(1.0 - alpha_, hist.f_merged, hist.h, hist.f, h, f) + rg1_ * tail;
+  // the unfolded window and the trial interval by plain L1, from tables in the regular case
+  double near = 0.0;
+  if (const double* w = k.window_weights(window, h)) {
+    near = (f - hist.f[0]) / h * w[0] + (hist.f[0] - hist.f_merged) / window * w[1];
+  } else {
+    near = detail::l1_sum(1.0 - alpha_, hist.f_merged, hist.h, hist.f, h, f);
+  }
+  return rg2_ * near + rg1_ * tail;
 }
 
 void Caputo::commit_fast(History& hist, double h, double f) const {

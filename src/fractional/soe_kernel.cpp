@@ -85,6 +85,11 @@ SoeKernel::SoeKernel(double alpha, double step, double tolerance, double horizon
     h *= 0.93;
   }
   max_rel_err_ = b.max_rel_err;
+  const double p = 1.0 - alpha;
+  weights_1_[0] = std::pow(step, p);
+  weights_1_[1] = std::pow(step, p) * std::expm1(p * std::log1p(1.0));
+  weights_half_[0] = std::pow(0.5 * step, p);
+  weights_half_[1] = std::pow(0.5 * step, p) * std::expm1(p * std::log1p(2.0));
   const double scale = std::pow(step, -alpha);
   wc_ = b.wc * scale;
   for (std::size_t j = 0; j < b.xi.size(); ++j) {
@@ -108,6 +113,13 @@ const double* SoeKernel::decay_table(double window, double trial) const {
   if (window != step_) return nullptr;
   if (trial == step_) return decay_2_.data();
   if (trial == 0.5 * step_) return decay_15_.data();
+  return nullptr;
+}
+
+const double* SoeKernel::window_weights(double window, double trial) const {
+  if (window != step_) return nullptr;
+  if (trial == step_) return weights_1_;
+  if (trial == 0.5 * step_) return weights_half_;
   return nullptr;
 }
 

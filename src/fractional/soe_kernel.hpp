@@ -35,12 +35,16 @@ class SoeKernel {
   /// exp(-s_j (window + trial)) when it is tabulated (window == step, trial == step or step/2,
   /// compared exactly); nullptr otherwise.
   const double* decay_table(double window, double trial) const;
+  /// The L1 weights of eq. 8 for the same regular case, {trial^(1-a), (window+trial)^(1-a) -
+  /// trial^(1-a)}, or nullptr.
+  const double* window_weights(double window, double trial) const;
 
  private:
   double alpha_, step_, tolerance_, horizon_;
   std::vector<double> s_, w_;
   double wc_ = 0.0, max_rel_err_ = 0.0;
   std::vector<double> decay_1_, gain_1_, decay_2_, decay_15_;
+  double weights_1_[2] = {0, 0}, weights_half_[2] = {0, 0};
 };
 
 }  // namespace fracdem::fractional

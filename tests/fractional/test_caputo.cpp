@@ -121,7 +121,7 @@ TEST(Caputo, EvaluateDoesNotCommitAndBeginResets) {
 }
 
 TEST(Caputo, FastIsDirectL1BitForBitBeforeItSwitches) {
-  const Caputo fast(0.35, Scheme::Fast, FastOptions{.step = 1e-3}), l1(0.35, Scheme::DirectL1);
+  const Caputo fast(0.35, Scheme::Fast, FastOptions{.step = 1e-3, .switch_after = 50}), l1(0.35, Scheme::DirectL1);
   History hf, hl;
   fast.begin(hf, 0.0);
   l1.begin(hl, 0.0);
