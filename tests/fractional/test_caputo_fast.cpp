@@ -77,7 +77,9 @@ TEST(CaputoFast, SwitchesOnceAndStaysCompressed) {
     fast.commit(h, 1e-3, std::sin(1e-3 * i));
     EXPECT_EQ(h.compressed, i > fast.switch_after());
     EXPECT_EQ(h.intervals(), i);
-    if (h.compressed) EXPECT_EQ(h.h.size(), 1u);  // the window: the newest interval only
+    if (h.compressed) {
+      EXPECT_EQ(h.h.size(), 1u);  // the window: the newest interval only
+    }
   }
 }
 
