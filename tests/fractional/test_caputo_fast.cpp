@@ -48,7 +48,7 @@ TEST(CaputoFast, AgreesWithDirectL1WithinItsBoundOverAMillionSteps) {
           worst_vs_bound = std::max(worst_vs_bound, err / dg);
           worst_rel = std::max(worst_rel, err / std::abs(dl));
         }
-        next_check = static_cast<std::int64_t>(std::ceil(next_check * 1.8));
+        next_check = static_cast<std::int64_t>(std::ceil(static_cast<double>(next_check) * 1.8));
         ++checks;
       }
       g += std::abs(f - f_prev);
