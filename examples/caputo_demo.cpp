@@ -55,6 +55,8 @@ int main() {
       fmt::print("  {:>14} {:>10.3e} {:>8} {:>16.3e}\n", to_string(scheme), dt, steps, worst / scale);
     }
   }
-  fmt::print("\n  error relative to max |D^a delta|; halving dt divides it by about 2^(2-a) (L1, fast) and 2^(3-a) (linear)\n");
+  fmt::print(
+      "\n  error relative to max |D^a delta|; halving dt divides it by about 2^(2-a) (L1, fast) and 2^(3-a) "
+      "(linear)\n");
   return 0;
 }

@@ -1,6 +1,6 @@
 // fracdem: the command-line interface (INTERFACE.md).
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include "fracdem/version.hpp"
 

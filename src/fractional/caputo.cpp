@@ -9,9 +9,12 @@ namespace fracdem::fractional {
 
 std::string_view to_string(Scheme s) {
   switch (s) {
-    case Scheme::DirectL1: return "direct-l1";
-    case Scheme::DirectLinear: return "direct-linear";
-    case Scheme::Fast: return "fast";
+    case Scheme::DirectL1:
+      return "direct-l1";
+    case Scheme::DirectLinear:
+      return "direct-linear";
+    case Scheme::Fast:
+      return "fast";
   }
   return "?";
 }
@@ -43,9 +46,12 @@ void Caputo::begin(History& hist, double f0) const {
 
 double Caputo::evaluate(const History& hist, double h, double f) const {
   switch (scheme_) {
-    case Scheme::DirectL1: return rg2_ * detail::l1_sum(1.0 - alpha_, hist.f0, hist.h, hist.f, h, f);
-    case Scheme::DirectLinear: return rg2_ * detail::linear_sum(alpha_, hist.f0, hist.h, hist.f, h, f);
-    case Scheme::Fast: return evaluate_fast(hist, h, f);
+    case Scheme::DirectL1:
+      return rg2_ * detail::l1_sum(1.0 - alpha_, hist.f0, hist.h, hist.f, h, f);
+    case Scheme::DirectLinear:
+      return rg2_ * detail::linear_sum(alpha_, hist.f0, hist.h, hist.f, h, f);
+    case Scheme::Fast:
+      return evaluate_fast(hist, h, f);
   }
   return 0.0;
 }

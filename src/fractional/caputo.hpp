@@ -27,9 +27,9 @@ std::optional<Scheme> parse_scheme(std::string_view name);  // "direct-l1" | "di
 
 /// Parameters of the fast scheme.
 struct FastOptions {
-  double step = 0.0;            // the integrator's step, s: the shortest interval merged
-  double tolerance = 1e-9;      // bound on the kernel's relative error
-  double horizon_steps = 1e9;   // contact length, in steps, up to which the bound holds
+  double step = 0.0;               // the integrator's step, s: the shortest interval merged
+  double tolerance = 1e-9;         // bound on the kernel's relative error
+  double horizon_steps = 1e9;      // contact length, in steps, up to which the bound holds
   std::int64_t switch_after = -1;  // direct sum until this many intervals; -1: the measured default
 };
 

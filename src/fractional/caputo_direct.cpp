@@ -11,7 +11,9 @@ namespace fracdem::fractional::detail {
 namespace {
 
 // (u1 + len)^p - u1^p for u1 > 0
-double power_difference(double u1, double len, double p) { return std::pow(u1, p) * std::expm1(p * std::log1p(len / u1)); }
+double power_difference(double u1, double len, double p) {
+  return std::pow(u1, p) * std::expm1(p * std::log1p(len / u1));
+}
 
 // (1-a) * int_{u1}^{u1+len} (U - u) u^(-a) du with U the interval's midpoint distance: the
 // correction of eq. 10 for a unit slope A of f' on an interval whose right end lies u1 before t.
@@ -19,8 +21,7 @@ double linear_weight(double a, double u1, double len) {
   const double p = 1.0 - a;
   if (u1 == 0.0) return std::pow(len, 2.0 - a) * a / (2.0 * (2.0 - a));  // the newest interval
   const double eta = 0.5 * len, U = u1 + eta, x = eta / U;
-  if (x > 1.0 / 3.0)
-    return U * power_difference(u1, len, p) - p / (1.0 + p) * power_difference(u1, len, 1.0 + p);
+  if (x > 1.0 / 3.0) return U * power_difference(u1, len, p) - p / (1.0 + p) * power_difference(u1, len, 1.0 + p);
   // far from t: expand u^(-a) about U; only odd powers survive the symmetric integral
   //   = (1-a) U^(-a) 2 eta^2 sum_{k odd} (a)_k/k! x^k/(k+2)
   double coef = a, xk = x, sum = 0.0;  // coef = (a)_k / k!

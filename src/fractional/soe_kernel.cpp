@@ -37,9 +37,9 @@ Build build(double a, double eps, double H, double h) {
   const double xi_hi = std::log(u);
   // lower cut-off: the lumped nodes' error t * sum_{j<0} w_j s_j, relative to t^(-a), <= eps/4 at T
   const double g1 = std::tgamma(1.0 + a);
-  double xi_lo = (std::log(eps / 4.0) + std::log(g1) + std::log(std::expm1((1.0 + a) * h)) - std::log(h * a)) /
-                     (1.0 + a) -
-                 std::log(H);
+  double xi_lo =
+      (std::log(eps / 4.0) + std::log(g1) + std::log(std::expm1((1.0 + a) * h)) - std::log(h * a)) / (1.0 + a) -
+      std::log(H);
   xi_lo = std::min(xi_lo, xi_hi);  // a = 0: the constant alone is exact
   const auto n = static_cast<std::size_t>(std::ceil((xi_hi - xi_lo) / h - 1e-9)) + (xi_lo < xi_hi ? 1 : 0);
   if (n > kMaxNodes) throw std::invalid_argument("SoeKernel: tolerance and horizon need too many exponentials");

@@ -27,9 +27,9 @@ namespace {
 
 struct TestFunction {
   std::string name;
-  double p;                              // behaviour t^p at the start
-  std::function<double(double)> f;       // f(t)
-  std::function<double(double)> exact;   // D^a f(1) as a function of a
+  double p;                             // behaviour t^p at the start
+  std::function<double(double)> f;      // f(t)
+  std::function<double(double)> exact;  // D^a f(1) as a function of a
 };
 
 std::vector<TestFunction> functions() {
@@ -132,11 +132,11 @@ TEST(CaputoConvergence, OrdersMatchTheory) {
                         tf.name.c_str(), partial ? "partial" : "uniform", want[0], order, pairs.c_str());
             EXPECT_NEAR(order, want[0], 0.15) << label;
           } else {
-            const double misfit = two_term_misfit({hs.begin() + 1, hs.end()}, {es.begin() + 1, es.end()}, want[0],
-                                                  want[1]);
+            const double misfit =
+                two_term_misfit({hs.begin() + 1, hs.end()}, {es.begin() + 1, es.end()}, want[0], want[1]);
             std::printf("%-14s %-5.1f %-8s %-8s %5.2f+%5.2f %9.3f %s (two-term misfit %.3f)\n",
-                        std::string(to_string(s)).c_str(), a, tf.name.c_str(), partial ? "partial" : "uniform",
-                        want[0], want[1], order, pairs.c_str(), misfit);
+                        std::string(to_string(s)).c_str(), a, tf.name.c_str(), partial ? "partial" : "uniform", want[0],
+                        want[1], order, pairs.c_str(), misfit);
             EXPECT_LT(misfit, 0.05) << label;
           }
         }

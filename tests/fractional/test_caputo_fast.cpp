@@ -62,9 +62,10 @@ TEST(CaputoFast, AgreesWithDirectL1WithinItsBoundOverAMillionSteps) {
     EXPECT_GT(checks, 20);
     // bounded memory: the exponentials plus a window of one interval, however long the contact
     EXPECT_LE(Caputo::bytes(hf), sizeof(History) + sizeof(double) * (fast.kernel()->size() + 4));
-    std::printf("a = %.2f: %zu exponentials, kernel error %.2e; max |fast - L1| / L1[|f'|] = %.2e, "
-                "max |fast - L1| / |L1| = %.2e; history %zu bytes (direct: %zu)\n",
-                a, fast.kernel()->size(), eps_k, worst_vs_bound, worst_rel, Caputo::bytes(hf), Caputo::bytes(hl));
+    std::printf(
+        "a = %.2f: %zu exponentials, kernel error %.2e; max |fast - L1| / L1[|f'|] = %.2e, "
+        "max |fast - L1| / |L1| = %.2e; history %zu bytes (direct: %zu)\n",
+        a, fast.kernel()->size(), eps_k, worst_vs_bound, worst_rel, Caputo::bytes(hf), Caputo::bytes(hl));
   }
 }
 

@@ -14,9 +14,7 @@ namespace fracdem::fractional {
 namespace {
 
 // The accuracy promised in mittag_leffler.hpp: relative 1e-12, or absolute 1e-14 near zeros.
-bool within_promise(double got, double want) {
-  return std::abs(got - want) <= std::max(1e-12 * std::abs(want), 1e-14);
-}
+bool within_promise(double got, double want) { return std::abs(got - want) <= std::max(1e-12 * std::abs(want), 1e-14); }
 
 TEST(MittagLeffler, ExponentialIsE11) {
   for (double x : {0.0, 1e-8, 0.3, 1.0, 2.5, 10.0, 40.0, 100.0}) {
@@ -61,8 +59,8 @@ TEST(MittagLeffler, MatchesHighPrecisionReferences) {
     if (std::abs(v[3]) > 1e-2) worst_rel = std::max(worst_rel, std::abs(got - v[3]) / std::abs(v[3]));
     if (!within_promise(got, v[3])) {
       ++failed;
-      ADD_FAILURE() << "E_{" << v[0] << "," << v[1] << "}(" << v[2] << ") = " << got << ", want " << v[3]
-                    << " (rel " << std::abs(got - v[3]) / std::abs(v[3]) << ")";
+      ADD_FAILURE() << "E_{" << v[0] << "," << v[1] << "}(" << v[2] << ") = " << got << ", want " << v[3] << " (rel "
+                    << std::abs(got - v[3]) / std::abs(v[3]) << ")";
     }
   }
   EXPECT_GT(count, 1500);
