@@ -5,6 +5,17 @@ add_library(fracdem STATIC
   fractional/caputo.cpp
   fractional/caputo_direct.cpp
   fractional/caputo_fast.cpp
+  core/nearest.cpp
+  model/interaction.cpp
+  model/compile.cpp
+  neighbor/pairs.cpp
+  contact/contact_table.cpp
+  integrate/verlet.cpp
+  integrate/rk4.cpp
+  simulation/forces.cpp
+  simulation/step_context.cpp
+  simulation/step.cpp
+  simulation/diagnostics.cpp
 )
 target_include_directories(fracdem
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated

@@ -16,3 +16,9 @@ fracdem_test(test_fractional
   fractional/test_caputo_convergence.cpp
   fractional/test_caputo_fast.cpp
 )
+
+fracdem_test(test_simulation
+  simulation/test_impact.cpp
+  simulation/test_classical_laws.cpp
+)
+target_include_directories(test_simulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,20 @@
+#pragma once
+// Contact begin and end events: a plain log the output sinks drain (Box2D's habit).
+#include <cstdint>
+
+namespace fracdem {
+
+struct ContactEvent {
+  enum class Type : std::uint8_t { Begin, End };
+  Type type;
+  std::int32_t i;      // particle
+  std::int32_t j;      // particle (>= 0) or wall (-1 - wall index)
+  double time;         // located begin t* or end, s
+  double max_overlap;  // largest overlap of the contact (End only), m
+};
+
+/// j as a wall index, or -1 when j is a particle.
+constexpr std::int32_t wall_of(std::int32_t j) { return j < 0 ? -1 - j : -1; }
+constexpr std::int32_t wall_partner(std::int32_t w) { return -1 - w; }
+
+}  // namespace fracdem

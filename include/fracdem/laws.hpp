@@ -1,0 +1,51 @@
+#pragma once
+// Contact laws as small value types (ARCHITECTURE.md): what a contact pair's normal force is made
+// of, with coefficients already resolved for that pair. Physics only: no validation, no I/O.
+// P is the repulsive magnitude along the normal (negative = attraction); delta the overlap, m;
+// rate its time derivative, m/s.
+#include <cmath>
+#include <cstdint>
+
+namespace fracdem::laws {
+
+enum class Kind : std::uint8_t { Fractional, SpringDashpot, Hertz, WaltonBraun };
+
+/// Fractional law (eq. 5): P = K D^a delta, K = c^a k^(1-a). The Caputo derivative comes from
+/// the contact's history (fractional/caputo.hpp).
+struct Fractional {
+  double K;  // N / m s^a... precisely N s^a / m
+  double force(double caputo_derivative) const { return K * caputo_derivative; }
+};
+
+/// Linear spring-dashpot, the normal part of Cundall & Strack: P = k delta + c rate.
+struct SpringDashpot {
+  double k;  // N/m
+  double c;  // N s/m
+  double force(double delta, double rate) const { return k * delta + c * rate; }
+};
+
+/// Hertz with Kuwabara-Kono damping: P = k delta^(3/2) + c delta^(1/2) rate.
+struct Hertz {
+  double k;  // N/m^(3/2)
+  double c;  // N s/m^(3/2)
+  double force(double delta, double rate) const {
+    const double s = std::sqrt(delta);
+    return s * (k * delta + c * rate);
+  }
+};
+
+/// Walton & Braun's hysteretic spring: loading along k1 delta, unloading along
+/// k2 (delta - delta0) from the largest overlap reached, never attractive.
+/// `peak` is the per-contact history: the largest overlap of the current load cycle.
+struct WaltonBraun {
+  double k1;  // N/m, loading
+  double k2;  // N/m, unloading (k2 >= k1; restitution sqrt(k1/k2))
+  /// Force at overlap delta given the peak so far (peak >= delta on unloading).
+  double force(double delta, double peak) const {
+    const double unload = k2 * (delta - peak * (1.0 - k1 / k2));
+    return delta >= peak ? k1 * delta : (unload > 0.0 ? unload : 0.0);
+  }
+  // the peak itself is max(peak, delta): reloading follows the unloading line back up to it
+};
+
+}  // namespace fracdem::laws

@@ -1,0 +1,417 @@
+// Spec -> Model + initial State, validating everything first (ARCHITECTURE.md habit 7: errors are
+// values at the boundary). Every problem is collected; nothing is built from a broken Spec.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include "core/nearest.hpp"
+#include "fmt/core.h"
+#include "fracdem/simulation.hpp"
+#include "simulation/forces.hpp"
+
+namespace fracdem {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::string law_name(laws::Kind k) {
+  switch (k) {
+    case laws::Kind::Fractional:
+      return "fractional";
+    case laws::Kind::SpringDashpot:
+      return "spring-dashpot";
+    case laws::Kind::Hertz:
+      return "hertz";
+    case laws::Kind::WaltonBraun:
+      return "walton-braun";
+  }
+  return "?";
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+struct Checker {
+  Compiled& out;
+  void bad(std::string where, std::string what) { out.problems.push_back({std::move(where), std::move(what)}); }
+  void warn(std::string where, std::string what) { out.warnings.push_back({std::move(where), std::move(what)}); }
+
+  // components beyond the dimension must be zero
+  void check_vec(const std::string& where, const Vec3& v, int dim, const char* what) {
+    if (!finite(v)) bad(where, fmt::format("{} must be finite", what));
+    for (int k = dim; k < 3; ++k)
+      if (v[k] != 0.0)
+        bad(where, fmt::format("{} has a component beyond dimension {} (give {} numbers)", what, dim, dim));
+  }
+
+  // a LawSpec resolved against the default, into an Interaction
+  Interaction law(const std::string& where, const LawSpec& ls) {
+    Interaction in;
+    if (!ls.kind) {
+      bad(where + ".law", "no contact law given (fractional, spring-dashpot, hertz or walton-braun)");
+      return in;
+    }
+    in.kind = *ls.kind;
+    in.no_tension = ls.no_tension.value_or(false);
+    const bool direct = ls.stiffness || ls.damping || ls.unloading_stiffness;
+    const bool by_time = ls.contact_time || ls.restitution;
+    if (direct && by_time) {
+      bad(where, "give either stiffness and damping, or contact_time and restitution, not both");
+      return in;
+    }
+    if (by_time) {
+      in.by_contact_time = true;
+      if (!ls.contact_time || !ls.restitution) {
+        bad(where, "contact_time and restitution go together: give both");
+      } else {
+        in.contact_time = *ls.contact_time;
+        in.restitution = *ls.restitution;
+        if (!(in.contact_time > 0.0 && std::isfinite(in.contact_time)))
+          bad(where + ".contact_time", fmt::format("contact_time must be positive (s), got {}", in.contact_time));
+        if (!(in.restitution > 0.0 && in.restitution <= 1.0))
+          bad(where + ".restitution", fmt::format("restitution must be in (0, 1], got {}", in.restitution));
+      }
+      if (in.kind == laws::Kind::Hertz)
+        bad(where, "the hertz law takes stiffness (N/m^1.5) and damping (N s/m^1.5), not contact_time/restitution");
+    } else {
+      in.stiffness = ls.stiffness.value_or(0.0);
+      in.damping = ls.damping.value_or(0.0);
+      in.unloading_stiffness = ls.unloading_stiffness.value_or(0.0);
+      if (!ls.stiffness)
+        bad(where + ".stiffness", "no stiffness given (or give contact_time and restitution instead)");
+      else if (!(in.stiffness > 0.0 && std::isfinite(in.stiffness)))
+        bad(where + ".stiffness", fmt::format("stiffness must be positive, got {}", in.stiffness));
+      if (in.kind == laws::Kind::WaltonBraun) {
+        if (!ls.unloading_stiffness)
+          bad(where + ".unloading_stiffness", "walton-braun needs unloading_stiffness (k2 >= stiffness)");
+        else if (!(in.unloading_stiffness >= in.stiffness && std::isfinite(in.unloading_stiffness)))
+          bad(where + ".unloading_stiffness", fmt::format("unloading_stiffness must be at least stiffness ({}), got {}",
+                                                          in.stiffness, in.unloading_stiffness));
+      } else if (!ls.damping) {
+        bad(where + ".damping", "no damping given (or give contact_time and restitution instead)");
+      } else if (!(in.damping >= 0.0 && std::isfinite(in.damping))) {
+        bad(where + ".damping", fmt::format("damping must be zero or positive, got {}", in.damping));
+      }
+    }
+    if (in.kind == laws::Kind::Fractional) {
+      in.alpha = ls.alpha.value_or(std::numeric_limits<double>::quiet_NaN());
+      if (!ls.alpha) {
+        bad(where + ".alpha", "the fractional law needs alpha in [0, 1]");
+      } else if (!(in.alpha >= 0.0 && in.alpha <= 1.0)) {
+        bad(where + ".alpha", fmt::format("alpha must be in [0, 1], got {}", in.alpha));
+      } else if (in.alpha > 0.0 && (in.by_contact_time ? in.restitution == 1.0 : in.damping == 0.0)) {
+        bad(where,
+            "with alpha > 0 the damping must be positive: K = c^alpha k^(1-alpha) would be 0"
+            " (a restitution of 1 gives c = 0)");
+      }
+      const double tol = ls.history_tolerance.value_or(1e-9);
+      if (!(tol >= 1e-13 && tol <= 1e-3))
+        bad(where + ".history_tolerance", fmt::format("history_tolerance must be in [1e-13, 1e-3], got {}", tol));
+    } else {
+      if (ls.alpha)
+        bad(where + ".alpha", fmt::format("alpha applies to the fractional law only, not {}", law_name(in.kind)));
+      if (ls.history)
+        bad(where + ".history", fmt::format("history applies to the fractional law only, not {}", law_name(in.kind)));
+    }
+    return in;
+  }
+};
+
+}  // namespace
+
+Compiled compile(const Spec& spec) {
+  Compiled out;
+  Checker ck{out};
+  Model& m = out.model;
+  State& s = out.state;
+  const int dim = spec.dimension;
+  if (dim < 1 || dim > 3) {
+    ck.bad("dimension", fmt::format("dimension must be 1, 2 or 3, got {}", dim));
+    return out;
+  }
+  m.dim = dim;
+  if (!(spec.step > 0.0 && std::isfinite(spec.step)))
+    ck.bad("time.step", fmt::format("the step must be positive (s), got {}", spec.step));
+  m.dt = spec.step;
+  m.integrator = spec.integrator;
+  m.neighbor = spec.neighbor;
+  m.start_time = spec.start_time;
+  ck.check_vec("gravity", spec.gravity, dim, "gravity");
+  m.gravity = spec.gravity;
+
+  // materials
+  std::map<std::string, std::int32_t> mat_index;
+  std::vector<double> density;
+  for (std::size_t k = 0; k < spec.materials.size(); ++k) {
+    const auto& [name, rho] = spec.materials[k];
+    const std::string where = fmt::format("materials.{}", name);
+    if (mat_index.count(name)) ck.bad(where, fmt::format("material '{}' is defined twice", name));
+    if (!(rho > 0.0 && std::isfinite(rho)))
+      ck.bad(where + ".density", fmt::format("density must be positive (kg/m^3), got {}", rho));
+    mat_index[name] = static_cast<std::int32_t>(m.material_names.size());
+    m.material_names.push_back(name);
+    density.push_back(rho);
+  }
+  const auto material_of = [&](const std::string& name, const std::string& where) -> std::int32_t {
+    if (auto it = mat_index.find(name); it != mat_index.end()) return it->second;
+    if (name == "default" || spec.materials.empty()) {
+      // materials are optional: a name seen first on a particle is a material without density
+      mat_index[name] = static_cast<std::int32_t>(m.material_names.size());
+      m.material_names.push_back(name);
+      density.push_back(0.0);
+      return mat_index[name];
+    }
+    const std::string near = core::nearest(name, m.material_names);
+    ck.bad(where, fmt::format("unknown material '{}'{}", name,
+                              near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
+    return -1;
+  };
+
+  // particles
+  const std::size_t np = spec.particles.size();
+  for (std::size_t i = 0; i < np; ++i) {
+    const auto& p = spec.particles[i];
+    const std::string where = fmt::format("particles[{}]", i);
+    if (!(p.radius > 0.0 && std::isfinite(p.radius)))
+      ck.bad(where + ".radius", fmt::format("particle {}: radius must be positive (m), got {}", i, p.radius));
+    const std::int32_t mi = material_of(p.material, where + ".material");
+    double mass = 0.0;
+    if (p.mass) {
+      mass = *p.mass;
+      if (!(mass > 0.0 && std::isfinite(mass)))
+        ck.bad(where + ".mass", fmt::format("particle {}: mass must be positive (kg), got {}", i, mass));
+    } else if (mi >= 0 && density[mi] > 0.0) {
+      mass = density[mi] * 4.0 / 3.0 * kPi * p.radius * p.radius * p.radius;  // spheres in every dimension
+    } else {
+      ck.bad(where + ".mass", fmt::format("particle {}: no mass, and its material '{}' has no density", i, p.material));
+    }
+    ck.check_vec(where + ".position", p.position, dim, "position");
+    ck.check_vec(where + ".velocity", p.velocity, dim, "velocity");
+    m.radius.push_back(p.radius);
+    m.mass.push_back(mass);
+    m.inv_mass.push_back(mass > 0.0 ? 1.0 / mass : 0.0);
+    m.material.push_back(std::max(mi, 0));
+    s.x.push_back(p.position);
+    s.v.push_back(p.velocity);
+  }
+  if (m.material_names.empty()) m.material_names.push_back("default");
+  const std::size_t nm = m.material_names.size();
+
+  // walls
+  std::map<std::string, std::int32_t> wall_index;
+  for (std::size_t w = 0; w < spec.walls.size(); ++w) {
+    const auto& ws = spec.walls[w];
+    const std::string where = fmt::format("walls[{}]", w);
+    Wall wall;
+    wall.name = ws.name.empty() ? fmt::format("wall{}", w) : ws.name;
+    if (wall_index.count(wall.name)) ck.bad(where + ".name", fmt::format("wall name '{}' is used twice", wall.name));
+    if (mat_index.count(wall.name))
+      ck.bad(where + ".name",
+             fmt::format("wall name '{}' is also a material name; interactions could not tell them apart", wall.name));
+    wall_index[wall.name] = static_cast<std::int32_t>(w);
+    ck.check_vec(where + ".point", ws.point, dim, "point");
+    ck.check_vec(where + ".normal", ws.normal, dim, "normal");
+    const double n = norm(ws.normal);
+    if (!(n > 0.0)) ck.bad(where + ".normal", "the normal must be a non-zero vector pointing into the domain");
+    wall.point = ws.point;
+    wall.normal = n > 0.0 ? ws.normal * (1.0 / n) : Vec3{};
+    wall.direction = wall.normal;
+    if (ws.vibration) {
+      const auto& vb = *ws.vibration;
+      if (!(vb.amplitude >= 0.0 && std::isfinite(vb.amplitude)))
+        ck.bad(where + ".vibration.amplitude",
+               fmt::format("amplitude must be zero or positive (m), got {}", vb.amplitude));
+      if (!(vb.frequency >= 0.0 && std::isfinite(vb.frequency)))
+        ck.bad(where + ".vibration.frequency",
+               fmt::format("frequency must be zero or positive (Hz), got {}", vb.frequency));
+      wall.amplitude = vb.amplitude;
+      wall.omega = 2.0 * kPi * vb.frequency;
+      wall.phase = vb.phase;
+      if (vb.direction) {
+        ck.check_vec(where + ".vibration.direction", *vb.direction, dim, "direction");
+        const double dn = norm(*vb.direction);
+        if (!(dn > 0.0))
+          ck.bad(where + ".vibration.direction", "the direction must be a non-zero vector");
+        else
+          wall.direction = *vb.direction * (1.0 / dn);
+      }
+    }
+    m.walls.push_back(wall);
+  }
+  const std::size_t nw = m.walls.size();
+
+  // body forces
+  for (std::size_t b = 0; b < spec.body_forces.size(); ++b) {
+    const auto& bs = spec.body_forces[b];
+    const std::string where = fmt::format("body_forces[{}]", b);
+    ck.check_vec(where + ".constant", bs.constant, dim, "constant");
+    ck.check_vec(where + ".amplitude", bs.amplitude, dim, "amplitude");
+    if (!(bs.frequency >= 0.0 && std::isfinite(bs.frequency)))
+      ck.bad(where + ".frequency", fmt::format("frequency must be zero or positive (Hz), got {}", bs.frequency));
+    for (auto id : bs.particles)
+      if (id < 0 || static_cast<std::size_t>(id) >= np)
+        ck.bad(where + ".particles", fmt::format("no particle {} (ids are 0 to {})", id, np == 0 ? 0 : np - 1));
+    m.body_forces.push_back({bs.constant, bs.amplitude, 2.0 * kPi * bs.frequency, bs.phase, bs.particles});
+  }
+
+  // interactions: the default law everywhere, then the overrides
+  const Interaction base = ck.law("contact", spec.contact);
+  m.interactions.push_back(base);
+  m.pair_law.assign(nm * nm, 0);
+  m.wall_law.assign(nm * nw, 0);
+  std::vector<LawSpec> specs{spec.contact};
+  std::set<std::pair<std::string, std::string>> seen;
+  for (std::size_t k = 0; k < spec.interactions.size(); ++k) {
+    const auto& is = spec.interactions[k];
+    const std::string where = fmt::format("interactions[{}]", k);
+    auto [a, b] = is.between;
+    if (a > b) std::swap(a, b);
+    if (!seen.insert({a, b}).second) ck.bad(where + ".between", fmt::format("[{}, {}] is given twice", a, b));
+    std::vector<std::string> names = m.material_names;
+    for (const auto& wl : m.walls) names.push_back(wl.name);
+    const auto resolve = [&](const std::string& name, bool& is_wall) -> std::int32_t {
+      if (auto it = mat_index.find(name); it != mat_index.end()) return is_wall = false, it->second;
+      if (auto it = wall_index.find(name); it != wall_index.end()) return is_wall = true, it->second;
+      const std::string near = core::nearest(name, names);
+      ck.bad(where + ".between", fmt::format("'{}' is neither a material nor a wall{}", name,
+                                             near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
+      return -1;
+    };
+    bool wa = false, wb = false;
+    const std::int32_t ia = resolve(is.between[0], wa), ib = resolve(is.between[1], wb);
+    if (ia < 0 || ib < 0) continue;
+    if (wa && wb) {
+      ck.bad(where + ".between", "two walls never touch: name a material and a material, or a material and a wall");
+      continue;
+    }
+    const LawSpec merged = is.law.merged_over(spec.contact);
+    const auto idx = static_cast<std::int32_t>(m.interactions.size());
+    m.interactions.push_back(ck.law(where, merged));
+    specs.push_back(merged);
+    if (wa || wb) {
+      const std::int32_t mat = wa ? ib : ia, wall = wa ? ia : ib;
+      m.wall_law[mat * nw + wall] = idx;
+    } else {
+      m.pair_law[ia * nm + ib] = m.pair_law[ib * nm + ia] = idx;
+    }
+  }
+
+  // sizes, tolerances, domain
+  double rmin = std::numeric_limits<double>::infinity(), rmax = 0.0;
+  for (double r : m.radius) rmin = std::min(rmin, r), rmax = std::max(rmax, r);
+  if (np == 0) rmin = rmax = 0.0;
+  m.eps = spec.event_tolerance.value_or(1e-9 * (np ? rmin : 1.0));
+  if (!(m.eps > 0.0 && std::isfinite(m.eps)))
+    ck.bad("event_tolerance", fmt::format("the event tolerance must be positive (m), got {}", m.eps));
+  m.skin = spec.skin.value_or(0.2 * rmax);
+  if (!(m.skin >= 0.0 && std::isfinite(m.skin)))
+    ck.bad("neighbor.skin", fmt::format("the skin must be zero or positive (m), got {}", m.skin));
+  if (spec.domain) {
+    const auto& d = *spec.domain;
+    m.domain.bounded = true;
+    m.domain.lower = d.lower;
+    m.domain.upper = d.upper;
+    m.domain.periodic = d.periodic;
+    ck.check_vec("domain.lower", d.lower, dim, "lower");
+    ck.check_vec("domain.upper", d.upper, dim, "upper");
+    const double cutoff = 2.0 * rmax + m.skin;
+    for (int k = 0; k < 3; ++k) {
+      if (k >= dim) {
+        if (d.periodic[k]) ck.bad("domain.periodic", fmt::format("axis {} is beyond dimension {}", k, dim));
+        continue;
+      }
+      if (!(d.upper[k] > d.lower[k]))
+        ck.bad("domain.upper", fmt::format("upper must exceed lower on axis {} ({} <= {})", k, d.upper[k], d.lower[k]));
+      else if (d.periodic[k] && d.upper[k] - d.lower[k] < 2.0 * cutoff)
+        ck.bad("domain.periodic",
+               fmt::format("periodic axis {} is {} m long; it must be at least twice the interaction range "
+                           "(2 x (largest diameter + skin) = {} m)",
+                           k, d.upper[k] - d.lower[k], 2.0 * cutoff));
+    }
+  }
+  if (!out.ok()) return out;
+
+  // initial geometry: inside the domain, in front of every wall, no overlaps
+  for (std::size_t i = 0; i < np; ++i) {
+    const Vec3& x = s.x[i];
+    for (int k = 0; k < dim && m.domain.bounded; ++k)
+      if (!m.domain.periodic[k] && (x[k] < m.domain.lower[k] || x[k] > m.domain.upper[k]))
+        ck.bad(fmt::format("particles[{}].position", i),
+               fmt::format("particle {} is outside the domain on axis {} ({} not in [{}, {}])", i, k, x[k],
+                           m.domain.lower[k], m.domain.upper[k]));
+    for (std::size_t w = 0; w < nw; ++w) {
+      const double dist = dot(x - m.walls[w].point - m.walls[w].offset(m.start_time), m.walls[w].normal);
+      if (dist <= 0.0)
+        ck.bad(fmt::format("particles[{}].position", i),
+               fmt::format("particle {} is behind wall '{}' (its centre is {} m on the wrong side)", i, m.walls[w].name,
+                           -dist));
+      else if (dist < m.radius[i])
+        ck.bad(fmt::format("particles[{}].position", i),
+               fmt::format("particle {} overlaps wall '{}' by {} m at the start (move it at least {} m from the plane)",
+                           i, m.walls[w].name, m.radius[i] - dist, m.radius[i]));
+    }
+  }
+  for (const auto& [i, j, overlap] : detail::initial_overlaps(m, s.x))
+    ck.bad(fmt::format("particles[{}].position", j),
+           fmt::format("particles {} and {} overlap by {} m at the start (contacts must begin during the run)", i, j,
+                       overlap));
+  if (!out.ok()) return out;
+
+  // the step against the shortest contact time the laws imply
+  std::vector<double> mat_min_mass(nm, std::numeric_limits<double>::infinity());
+  double vmax = 0.0;
+  for (std::size_t i = 0; i < np; ++i) {
+    mat_min_mass[m.material[i]] = std::min(mat_min_mass[m.material[i]], m.mass[i]);
+    vmax = std::max(vmax, norm(s.v[i]));
+  }
+  double extent = 0.0;
+  if (m.domain.bounded) extent = norm(m.domain.length());
+  const double speed = std::max({2.0 * vmax + std::sqrt(2.0 * norm(m.gravity) * extent), 1e-3});
+  const auto judge = [&](std::int32_t law, double m_eff, const std::string& between) {
+    const double tc = m.interactions[law].implied_contact_time(m_eff, speed);
+    const std::string where = law == 0 ? "contact" : fmt::format("interactions[{}]", law - 1);
+    if (m.dt > tc / 10.0)
+      ck.bad("time.step",
+             fmt::format("the step {} s is above a tenth of the shortest contact time the {} law implies ({} s "
+                         "for {}); use {} s or less",
+                         m.dt, where, tc, between, tc / 50.0));
+    else if (m.dt > tc / 50.0)
+      ck.warn("time.step",
+              fmt::format("the step {} s is above a fiftieth of the contact time {} s ({}); accuracy suffers", m.dt, tc,
+                          between));
+  };
+  for (std::size_t a = 0; a < nm; ++a) {
+    if (!std::isfinite(mat_min_mass[a])) continue;
+    for (std::size_t b = a; b < nm; ++b) {
+      if (!std::isfinite(mat_min_mass[b]) || (a == b && np < 2)) continue;
+      const double ma = mat_min_mass[a], mb = mat_min_mass[b];
+      judge(m.pair_law[a * nm + b], ma * mb / (ma + mb),
+            fmt::format("{}-{} contacts", m.material_names[a], m.material_names[b]));
+    }
+    for (std::size_t w = 0; w < nw; ++w)
+      judge(m.wall_law[a * nw + w], mat_min_mass[a],
+            fmt::format("{} on wall '{}'", m.material_names[a], m.walls[w].name));
+  }
+  if (!out.ok()) return out;
+
+  // the fractional operators, one per interaction (their kernels depend on a and the step)
+  for (std::size_t k = 0; k < m.interactions.size(); ++k) {
+    auto& in = m.interactions[k];
+    if (in.kind != laws::Kind::Fractional) continue;
+    const auto& ls = specs[k];
+    const fractional::FastOptions fo{.step = m.dt, .tolerance = ls.history_tolerance.value_or(1e-9)};
+    in.caputo = std::make_shared<const fractional::Caputo>(in.alpha, ls.history.value_or(fractional::Scheme::Fast), fo);
+  }
+
+  // the initial state
+  s.step = 0;
+  s.time = m.start_time;
+  s.f.assign(np, Vec3{});
+  detail::external_forces(m, s.time, s.x, s.v, s.f);
+  for (std::size_t i = 0; i < np; ++i) s.initial_kinetic += 0.5 * m.mass[i] * dot(s.v[i], s.v[i]);
+  return out;
+}
+
+}  // namespace fracdem

@@ -1,0 +1,144 @@
+// Acceptance: a particle hitting a wall, and two particles head-on, under the fractional law,
+// against the exact Mittag-Leffler solution (MODEL.md section 6), for both integrators and the
+// fast and direct histories; the contact begins inside a step. dt = t_c / 100 with t_c = 1e-4 s,
+// the contact time from which k and c follow (the paper's Fig. 2 parameters).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "support/impact.hpp"
+
+namespace fracdem {
+namespace {
+
+constexpr double kMass = 1.35e-5, kRadius = 1.4e-3, kSpeed = 0.21, kTc = 1e-4, kE = 0.9;
+
+double stiffness() {
+  const double le = std::log(kE), pi = std::numbers::pi;
+  return kMass * (pi * pi + le * le) / (kTc * kTc);
+}
+double damping() { return -2.0 * kMass * std::log(kE) / kTc; }
+
+struct Outcome {
+  double t_begin = 0, t_end = 0;  // located events
+  bool ended = false;
+  double restitution = 0;    // separation speed after / approach speed
+  double overlap_error = 0;  // max |delta - exact| / max exact, while in contact
+  double energy_error = 0;   // max |energy balance error| / initial kinetic energy
+};
+
+// `pair`: two equal particles approaching at v0/2 each (m_eff = m/2) instead of one on a wall.
+Outcome simulate(double a, IntegratorKind integ, fractional::Scheme scheme, double dt, bool pair, double run_for) {
+  Spec s;
+  s.dimension = 1;
+  s.step = dt;
+  s.integrator = integ;
+  s.contact.kind = laws::Kind::Fractional;
+  s.contact.alpha = a;
+  s.contact.stiffness = stiffness();
+  s.contact.damping = damping();
+  s.contact.history = scheme;
+  const double gap = kSpeed * dt * 10.37;  // the contact begins 0.37 dt into a step
+  if (pair) {
+    s.particles.push_back({kRadius, kMass, "grain", {0.0, 0, 0}, {0.5 * kSpeed, 0, 0}});
+    s.particles.push_back({kRadius, kMass, "grain", {2 * kRadius + gap, 0, 0}, {-0.5 * kSpeed, 0, 0}});
+  } else {
+    s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
+    s.particles.push_back({kRadius, kMass, "grain", {kRadius + gap, 0, 0}, {-kSpeed, 0, 0}});
+  }
+  const Compiled c = compile(s);
+  EXPECT_TRUE(c.ok()) << (c.problems.empty() ? "" : c.problems[0].what);
+  const double m_eff = pair ? 0.5 * kMass : kMass;
+  const double K = std::pow(damping(), a) * std::pow(stiffness(), 1.0 - a);
+  const testing::ExactImpact exact{a, K / m_eff, kSpeed};
+  const auto duration = exact.duration(run_for);
+  const double t_star = gap / kSpeed;
+  State st = c.state;
+  Outcome out;
+  double worst = 0, peak = 0;
+  while (st.time < t_star + run_for) {
+    step(c.model, st);
+    for (const auto& ev : st.events) (ev.type == ContactEvent::Type::Begin ? out.t_begin : out.t_end) = ev.time;
+    for (const auto& ev : st.events) out.ended |= ev.type == ContactEvent::Type::End;
+    st.events.clear();
+    const double tau = st.time - t_star;
+    const double overlap = pair ? 2 * kRadius - (st.x[1].x - st.x[0].x) : kRadius - st.x[0].x;
+    if (tau > 0 && (!duration || tau < *duration)) {
+      worst = std::max(worst, std::abs(overlap - exact.overlap(tau)));
+      peak = std::max(peak, exact.overlap(tau));
+    }
+    out.energy_error = std::max(out.energy_error, std::abs(diagnostics(c.model, st).energy_error) / st.initial_kinetic);
+    if (out.ended && st.time > out.t_end + 3 * dt) break;
+  }
+  out.overlap_error = worst / peak;
+  out.restitution = pair ? (st.v[1].x - st.v[0].x) / kSpeed : st.v[0].x / kSpeed;
+  return out;
+}
+
+double order(double e1, double e2) { return std::log(e1 / e2) / std::log(2.0); }
+
+struct Case {
+  IntegratorKind integ;
+  fractional::Scheme scheme;
+  bool pair;
+};
+
+void check_binary(const Case& cs) {
+  for (double a : {0.0, 0.05, 0.1, 0.25, 0.35}) {
+    const double K = std::pow(damping(), a) * std::pow(stiffness(), 1.0 - a);
+    const testing::ExactImpact exact{a, K / (cs.pair ? 0.5 * kMass : kMass), kSpeed};
+    const double duration = *exact.duration(1.0), e = exact.restitution(duration);
+    Outcome o[3];
+    for (int k = 0; k < 3; ++k) o[k] = simulate(a, cs.integ, cs.scheme, kTc / (100 << k), cs.pair, 3 * duration);
+    const char* name = cs.integ == IntegratorKind::Verlet ? "verlet" : "rk4";
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_TRUE(o[k].ended) << name << " a = " << a;
+      const double dur_err = std::abs((o[k].t_end - o[k].t_begin) - duration) / duration;
+      const double e_err = std::abs(o[k].restitution - e) / e;
+      if (k == 0) {
+        std::printf(
+            "%-6s %-13s %-5s a = %.2f: duration %.4e (rel err %.1e), restitution %.5f (rel err %.1e), "
+            "overlap err %.1e; orders %.2f %.2f\n",
+            name, std::string(fractional::to_string(cs.scheme)).c_str(), cs.pair ? "pair" : "wall", a,
+            o[0].t_end - o[0].t_begin, dur_err, o[0].restitution, e_err, o[0].overlap_error,
+            order(o[0].overlap_error, o[1].overlap_error), order(o[1].overlap_error, o[2].overlap_error));
+        EXPECT_LT(dur_err, 1e-3) << name << " a = " << a;
+        EXPECT_LT(e_err, 1e-3) << name << " a = " << a;
+        EXPECT_LT(o[k].overlap_error, 1e-3) << name << " a = " << a;
+      }
+      EXPECT_NEAR(o[k].t_begin, kSpeed * (kTc / (100 << k)) * 10.37 / kSpeed, 1e-9 * kTc) << "located begin";
+    }
+    // the error falls at the expected order: 2 - a (Verlet; RK4 with the L1 history), 4 for RK4 at a = 0
+    const double want = a == 0.0 && cs.integ == IntegratorKind::RK4 ? 4.0 : 2.0 - a;
+    EXPECT_NEAR(order(o[1].overlap_error, o[2].overlap_error), want, 0.2) << name << " a = " << a;
+    EXPECT_NEAR(order(o[0].overlap_error, o[1].overlap_error), want, 0.25) << name << " a = " << a;
+    // the energy balance closes to the integrator's accuracy, and better as dt falls
+    EXPECT_LT(o[0].energy_error, 1e-3);
+    EXPECT_LT(o[2].energy_error, o[0].energy_error);
+  }
+}
+
+TEST(Impact, WallVerletFast) { check_binary({IntegratorKind::Verlet, fractional::Scheme::Fast, false}); }
+TEST(Impact, WallVerletDirect) { check_binary({IntegratorKind::Verlet, fractional::Scheme::DirectL1, false}); }
+TEST(Impact, WallRk4Fast) { check_binary({IntegratorKind::RK4, fractional::Scheme::Fast, false}); }
+TEST(Impact, WallRk4Direct) { check_binary({IntegratorKind::RK4, fractional::Scheme::DirectL1, false}); }
+TEST(Impact, PairVerletFast) { check_binary({IntegratorKind::Verlet, fractional::Scheme::Fast, true}); }
+TEST(Impact, PairRk4Fast) { check_binary({IntegratorKind::RK4, fractional::Scheme::Fast, true}); }
+
+// a = 0.6: the overlap never returns to zero (permanent cohesion) and follows the exact solution.
+TEST(Impact, PermanentCohesionAtAlpha06) {
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+    for (bool pair : {false, true}) {
+      const Outcome o = simulate(0.6, integ, fractional::Scheme::Fast, kTc / 100, pair, 20 * kTc);
+      EXPECT_FALSE(o.ended);
+      EXPECT_LT(o.overlap_error, 1e-3) << (pair ? "pair" : "wall");
+      std::printf("a = 0.60 %s %s: no end in 20 t_c, overlap err %.1e\n",
+                  integ == IntegratorKind::Verlet ? "verlet" : "rk4", pair ? "pair" : "wall", o.overlap_error);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fracdem

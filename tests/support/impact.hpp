@@ -1,0 +1,37 @@
+#pragma once
+// One particle hitting a wall (or two particles head-on) under the fractional law, against the
+// exact solution of MODEL.md section 6:
+//   delta(tau) = v0 tau E_{2-a,2}(-lambda tau^(2-a)),  delta'(tau) = v0 E_{2-a,1}(-lambda tau^(2-a)).
+#include <cmath>
+#include <optional>
+
+#include "fracdem/simulation.hpp"
+#include "fractional/mittag_leffler.hpp"
+
+namespace fracdem::testing {
+
+struct ExactImpact {
+  double a, lambda, v0;
+  double overlap(double tau) const {
+    if (tau <= 0.0) return 0.0;
+    return v0 * tau * fractional::mittag_leffler(2.0 - a, 2.0, -lambda * std::pow(tau, 2.0 - a));
+  }
+  double rate(double tau) const {
+    if (tau <= 0.0) return v0;
+    return v0 * fractional::mittag_leffler(2.0 - a, 1.0, -lambda * std::pow(tau, 2.0 - a));
+  }
+  /// First positive zero of the overlap (its end), or nullopt if none before `limit`.
+  std::optional<double> duration(double limit) const {
+    // scan for the sign change after the peak, then bisect
+    const double scale = std::pow(lambda, -1.0 / (2.0 - a));
+    double lo = 0.5 * scale, step = 0.05 * scale;
+    while (lo < limit && overlap(lo + step) > 0.0) lo += step;
+    if (lo >= limit) return std::nullopt;
+    double hi = lo + step;
+    for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) (overlap(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
+  }
+  double restitution(double duration) const { return -rate(duration) / v0; }
+};
+
+}  // namespace fracdem::testing
