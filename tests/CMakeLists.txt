@@ -20,5 +20,11 @@ fracdem_test(test_fractional
 fracdem_test(test_simulation
   simulation/test_impact.cpp
   simulation/test_classical_laws.cpp
+  simulation/test_events.cpp
 )
 target_include_directories(test_simulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+fracdem_test(test_engine
+  model/test_compile.cpp
+  neighbor/test_pairs.cpp
+)

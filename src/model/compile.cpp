@@ -10,6 +10,7 @@
 #include "core/nearest.hpp"
 #include "fmt/core.h"
 #include "fracdem/simulation.hpp"
+#include "neighbor/pairs.hpp"
 #include "simulation/forces.hpp"
 
 namespace fracdem {
@@ -332,6 +333,8 @@ Compiled compile(const Spec& spec) {
     }
   }
   if (!out.ok()) return out;
+  // periodic axes: a position outside the box means its image inside
+  for (auto& x : s.x) x = neighbor::wrap(m, x);
 
   // initial geometry: inside the domain, in front of every wall, no overlaps
   for (std::size_t i = 0; i < np; ++i) {

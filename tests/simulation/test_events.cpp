@@ -1,0 +1,202 @@
+// Contact events: the anti-chatter rule, the paper's Fig. 2 stack, conservation laws, clusters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <random>
+
+#include "fracdem/simulation.hpp"
+
+namespace fracdem {
+namespace {
+
+// A heavy particle resting exactly on a plate that vibrates by +-A: the overlap crosses zero
+// twice per period. With eps > A the pair never separates by eps, so it is one contact for the
+// whole run; with eps < A every period is a new contact.
+int begins_on_vibrating_plate(double eps, double amplitude, int* ends) {
+  Spec s;
+  s.dimension = 1;
+  s.step = 1e-5;
+  s.event_tolerance = eps;
+  s.contact.kind = laws::Kind::SpringDashpot;
+  s.contact.stiffness = 1.0;  // soft and heavy: the particle stays put to 1e-15 m
+  s.contact.damping = 0.0;
+  s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, VibrationSpec{amplitude, 100.0, 0.0, std::nullopt}});
+  s.particles.push_back({1e-3, 1e3, "heavy", {1e-3, 0, 0}, {0, 0, 0}});
+  const Compiled c = compile(s);
+  EXPECT_TRUE(c.ok()) << (c.problems.empty() ? "" : c.problems[0].what);
+  State st = c.state;
+  int begins = 0;
+  *ends = 0;
+  for (int n = 0; n < 10000; ++n) {  // 0.1 s: ten periods
+    step(c.model, st);
+    for (const auto& ev : st.events) (ev.type == ContactEvent::Type::Begin ? begins : *ends) += 1;
+    st.events.clear();
+  }
+  return begins;
+}
+
+TEST(Events, NoChatterWhenTheGapStaysBelowEps) {
+  int ends = 0;
+  EXPECT_EQ(begins_on_vibrating_plate(1e-9, 2.5e-10, &ends), 1);
+  EXPECT_EQ(ends, 0);
+  // the same motion with eps below the amplitude: one contact per period
+  EXPECT_EQ(begins_on_vibrating_plate(1e-11, 2.5e-10, &ends), 10);
+  EXPECT_GE(ends, 9);
+}
+
+Spec fig2_stack(double alpha) {
+  // MODEL.md section 7: four particles falling onto the plate, gaps 4e-4 m, plate gap 0.029 m
+  Spec s;
+  s.dimension = 1;
+  s.step = 2e-6;
+  s.contact.kind = laws::Kind::Fractional;
+  s.contact.alpha = alpha;
+  s.contact.contact_time = 1e-4;
+  s.contact.restitution = 0.9;
+  s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
+  const double r = 0.0014;
+  double x = 0.029 + r;
+  for (int i = 0; i < 4; ++i, x += 2 * r + 4e-4) s.particles.push_back({r, 1.35e-5, "grain", {x, 0, 0}, {-0.21, 0, 0}});
+  return s;
+}
+
+TEST(Events, Fig2StackEventsAreConsistent) {
+  for (double alpha : {0.1, 0.89}) {
+    const Compiled c = compile(fig2_stack(alpha));
+    ASSERT_TRUE(c.ok());
+    State st = c.state;
+    std::map<std::pair<int, int>, double> open;  // pair -> begin time
+    int begins = 0, ends = 0, plate_hits_0 = 0;
+    double last_time = 0.0;
+    while (st.time < 0.3) {
+      step(c.model, st);
+      for (const auto& ev : st.events) {
+        const auto key = std::make_pair(ev.i, ev.j);
+        EXPECT_GE(ev.time, last_time - 2e-6);  // logged within the step they happen in
+        EXPECT_LE(ev.time, st.time);
+        if (ev.type == ContactEvent::Type::Begin) {
+          EXPECT_FALSE(open.count(key)) << "begin twice without an end";
+          open[key] = ev.time;
+          ++begins;
+          plate_hits_0 += ev.i == 0 && ev.j < 0;
+          if (ev.i == 0 && ev.j < 0) std::printf("  a = %.2f: particle 0 meets the plate at %.6f s\n", alpha, ev.time);
+        } else {
+          ASSERT_TRUE(open.count(key)) << "end without a begin";
+          EXPECT_GT(ev.time, open[key]);
+          EXPECT_GE(ev.max_overlap, 0.0);
+          open.erase(key);
+          ++ends;
+        }
+      }
+      last_time = st.time;
+      st.events.clear();
+    }
+    // every contact still open is in the table, and every contact in the table is open
+    EXPECT_EQ(open.size(), st.contacts.size());
+    for (const auto& ct : st.contacts.contacts) EXPECT_TRUE(open.count({ct.i, ct.j}));
+    EXPECT_EQ(begins, st.contacts_begun);
+    EXPECT_EQ(ends, st.contacts_ended);
+    const auto d = diagnostics(c.model, st);
+    std::printf(
+        "a = %.2f: %d begins, %d ends, %zu open at 0.3 s; particle 0 hit the plate %d times; "
+        "%lld clusters; kinetic %.3e J of %.3e J\n",
+        alpha, begins, ends, open.size(), plate_hits_0, static_cast<long long>(d.clusters), d.kinetic,
+        st.initial_kinetic);
+    // the paper's account: at low a the first particle meets the plate more than once; at
+    // a = 0.89 the four stay clustered on the plate
+    if (alpha < 0.5) {
+      EXPECT_GE(plate_hits_0, 2);
+    } else {
+      EXPECT_EQ(ends, 0);
+      ASSERT_EQ(d.clusters, 1);
+      EXPECT_EQ(clusters(c.model, st)[0].size(), 4u);
+      EXPECT_GE(st.contacts.find(0, wall_partner(0)), 0);
+    }
+  }
+}
+
+// Pair forces are equal and opposite, event corrections included: momentum is conserved to
+// round-off in a periodic box without walls or external forces.
+TEST(Events, MomentumConservedToRoundOff) {
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+    for (auto law : {laws::Kind::Fractional, laws::Kind::SpringDashpot}) {
+      Spec s;
+      s.dimension = 2;
+      s.step = 1e-6;
+      s.integrator = integ;
+      s.contact.kind = law;
+      if (law == laws::Kind::Fractional) s.contact.alpha = 0.3;
+      s.contact.contact_time = 1e-4;
+      s.contact.restitution = 0.8;
+      s.domain = DomainSpec{{0, 0, 0}, {0.03, 0.03, 0}, {true, true, false}};
+      std::mt19937_64 rng(5);
+      std::uniform_real_distribution<double> u(-0.5, 0.5);
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j)
+          s.particles.push_back({0.0014,
+                                 1.35e-5 * (1.0 + 0.5 * (u(rng) + 0.5)),
+                                 "grain",
+                                 {0.0025 + 0.005 * i, 0.0025 + 0.005 * j, 0},
+                                 {u(rng), u(rng), 0}});
+      const Compiled c = compile(s);
+      ASSERT_TRUE(c.ok()) << c.problems[0].what;
+      State st = c.state;
+      const Vec3 p0 = diagnostics(c.model, st).momentum;
+      double scale = 0.0;
+      for (std::size_t i = 0; i < c.model.size(); ++i) scale += c.model.mass[i] * norm(st.v[i]);
+      for (int n = 0; n < 20000; ++n) step(c.model, st);
+      const Vec3 dp = diagnostics(c.model, st).momentum - p0;
+      EXPECT_LT(norm(dp), 1e-13 * scale);
+      EXPECT_GT(st.contacts_begun, 30);
+    }
+  }
+}
+
+// The energy balance error of the Fig. 2 stack falls as dt falls.
+TEST(Events, EnergyBalanceConvergesWithTheStep) {
+  for (double alpha : {0.1, 0.5}) {
+    double previous = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      Spec s = fig2_stack(alpha);
+      s.step = 2e-6 / (1 << k);
+      const Compiled c = compile(s);
+      State st = c.state;
+      double worst = 0.0;
+      while (st.time < 0.16) {  // through the first collisions with the plate
+        step(c.model, st);
+        worst = std::max(worst, std::abs(diagnostics(c.model, st).energy_error));
+      }
+      const double rel = worst / st.initial_kinetic;
+      std::printf("a = %.1f dt = %.2e: max |energy balance error| = %.3e of the initial kinetic energy\n", alpha,
+                  s.step, rel);
+      EXPECT_LT(rel, 1e-3);
+      if (k > 0) {
+        EXPECT_GT(previous / rel, 2.5) << "the error should fall like dt^(2-a)";
+      }
+      previous = rel;
+    }
+  }
+}
+
+TEST(Events, ClustersAreConnectedComponents) {
+  Model m;
+  m.radius.assign(6, 1.0);
+  State st;
+  for (auto [i, j] : {std::pair{0, 2}, {2, 4}, {1, 5}}) {
+    Contact c;
+    c.i = i, c.j = j;
+    st.contacts.add(c);
+  }
+  Contact wall;
+  wall.i = 3, wall.j = -1;
+  st.contacts.add(wall);  // walls do not join groups
+  const auto groups = clusters(m, st);
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0], (std::vector<std::int32_t>{0, 2, 4}));
+  EXPECT_EQ(groups[1], (std::vector<std::int32_t>{1, 5}));
+}
+
+}  // namespace
+}  // namespace fracdem
