@@ -26,6 +26,7 @@ run: build
 bench: build
 	@cmake --build --preset $(PRESET) -j $(JOBS) --target benchmarks
 	@$(BUILD_DIR)/bin/bench-fractional --benchmark_min_time=0.2
+	@$(BUILD_DIR)/bin/bench-engine
 
 format:
 	@find include src apps tests bench examples -name '*.[ch]pp' | xargs clang-format -i

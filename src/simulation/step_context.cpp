@@ -127,7 +127,6 @@ void detect_events(const Model& m, State& st, Cache& cache, const Path& p) {
     probe.i = i, probe.j = j;
     const double d0 = path_geometry(m, p, t0, probe, 0.0).overlap;
     const double d1 = path_geometry(m, p, t0, probe, dt).overlap;
-    if (!(d1 > 0.0)) return;
     // the history's first interval is [t*, t0 + dt]: keep it a positive length
     const double s = d0 > 0.0 ? 0.0 : std::min(locate_root(overlap_at(probe), 0.0, dt, d0, d1, eps), dt * (1.0 - 1e-9));
     table.add(make_contact(m, table, i, j, t0 + s));
@@ -139,13 +138,22 @@ void detect_events(const Model& m, State& st, Cache& cache, const Path& p) {
     st.events.push_back({ContactEvent::Type::Begin, i, j, t0 + s, 0.0});
     ++st.contacts_begun;
   };
-  for (const auto& pr : *pairs)
-    if (table.find(pr.i, pr.j) < 0) begin(pr.i, pr.j);
-  for (std::size_t i = 0; i < m.size(); ++i)
-    for (std::size_t w = 0; w < m.walls.size(); ++w) {
-      const auto ii = static_cast<std::int32_t>(i), jw = wall_partner(static_cast<std::int32_t>(w));
-      if (table.find(ii, jw) < 0) begin(ii, jw);
+  // the overlap at the step's end first (cheap), the table only for pairs that touch
+  for (const auto& pr : *pairs) {
+    const Vec3 d = neighbor::separation(m, x1[pr.i], x1[pr.j]);
+    const double r = m.radius[pr.i] + m.radius[pr.j];
+    if (dot(d, d) < r * r && table.find(pr.i, pr.j) < 0) begin(pr.i, pr.j);
+  }
+  const double t1 = t0 + dt;
+  for (std::size_t w = 0; w < m.walls.size(); ++w) {
+    const Wall& wl = m.walls[w];
+    const Vec3 p1 = wl.point + wl.offset(t1);
+    const auto jw = wall_partner(static_cast<std::int32_t>(w));
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const auto ii = static_cast<std::int32_t>(i);
+      if (m.radius[i] - dot(x1[i] - p1, wl.normal) > 0.0 && table.find(ii, jw) < 0) begin(ii, jw);
     }
+  }
 }
 
 void event_quadrature(const Model& m, const State& st, Cache& cache, const Path& p) {
