@@ -140,5 +140,51 @@ TEST(Impact, PermanentCohesionAtAlpha06) {
   }
 }
 
+// No tension (MODEL.md section 6): the contact also ends where P reaches zero. On a wall,
+// P = -m delta'', and delta'' = -v0 lambda t^(a'-1) E_{a',a'}(-lambda t^a') (a' = 2 - a), so the
+// force vanishes at the first zero t_p of E_{a',a'}; the particle then leaves at -delta'(t_p).
+TEST(Impact, NoTensionEndsWhereTheForceVanishes) {
+  for (double a : {0.1, 0.3, 0.6}) {
+    const double K = std::pow(damping(), a) * std::pow(stiffness(), 1.0 - a), lambda = K / kMass, al = 2.0 - a;
+    const auto e_aa = [&](double t) { return fractional::mittag_leffler(al, al, -lambda * std::pow(t, al)); };
+    double lo = 1e-7, hi = lo;
+    while (e_aa(hi) > 0.0) hi *= 1.1;
+    for (int i = 0; i < 200; ++i) (e_aa(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+    const double tp = 0.5 * (lo + hi);
+    const double e = -fractional::mittag_leffler(al, 1.0, -lambda * std::pow(tp, al));
+    for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+      Spec s;
+      s.dimension = 1;
+      const double dt = kTc / 100;
+      s.step = dt;
+      s.integrator = integ;
+      s.contact.kind = laws::Kind::Fractional;
+      s.contact.alpha = a;
+      s.contact.stiffness = stiffness();
+      s.contact.damping = damping();
+      s.contact.no_tension = true;
+      s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
+      const double gap = kSpeed * dt * 10.37;
+      s.particles.push_back({kRadius, kMass, "grain", {kRadius + gap, 0, 0}, {-kSpeed, 0, 0}});
+      const Compiled c = compile(s);
+      ASSERT_TRUE(c.ok());
+      State st = c.state;
+      double t_begin = 0, t_end = -1, min_force = 0;
+      while (t_end < 0 && st.time < 0.01) {
+        step(c.model, st);
+        for (const auto& ev : st.events) (ev.type == ContactEvent::Type::Begin ? t_begin : t_end) = ev.time;
+        st.events.clear();
+        for (const auto& ct : st.contacts.contacts) min_force = std::min(min_force, ct.force);
+      }
+      ASSERT_GE(t_end, 0.0) << "a = " << a << ": the contact never ended";
+      EXPECT_EQ(min_force, 0.0) << "no tension means no attraction";
+      EXPECT_NEAR((t_end - t_begin) / tp, 1.0, 1e-3) << "a = " << a;
+      EXPECT_NEAR(st.v[0].x / kSpeed / e, 1.0, 1e-3) << "a = " << a;
+      std::printf("no tension, a = %.1f %s: force vanishes after %.4e s (exact %.4e), restitution %.5f (exact %.5f)\n",
+                  a, integ == IntegratorKind::Verlet ? "verlet" : "rk4", t_end - t_begin, tp, st.v[0].x / kSpeed, e);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fracdem
