@@ -21,7 +21,7 @@ test: build
 	@ctest --preset $(PRESET) -j $(JOBS)
 
 run: build
-	@$(BUILD_DIR)/bin/caputo-demo
+	@$(BUILD_DIR)/bin/fracdem run examples/fig2/fig2-stack.yaml
 
 bench: build
 	@cmake --build --preset $(PRESET) -j $(JOBS) --target benchmarks

@@ -8,6 +8,7 @@ add_library(fracdem STATIC
   core/nearest.cpp
   model/interaction.cpp
   model/compile.cpp
+  model/calibrate.cpp
   neighbor/pairs.cpp
   contact/contact_table.cpp
   integrate/verlet.cpp
@@ -16,10 +17,19 @@ add_library(fracdem STATIC
   simulation/step_context.cpp
   simulation/step.cpp
   simulation/diagnostics.cpp
+  io/scenario.cpp
+  io/generate.cpp
+  io/particles_csv.cpp
+  io/files.cpp
+  io/vtk.cpp
+  io/output.cpp
+  io/checkpoint.cpp
+  io/run.cpp
 )
 target_include_directories(fracdem
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # internal headers are used by tests and benchmarks through this target too
 target_include_directories(fracdem PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
-target_link_libraries(fracdem PUBLIC fmt::fmt PRIVATE fracdem_warnings)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(fracdem PUBLIC fmt::fmt PRIVATE yaml-cpp fracdem_warnings)

@@ -1,17 +1,212 @@
-// fracdem: the command-line interface (INTERFACE.md).
+// fracdem: the command-line interface (INTERFACE.md). Exit codes: 0 ok, 1 anything else, 2 bad
+// input (scenario, checkpoint or arguments), 3 the simulation became unstable, 130 interrupted.
+#include <unistd.h>
+
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+
+#include <algorithm>
+#include <cmath>
 
 #include "fracdem/version.hpp"
+#include "io/run.hpp"
+#include "model/calibrate.hpp"
+
+namespace {
+
+std::atomic<bool> g_interrupt{false};
+
+extern "C" void on_sigint(int) {
+  if (g_interrupt.exchange(true)) _exit(130);  // a second Ctrl-C does not wait
+}
+
+void print_error(const std::string& text) { fmt::print(stderr, "fracdem: error: {}\n", text); }
+
+int input_failure(const fracdem::io::InputError& e) {
+  for (const auto& d : e.diagnostics) print_error(fracdem::io::format(d));
+  return 2;
+}
+
+std::string human_time(double s) {
+  if (!std::isfinite(s) || s < 0) return "--";
+  if (s < 60) return fmt::format("{:.0f}s", s);
+  if (s < 3600) return fmt::format("{:.0f}m{:02.0f}s", std::floor(s / 60), std::fmod(s, 60));
+  return fmt::format("{:.0f}h{:02.0f}m", std::floor(s / 3600), std::fmod(s / 60, 60));
+}
+
+// a live bar on a terminal, plain lines otherwise
+struct ProgressPrinter {
+  bool tty = false;
+  std::chrono::steady_clock::time_point last{};
+  double last_fraction = -1.0;
+  void operator()(const fracdem::io::Progress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    const double fraction = std::clamp((p.time - p.start) / (p.end - p.start), 0.0, 1.0);
+    const double rate =
+        p.loop_seconds > 0 ? static_cast<double>(p.steps) * static_cast<double>(p.particles) / p.loop_seconds : 0.0;
+    const double eta = fraction > 0 ? p.loop_seconds * (1.0 - fraction) / std::max(fraction - 1e-12, 1e-12) : INFINITY;
+    const bool done = fraction >= 1.0 - 1e-12;
+    if (tty) {
+      if (!done && now - last < std::chrono::milliseconds(100)) return;
+      constexpr int width = 30;
+      const int filled = static_cast<int>(fraction * width);
+      fmt::print(stderr, "\r[{}{}] {:5.1f}%  t = {:.4g}/{:.4g} s  ETA {:>6}  {:.3g} particle-steps/s  {} contacts   ",
+                 std::string(filled, '#'), std::string(width - filled, '.'), 100 * fraction, p.time, p.end,
+                 human_time(eta), rate, p.contacts);
+      if (done) fmt::print(stderr, "\n");
+    } else {
+      if (!done && now - last < std::chrono::seconds(10) && fraction - last_fraction < 0.1) return;
+      if (done && last_fraction >= 1.0) return;
+      fmt::print(stderr, "fracdem: {:5.1f}%  t = {:.6g} s of {:.6g}  ETA {}  {:.3g} particle-steps/s  {} contacts\n",
+                 100 * fraction, p.time, p.end, human_time(eta), rate, p.contacts);
+      last_fraction = done ? 1.0 : fraction;
+    }
+    last = now;
+  }
+};
+
+int cmd_run(const std::string& scenario, const std::string& outdir, const std::string& resume, int threads,
+            bool quiet) {
+  fracdem::io::RunOptions opt;
+  opt.scenario = scenario;
+  if (!outdir.empty()) opt.output_directory = outdir;
+  if (!resume.empty()) opt.resume = resume;
+  opt.threads = threads;
+  opt.interrupt = &g_interrupt;
+  opt.warning = [](const fracdem::io::Diagnostic& d) {
+    fmt::print(stderr, "fracdem: warning: {}\n", fracdem::io::format(d));
+  };
+  ProgressPrinter printer;
+  printer.tty = isatty(fileno(stderr)) != 0;
+  if (!quiet) opt.progress = [&printer](const fracdem::io::Progress& p) { printer(p); };
+  std::signal(SIGINT, on_sigint);
+  const auto r = fracdem::io::run(opt);
+  switch (r.status) {
+    case fracdem::io::RunStatus::Completed:
+      if (!quiet)
+        fmt::print("fracdem: {} steps; outputs in {}/ (open frames.pvd in ParaView; summary.json, checkpoint.fdc)\n",
+                   r.steps, r.directory);
+      return 0;
+    case fracdem::io::RunStatus::Interrupted:
+      fmt::print(stderr, "fracdem: {}\n", r.message);
+      return 130;
+    case fracdem::io::RunStatus::Unstable:
+      print_error("the simulation became unstable: " + r.message);
+      fmt::print(stderr, "fracdem: outputs up to the last frame are in {}/\n", r.directory);
+      return 3;
+  }
+  return 1;
+}
+
+int cmd_check(const std::string& scenario) {
+  const auto l = fracdem::io::load_and_compile(scenario, [](const fracdem::io::Diagnostic& d) {
+    fmt::print(stderr, "fracdem: warning: {}\n", fracdem::io::format(d));
+  });
+  const auto& m = l.compiled.model;
+  fmt::print("{}: ok: {} particles, {} walls, dimension {}, step {} s to {} s ({} steps), {} integrator\n", scenario,
+             m.size(), m.walls.size(), m.dim, m.dt, l.scenario.end_time,
+             static_cast<long long>(std::llround((l.scenario.end_time - m.start_time) / m.dt)),
+             m.integrator == fracdem::IntegratorKind::Verlet ? "verlet" : "rk4");
+  return 0;
+}
+
+std::string json_number(const std::optional<double>& v) { return v ? fmt::format("{:.17g}", *v) : "null"; }
+
+int cmd_calibrate(const std::optional<double>& e, const std::optional<double>& tc, const std::optional<double>& alpha,
+                  const std::optional<double>& k, const std::optional<double>& c, double m1,
+                  const std::optional<double>& m2, bool json) {
+  const double m_eff = m2 ? m1 * *m2 / (m1 + *m2) : m1;
+  const bool forward = e || tc, reverse = alpha || k || c;
+  if (forward == reverse) {
+    print_error("give either --restitution and --contact-time, or --alpha, --stiffness and --damping");
+    return 2;
+  }
+  if ((forward && !(e && tc)) || (reverse && !(alpha && k && c))) {
+    print_error(forward ? "--restitution and --contact-time go together"
+                        : "--alpha, --stiffness and --damping go together");
+    return 2;
+  }
+  if (!(m1 > 0.0) || (m2 && !(*m2 > 0.0))) {
+    print_error("masses must be positive (kg)");
+    return 2;
+  }
+  fracdem::FractionalParameters p;
+  try {
+    p = forward ? fracdem::calibrate_fractional(*e, *tc, m_eff) : fracdem::predict_fractional(*alpha, *k, *c, m_eff);
+  } catch (const std::invalid_argument& ex) {
+    print_error(ex.what());
+    return 2;
+  }
+  if (json) {
+    fmt::print(
+        "{{\"alpha\": {:.17g}, \"K\": {:.17g}, \"stiffness\": {:.17g}, \"damping\": {:.17g}, \"restitution\": {:.17g}, "
+        "\"contact_time\": {}}}\n",
+        p.alpha, p.K, p.stiffness, p.damping, p.restitution, json_number(p.contact_time));
+    return 0;
+  }
+  fmt::print("fractional law for a {} contact, m_eff = {:.6g} kg\n", m2 ? "particle-particle" : "particle-wall", m_eff);
+  fmt::print("  alpha        {:.6f}\n  K            {:.6g}  (= c^alpha k^(1-alpha), N s^alpha / m)\n", p.alpha, p.K);
+  fmt::print("  stiffness    {:.6g} N/m\n  damping      {:.6g} N s/m  (one pair giving K)\n", p.stiffness, p.damping);
+  if (p.contact_time)
+    fmt::print("  restitution  {:.6f}\n  contact time {:.6g} s\n", p.restitution, *p.contact_time);
+  else
+    fmt::print("  the overlap never returns to zero: the contact never ends (permanent cohesion)\n");
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"fracdem: granular dynamics (soft-sphere DEM) with the fractional interaction law", "fracdem"};
   app.set_version_flag("--version", std::string("fracdem ") + fracdem::kVersion);
+  app.require_subcommand(0, 1);
+
+  auto* run = app.add_subcommand("run", "run a scenario, writing its outputs");
+  std::string scenario, outdir, resume;
+  int threads = 1;
+  bool quiet = false;
+  run->add_option("scenario", scenario, "the scenario file (YAML)")->required();
+  run->add_option("-o,--output", outdir, "output directory (overrides output.directory)");
+  run->add_option("--threads", threads, "worker threads")->check(CLI::PositiveNumber);
+  run->add_option("--resume", resume, "continue from this checkpoint to the scenario's time.end");
+  run->add_flag("--quiet", quiet, "no progress output");
+
+  auto* check = app.add_subcommand("check", "validate a scenario: exit 0, or every problem and exit 2");
+  std::string check_path;
+  check->add_option("scenario", check_path, "the scenario file (YAML)")->required();
+
+  auto* cal = app.add_subcommand("calibrate", "fractional-law parameters from restitution and contact time, or back");
+  std::optional<double> e, tc, alpha, k, c, m2;
+  double m1 = 0.0;
+  bool json = false;
+  cal->add_option("--restitution", e, "target restitution, (0, 1]");
+  cal->add_option("--contact-time", tc, "target contact time, s");
+  cal->add_option("--alpha", alpha, "fractional order, [0, 1]");
+  cal->add_option("--stiffness", k, "k, N/m");
+  cal->add_option("--damping", c, "c, N s/m");
+  cal->add_option("--mass", m1, "mass of the particle, kg (particle-wall contact)")->required();
+  cal->add_option("--mass2", m2, "mass of the second particle, kg (particle-particle contact)");
+  cal->add_flag("--json", json, "print JSON");
+
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
+  } catch (const CLI::ParseError& err) {
+    const int code = app.exit(err);
     return code == 0 ? 0 : 2;
+  }
+  try {
+    if (run->parsed()) return cmd_run(scenario, outdir, resume, threads, quiet);
+    if (check->parsed()) return cmd_check(check_path);
+    if (cal->parsed()) return cmd_calibrate(e, tc, alpha, k, c, m1, m2, json);
+  } catch (const fracdem::io::InputError& err) {
+    return input_failure(err);
+  } catch (const std::exception& err) {
+    print_error(err.what());
+    return 1;
   }
   fmt::print("{}", app.help());
   return 0;

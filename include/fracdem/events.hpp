@@ -11,6 +11,7 @@ struct ContactEvent {
   std::int32_t j;      // particle (>= 0) or wall (-1 - wall index)
   double time;         // located begin t* or end, s
   double max_overlap;  // largest overlap of the contact (End only), m
+  double begin;        // the contact's begin t* (End; for a Begin, its own time), s
 };
 
 /// j as a wall index, or -1 when j is a particle.

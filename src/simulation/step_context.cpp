@@ -135,7 +135,7 @@ void detect_events(const Model& m, State& st, Cache& cache, const Path& p) {
     in.to = dt;
     in.fresh = in.event = true;
     cache.info.push_back(in);
-    st.events.push_back({ContactEvent::Type::Begin, i, j, t0 + s, 0.0});
+    st.events.push_back({ContactEvent::Type::Begin, i, j, t0 + s, 0.0, t0 + s});
     ++st.contacts_begun;
   };
   // the overlap at the step's end first (cheap), the table only for pairs that touch
@@ -250,7 +250,7 @@ void finish(const Model& m, State& st, Cache& cache) {
   for (std::size_t k = table.size(); k-- > 0;) {
     if (!cache.info[k].remove) continue;
     const Contact& c = table.contacts[k];
-    st.events.push_back({ContactEvent::Type::End, c.i, c.j, c.t_end, c.max_overlap});
+    st.events.push_back({ContactEvent::Type::End, c.i, c.j, c.t_end, c.max_overlap, c.t_begin});
     ++st.contacts_ended;
     table.remove(static_cast<std::int32_t>(k));
   }

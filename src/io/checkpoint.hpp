@@ -1,0 +1,33 @@
+#pragma once
+// Checkpoints: the whole State, every contact's history included, and the outputs' record, in a
+// versioned binary file with a checksum (format in docs/scenario.md). Reading one checks the
+// magic, version, length, checksum, internal consistency, and that it belongs to this Model.
+#include <cstdint>
+#include <string>
+
+#include "fracdem/model.hpp"
+#include "fracdem/state.hpp"
+#include "io/output.hpp"
+
+namespace fracdem::io {
+
+constexpr std::uint32_t kCheckpointVersion = 1;
+
+/// A digest of everything in the Model that shapes the results (not the run's end, outputs or
+/// neighbour settings): a checkpoint resumes only with the model it was written from.
+std::uint64_t model_fingerprint(const Model& m);
+
+struct Checkpoint {
+  State state;
+  OutputRecord output;
+  double next_checkpoint = 0.0;  // s
+};
+
+/// Serialise to bytes / write atomically (replace_file).
+std::string encode_checkpoint(const Model& m, const Checkpoint& ck);
+void write_checkpoint(const std::string& path, const Model& m, const Checkpoint& ck);
+/// Throws InputError (one diagnostic naming the file and what is wrong).
+Checkpoint read_checkpoint(const std::string& path, const Model& m);
+Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, const Model& m);
+
+}  // namespace fracdem::io

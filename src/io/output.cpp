@@ -1,0 +1,121 @@
+#include "io/output.hpp"
+
+#include <filesystem>
+
+#include "fmt/format.h"
+#include "fracdem/simulation.hpp"
+#include "io/vtk.hpp"
+
+namespace fracdem::io {
+namespace {
+std::string frame_name(std::int64_t k) { return fmt::format("vtk/frame_{:06d}.vtp", k); }
+}  // namespace
+
+Outputs::Outputs(const Scenario& sc, const Model& m, const std::string& directory, const OutputRecord* resume)
+    : sc_(sc), dir_(directory) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(fs::path(dir_) / "vtk", ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create the output directory {}: {}", dir_, ec.message()));
+  if (resume) rec_ = *resume;
+  const auto path = [&](const char* name) { return (fs::path(dir_) / name).string(); };
+  if (sc.output.csv) {
+    trajectory_.open(path("trajectory.csv"), rec_.trajectory);
+    energy_.open(path("energy.csv"), rec_.energy);
+    clusters_.open(path("clusters.csv"), rec_.clusters);
+    contacts_.open(path("contacts.csv"), rec_.contacts);
+    if (!resume) {
+      trajectory_.append("t,id,x,y,z,vx,vy,vz\n");
+      energy_.append("t,kinetic,contact_work,external_work,contacts,clusters\n");
+      clusters_.append("t,cluster,members\n");
+      contacts_.append("i,j,begin,end,max_overlap\n");
+    }
+  }
+  if (resume && sc.output.vtk) {
+    // frames written after the checkpoint belong to the abandoned future: drop them
+    for (std::int64_t k = rec_.frames;; ++k) {
+      if (!fs::remove(fs::path(dir_) / frame_name(k), ec)) break;
+    }
+    std::vector<std::pair<double, std::string>> frames;
+    for (std::size_t k = 0; k < rec_.frame_times.size(); ++k)
+      frames.emplace_back(rec_.frame_times[k], frame_name(static_cast<std::int64_t>(k)));
+    replace_file(path("frames.pvd"), pvd_collection(frames));
+    collection_frames_ = frames.size();
+  }
+  (void)m;
+}
+
+double Outputs::next_frame_time() const {
+  return sc_.spec.start_time + static_cast<double>(rec_.frames) * sc_.output.every;
+}
+
+void Outputs::write_frame(const Model& m, const State& st) {
+  if (sc_.output.csv) {
+    std::string rows;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const Vec3 &x = st.x[i], &v = st.v[i];
+      fmt::format_to(std::back_inserter(rows), "{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}\n", st.time,
+                     i, x.x, x.y, x.z, v.x, v.y, v.z);
+    }
+    trajectory_.append(rows);
+    const Diagnostics d = diagnostics(m, st);
+    energy_.append(fmt::format("{:.15g},{:.15g},{:.15g},{:.15g},{},{}\n", st.time, d.kinetic, d.contact_work,
+                               d.external_work, d.contacts, d.clusters));
+    std::string groups;
+    const auto cl = clusters(m, st);
+    for (std::size_t g = 0; g < cl.size(); ++g)
+      fmt::format_to(std::back_inserter(groups), "{:.15g},{},{}\n", st.time, g, fmt::join(cl[g], " "));
+    clusters_.append(groups);
+    rec_.trajectory = trajectory_.size(), rec_.energy = energy_.size(), rec_.clusters = clusters_.size();
+  }
+  if (sc_.output.vtk) {
+    namespace fs = std::filesystem;
+    replace_file((fs::path(dir_) / frame_name(rec_.frames)).string(), vtp_frame(m, st));
+    rec_.frame_times.push_back(st.time);
+  }
+  ++rec_.frames;
+  write_collection(false);
+}
+
+void Outputs::write_collection(bool force) {
+  if (!sc_.output.vtk || (!force && collection_frames_ == rec_.frame_times.size())) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && collection_frames_ > 0 && now - collection_written_ < std::chrono::seconds(1)) return;
+  std::vector<std::pair<double, std::string>> frames;
+  for (std::size_t k = 0; k < rec_.frame_times.size(); ++k)
+    frames.emplace_back(rec_.frame_times[k], frame_name(static_cast<std::int64_t>(k)));
+  replace_file((std::filesystem::path(dir_) / "frames.pvd").string(), pvd_collection(frames));
+  collection_written_ = now;
+  collection_frames_ = rec_.frame_times.size();
+}
+
+std::string Outputs::partner(const Model& m, std::int32_t j) const {
+  return j >= 0 ? std::to_string(j) : "wall:" + m.walls[wall_of(j)].name;
+}
+
+void Outputs::write_events(const Model& m, State& st) {
+  if (sc_.output.csv) {
+    std::string rows;
+    for (const auto& ev : st.events)
+      if (ev.type == ContactEvent::Type::End)
+        fmt::format_to(std::back_inserter(rows), "{},{},{:.15g},{:.15g},{:.15g}\n", ev.i, partner(m, ev.j), ev.begin,
+                       ev.time, ev.max_overlap);
+    contacts_.append(rows);
+    rec_.contacts = contacts_.size();
+  }
+  st.events.clear();
+}
+
+void Outputs::write_open_contacts(const Model& m, const State& st) {
+  if (!sc_.output.csv) return;
+  std::string rows;
+  // a released contact (its end located, the pair not yet eps apart) has its end; a touching one none
+  for (const auto& c : st.contacts.contacts)
+    fmt::format_to(std::back_inserter(rows), "{},{},{:.15g},{},{:.15g}\n", c.i, partner(m, c.j), c.t_begin,
+                   c.released == Contact::kTouching ? std::string() : fmt::format("{:.15g}", c.t_end), c.max_overlap);
+  contacts_.append(rows);
+}
+
+OutputRecord Outputs::record() const { return rec_; }
+
+}  // namespace fracdem::io

@@ -1,0 +1,14 @@
+#pragma once
+// Particles from a CSV file (INTERFACE.md): a header naming the columns radius, mass, x[, y[, z]],
+// vx[, vy[, vz]] (one per dimension) and optionally material, in any order; one particle a row.
+#include <string>
+#include <vector>
+
+#include "fracdem/model.hpp"
+
+namespace fracdem::io {
+
+/// Throws InputError with every bad cell as FILE:LINE:COL.
+std::vector<ParticleSpec> read_particles_csv(const std::string& path, int dim);
+
+}  // namespace fracdem::io

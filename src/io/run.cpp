@@ -1,0 +1,153 @@
+#include "io/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "fmt/format.h"
+#include "fracdem/version.hpp"
+#include "io/checkpoint.hpp"
+#include "io/files.hpp"
+#include "io/output.hpp"
+
+namespace fracdem::io {
+namespace {
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\')
+      out += '\\', out += c;
+    else if (c == '\n')
+      out += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += fmt::format("\\u{:04x}", static_cast<int>(c));
+    else
+      out += c;
+  }
+  return out + "\"";
+}
+
+void write_summary(const std::string& path, const Scenario& sc, const Model& m, const State& st, const RunResult& r) {
+  const Diagnostics d = diagnostics(m, st);
+  const double psps =
+      r.loop_seconds > 0 ? static_cast<double>(r.steps) * static_cast<double>(m.size()) / r.loop_seconds : 0.0;
+  const char* status = r.status == RunStatus::Completed     ? "completed"
+                       : r.status == RunStatus::Interrupted ? "interrupted"
+                                                            : "unstable";
+  const std::string json = fmt::format(
+      "{{\n"
+      "  \"name\": {},\n"
+      "  \"fracdem_version\": \"{}\",\n"
+      "  \"status\": \"{}\",\n"
+      "  \"message\": {},\n"
+      "  \"particles\": {},\n"
+      "  \"dimension\": {},\n"
+      "  \"time\": {:.17g},\n"
+      "  \"steps\": {},\n"
+      "  \"steps_this_run\": {},\n"
+      "  \"wall_seconds\": {:.6f},\n"
+      "  \"particle_steps_per_second\": {:.6g},\n"
+      "  \"contacts_begun\": {},\n"
+      "  \"contacts_ended\": {},\n"
+      "  \"contacts_open\": {},\n"
+      "  \"kinetic_energy\": {:.17g},\n"
+      "  \"energy_balance_error\": {:.17g},\n"
+      "  \"energy_balance_error_relative\": {:.6g}\n"
+      "}}\n",
+      json_string(sc.name), kVersion, status, json_string(r.message), m.size(), m.dim, st.time, st.step, r.steps,
+      r.loop_seconds, psps, st.contacts_begun, st.contacts_ended, st.contacts.size(), d.kinetic, d.energy_error,
+      st.initial_kinetic > 0 ? d.energy_error / st.initial_kinetic : 0.0);
+  replace_file(path, json);
+}
+
+}  // namespace
+
+Loaded load_and_compile(const std::string& path, const std::function<void(const Diagnostic&)>& warning) {
+  Loaded l{load_scenario(path), {}};
+  l.compiled = compile(l.scenario.spec);
+  if (!l.compiled.ok()) {
+    InputError e;
+    for (const auto& p : l.compiled.problems) e.diagnostics.push_back({l.scenario.locate(p.where), p.what});
+    throw e;
+  }
+  if (warning)
+    for (const auto& w : l.compiled.warnings) warning({l.scenario.locate(w.where), w.what});
+  return l;
+}
+
+RunResult run(const RunOptions& opt) {
+  Loaded l = load_and_compile(opt.scenario, opt.warning);
+  const Scenario& sc = l.scenario;
+  const Model& m = l.compiled.model;
+  RunResult result;
+  result.directory = opt.output_directory.value_or(sc.output.directory);
+  namespace fs = std::filesystem;
+  const std::string ck_path = (fs::path(result.directory) / "checkpoint.fdc").string();
+
+  // the state: fresh, or from the checkpoint
+  State st;
+  OutputRecord record;
+  double next_checkpoint = sc.output.checkpoint_every > 0 ? m.start_time + sc.output.checkpoint_every : INFINITY;
+  const bool resuming = opt.resume.has_value();
+  if (resuming) {
+    Checkpoint ck = read_checkpoint(*opt.resume, m);
+    st = std::move(ck.state);
+    record = ck.output;
+    if (sc.output.checkpoint_every > 0) next_checkpoint = ck.next_checkpoint;
+  } else {
+    st = l.compiled.state;
+  }
+  Outputs out(sc, m, result.directory, resuming ? &record : nullptr);
+  if (!resuming) out.write_frame(m, st);
+
+  const auto checkpoint = [&]() {
+    out.write_collection(true);
+    write_checkpoint(ck_path, m, Checkpoint{st, out.record(), next_checkpoint});
+  };
+  const double end = sc.end_time;
+  const auto t_begin = std::chrono::steady_clock::now();
+  Progress pr{st.time, m.start_time, end, 0.0, 0, m.size(), 0};
+  try {
+    // the last step ends within half a step of time.end
+    while (st.time < end - 0.5 * m.dt) {
+      step(m, st);
+      ++result.steps;
+      out.write_events(m, st);
+      if (out.frame_due(m, st)) out.write_frame(m, st);
+      if (st.time >= next_checkpoint - 0.5 * m.dt) {
+        next_checkpoint += sc.output.checkpoint_every;
+        checkpoint();
+      }
+      if (opt.progress && result.steps % 256 == 0) {
+        pr.time = st.time, pr.steps = result.steps;
+        pr.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
+        pr.contacts = diagnostics(m, st).contacts;
+        opt.progress(pr);
+      }
+      if (opt.interrupt && opt.interrupt->load()) {
+        result.status = RunStatus::Interrupted;
+        result.message = fmt::format("interrupted at t = {} s; resume with --resume {}", st.time, ck_path);
+        break;
+      }
+    }
+  } catch (const UnstableError& e) {
+    result.status = RunStatus::Unstable;
+    result.message = e.what();
+  }
+  result.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
+  if (result.status != RunStatus::Unstable) {
+    // the checkpoint first: it records the outputs before the open contacts' rows
+    checkpoint();
+    if (result.status == RunStatus::Completed) out.write_open_contacts(m, st);
+  }
+  write_summary((fs::path(result.directory) / "summary.json").string(), sc, m, st, result);
+  if (opt.progress) {
+    pr.time = st.time, pr.steps = result.steps, pr.loop_seconds = result.loop_seconds;
+    pr.contacts = diagnostics(m, st).contacts;
+    opt.progress(pr);
+  }
+  return result;
+}
+
+}  // namespace fracdem::io

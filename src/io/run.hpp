@@ -1,0 +1,54 @@
+#pragma once
+// A whole run from a scenario file: load, compile, step to time.end writing the outputs and
+// checkpoints, resume from a checkpoint, stop cleanly when asked (Ctrl-C). The CLI is a thin
+// layer over this.
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "fracdem/simulation.hpp"
+#include "io/diagnostic.hpp"
+#include "io/scenario.hpp"
+
+namespace fracdem::io {
+
+struct Progress {
+  double time = 0.0, start = 0.0, end = 0.0;  // s (simulated)
+  double loop_seconds = 0.0;                  // wall time in the stepping loop so far
+  std::int64_t steps = 0;                     // steps taken in this run
+  std::size_t particles = 0;
+  std::int64_t contacts = 0;  // touching now
+};
+
+struct RunOptions {
+  std::string scenario;
+  std::optional<std::string> output_directory;  // overrides output.directory
+  std::optional<std::string> resume;            // a checkpoint to continue
+  int threads = 1;
+  std::function<void(const Progress&)> progress;   // called every few hundred steps
+  std::function<void(const Diagnostic&)> warning;  // compile warnings
+  const std::atomic<bool>* interrupt = nullptr;    // set asynchronously: checkpoint and stop
+};
+
+enum class RunStatus { Completed, Interrupted, Unstable };
+
+struct RunResult {
+  RunStatus status = RunStatus::Completed;
+  std::string message;    // why it stopped, for Unstable
+  std::string directory;  // the outputs
+  std::int64_t steps = 0;
+  double loop_seconds = 0.0;
+};
+
+/// Load and compile a scenario; throws InputError with every problem located in the file.
+struct Loaded {
+  Scenario scenario;
+  Compiled compiled;
+};
+Loaded load_and_compile(const std::string& path, const std::function<void(const Diagnostic&)>& warning = {});
+
+/// Run it. Throws InputError for bad input (scenario, checkpoint), std::runtime_error for I/O.
+RunResult run(const RunOptions& options);
+
+}  // namespace fracdem::io

@@ -1,0 +1,44 @@
+#pragma once
+// A scenario file (INTERFACE.md): YAML -> Spec plus the run's end and its outputs. Every problem
+// is collected in one pass as FILE:LINE:COL; an unknown key names the nearest valid one.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fracdem/model.hpp"
+#include "io/diagnostic.hpp"
+
+namespace fracdem::io {
+
+struct OutputSpec {
+  std::string directory = "out";
+  double every = 0.0;             // s between frames; 0: a hundredth of the run
+  bool csv = true, vtk = true;    // formats
+  double checkpoint_every = 0.0;  // s; 0: only at the end
+};
+
+struct Scenario {
+  std::string name;
+  std::string file;  // the scenario's path, as given
+  Spec spec;
+  double end_time = 0.0;  // s
+  OutputSpec output;
+  /// Where each field came from, keyed like Problem::where ("particles[3].radius").
+  std::map<std::string, Location> locations;
+  /// Generated particles [first, last) and the generate entry that made them.
+  struct Generated {
+    std::size_t first, last;
+    Location where;
+  };
+  std::vector<Generated> generated;
+
+  /// The file position of a field path, falling back to its parents.
+  Location locate(const std::string& where) const;
+};
+
+/// Parse a scenario file. Throws InputError with every problem found.
+Scenario load_scenario(const std::string& path);
+/// Parse scenario text (for tests); `file` names it in diagnostics.
+Scenario parse_scenario(const std::string& text, const std::string& file);
+
+}  // namespace fracdem::io

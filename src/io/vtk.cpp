@@ -1,0 +1,90 @@
+// Written by hand (no packaged library writes VTK XML without VTK itself); checked against VTK's
+// own reader in tests/io/vtk_readback.py.
+#include "io/vtk.hpp"
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+
+#include "fmt/format.h"
+
+namespace fracdem::io {
+namespace {
+
+// appended blocks: a UInt64 byte count, then the little-endian data
+template <class T>
+void block(std::string& out, const std::vector<T>& data) {
+  const std::uint64_t bytes = data.size() * sizeof(T);
+  out.append(reinterpret_cast<const char*>(&bytes), sizeof(bytes));
+  out.append(reinterpret_cast<const char*>(data.data()), bytes);
+}
+
+}  // namespace
+
+std::string vtp_frame(const Model& m, const State& st) {
+  static_assert(std::endian::native == std::endian::little, "the VTK writer assumes a little-endian machine");
+  const std::size_t n = m.size();
+  std::vector<std::int32_t> id(n), contacts(n, 0);
+  std::vector<double> radius(m.radius), velocity(3 * n), points(3 * n);
+  std::vector<std::int64_t> connectivity(n), offsets(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    id[i] = static_cast<std::int32_t>(i);
+    for (int k = 0; k < 3; ++k) velocity[3 * i + k] = st.v[i][k], points[3 * i + k] = st.x[i][k];
+    connectivity[i] = static_cast<std::int64_t>(i);
+    offsets[i] = static_cast<std::int64_t>(i + 1);
+  }
+  for (const auto& c : st.contacts.contacts) {
+    if (c.released != Contact::kTouching) continue;
+    ++contacts[c.i];
+    if (c.j >= 0) ++contacts[c.j];
+  }
+  std::string data;
+  std::vector<std::size_t> offset;
+  const auto add = [&](const auto& v) {
+    offset.push_back(data.size());
+    block(data, v);
+  };
+  add(id), add(radius), add(velocity), add(contacts), add(points), add(connectivity), add(offsets);
+  std::string xml = fmt::format(
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      "  <PolyData>\n"
+      "    <FieldData>\n"
+      "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">{:.17g}</DataArray>\n"
+      "    </FieldData>\n"
+      "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
+      "NumberOfPolys=\"0\">\n"
+      "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n"
+      "        <DataArray type=\"Int32\" Name=\"id\" format=\"appended\" offset=\"{}\"/>\n"
+      "        <DataArray type=\"Float64\" Name=\"radius\" format=\"appended\" offset=\"{}\"/>\n"
+      "        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"appended\" "
+      "offset=\"{}\"/>\n"
+      "        <DataArray type=\"Int32\" Name=\"contacts\" format=\"appended\" offset=\"{}\"/>\n"
+      "      </PointData>\n"
+      "      <Points>\n"
+      "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n"
+      "      </Points>\n"
+      "      <Verts>\n"
+      "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n"
+      "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n"
+      "      </Verts>\n"
+      "    </Piece>\n"
+      "  </PolyData>\n"
+      "  <AppendedData encoding=\"raw\">\n_",
+      st.time, n, n, offset[0], offset[1], offset[2], offset[3], offset[4], offset[5], offset[6]);
+  xml += data;
+  xml += "\n  </AppendedData>\n</VTKFile>\n";
+  return xml;
+}
+
+std::string pvd_collection(const std::vector<std::pair<double, std::string>>& frames) {
+  std::string xml =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  "
+      "<Collection>\n";
+  for (const auto& [t, file] : frames)
+    xml += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t, file);
+  xml += "  </Collection>\n</VTKFile>\n";
+  return xml;
+}
+
+}  // namespace fracdem::io

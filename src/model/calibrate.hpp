@@ -1,0 +1,31 @@
+#pragma once
+// Calibration of the fractional law through its exact binary-contact solution (MODEL.md section 6):
+// with lambda = K / m_eff, K = c^a k^(1-a), a contact lasts tau0(a) lambda^(-1/(2-a)) and returns
+// e(a) = -E_{2-a,1}(-tau0^(2-a)), where tau0(a) is the first positive zero of
+// x E_{2-a,2}(-x^(2-a)). The restitution depends on a alone; past a ~ 0.4 there is no zero and the
+// contact never ends (permanent cohesion).
+#include <optional>
+
+namespace fracdem {
+
+/// tau0(a), or nullopt when the overlap never returns to zero.
+std::optional<double> scaled_contact_time(double alpha);
+/// e(a); 0 when the contact never ends.
+double fractional_restitution(double alpha);
+
+struct FractionalParameters {
+  double alpha = 0.0;
+  double K = 0.0;                      // c^a k^(1-a)
+  double stiffness = 0.0;              // one (k, c) pair realising K: k is the spring-dashpot stiffness
+  double damping = 0.0;                // for (t_c, e), c then follows from K (0 at alpha = 0)
+  double restitution = 0.0;            // 0 when the contact never ends
+  std::optional<double> contact_time;  // s; nullopt when it never ends
+};
+
+/// a and K giving restitution e in (0, 1] and contact time tc > 0 for effective mass m_eff.
+/// Throws std::invalid_argument outside those ranges.
+FractionalParameters calibrate_fractional(double restitution, double contact_time, double m_eff);
+/// The restitution and contact time that (a, k, c) give for m_eff.
+FractionalParameters predict_fractional(double alpha, double stiffness, double damping, double m_eff);
+
+}  // namespace fracdem
