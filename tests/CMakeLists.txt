@@ -29,3 +29,17 @@ fracdem_test(test_engine
   model/test_compile.cpp
   neighbor/test_pairs.cpp
 )
+
+fracdem_test(test_io
+  io/test_scenario.cpp
+  io/test_checkpoint.cpp
+  model/test_calibrate.cpp
+)
+
+# The command line, end to end (tests/cli/test_cli.py); Debian's python3 with python3-vtk9.
+foreach(case version broken golden resume interrupt checkpoint_errors vtk kill progress calibrate unstable)
+  add_test(NAME cli.${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py ${case}
+                   --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${case} PROPERTIES TIMEOUT 600)
+endforeach()

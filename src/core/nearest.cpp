@@ -22,6 +22,14 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string nearest(std::string_view name, const std::vector<std::string>& candidates) {
+  // a name that is the start of exactly one candidate ("verlet" for "verlet-list")
+  if (name.size() >= 3) {
+    std::string only;
+    int count = 0;
+    for (const auto& c : candidates)
+      if (c.size() > name.size() && c.compare(0, name.size(), name) == 0) only = c, ++count;
+    if (count == 1) return only;
+  }
   std::string best;
   std::size_t best_d = std::string::npos;
   for (const auto& c : candidates) {

@@ -50,10 +50,10 @@ std::vector<ParticleSpec> read_particles_csv(const std::string& path, int dim) {
   for (std::size_t c = 0; c < header.size(); ++c) {
     if (std::find(allowed.begin(), allowed.end(), header[c]) == allowed.end()) {
       const std::string near = core::nearest(header[c], allowed);
-      errors.push_back(
-          {{path, 1, cols[c]},
-           fmt::format("unknown column '{}'{} (columns: {})", header[c],
-                       near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near), fmt::join(allowed, ", "))});
+      errors.push_back({{path, 1, cols[c]},
+                        near.empty()
+                            ? fmt::format("unknown column '{}' (columns: {})", header[c], fmt::join(allowed, ", "))
+                            : fmt::format("unknown column '{}' (did you mean '{}'?)", header[c], near)});
     }
     index[header[c]] = c;
   }

@@ -64,13 +64,24 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
 }  // namespace
 
 Loaded load_and_compile(const std::string& path, const std::function<void(const Diagnostic&)>& warning) {
-  Loaded l{load_scenario(path), {}};
-  l.compiled = compile(l.scenario.spec);
-  if (!l.compiled.ok()) {
-    InputError e;
-    for (const auto& p : l.compiled.problems) e.diagnostics.push_back({l.scenario.locate(p.where), p.what});
-    throw e;
+  // one pass: the reader's problems, then those the Spec's checks find in the fields the reader
+  // did not already flag (a field it could not read would only be reported again, worse)
+  Parsed parsed = load_scenario_partial(path);
+  InputError e{parsed.errors};
+  Loaded l{std::move(parsed.scenario), {}};
+  if (!parsed.fatal) {
+    l.compiled = compile(l.scenario.spec);
+    const auto flagged = [&](const std::string& where) {
+      for (const auto& f : parsed.flagged)
+        if (where.compare(0, f.size(), f) == 0 &&
+            (where.size() == f.size() || where[f.size()] == '.' || where[f.size()] == '['))
+          return true;
+      return false;
+    };
+    for (const auto& p : l.compiled.problems)
+      if (!flagged(p.where)) e.diagnostics.push_back({l.scenario.locate(p.where), p.what});
   }
+  if (!e.diagnostics.empty()) throw e;
   if (warning)
     for (const auto& w : l.compiled.warnings) warning({l.scenario.locate(w.where), w.what});
   return l;

@@ -70,13 +70,19 @@ struct Parser {
     if (m.is_null()) return {file, 0, 0};
     return {file, m.line + 1, m.column + 1};
   }
-  void error(const YAML::Node& n, std::string msg) { errors.push_back({at(n), std::move(msg)}); }
+  std::vector<std::string> flagged;
+  bool fatal = false;
+  void error(const YAML::Node& n, std::string msg, std::string path = {}) {
+    errors.push_back({at(n), std::move(msg)});
+    if (!path.empty()) flagged.push_back(std::move(path));
+  }
   void note(const std::string& path, const YAML::Node& n) { sc.locations[path] = at(n); }
 
   // a mapping whose keys must all be known
   bool mapping(const YAML::Node& n, const std::string& what, const Keys& allowed) {
     if (!n.IsMap()) {
-      error(n, fmt::format("{} must be a mapping of keys ({})", what, fmt::format("{}", fmt::join(allowed, ", "))));
+      error(n, fmt::format("{} must be a mapping of keys ({})", what, fmt::format("{}", fmt::join(allowed, ", "))),
+            what);
       return false;
     }
     for (auto it = n.begin(); it != n.end(); ++it) {
@@ -95,11 +101,12 @@ struct Parser {
     double v = 0.0;
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
       error(n,
-            fmt::format("{} must be a number, got '{}'", path, n.IsScalar() ? n.Scalar() : std::string("a structure")));
+            fmt::format("{} must be a number, got '{}'", path, n.IsScalar() ? n.Scalar() : std::string("a structure")),
+            path);
       return std::nullopt;
     }
     if (!std::isfinite(v)) {
-      error(n, fmt::format("{} must be finite", path));
+      error(n, fmt::format("{} must be finite", path), path);
       return std::nullopt;
     }
     return v;
@@ -112,8 +119,10 @@ struct Parser {
     note(path, n);
     long long v = 0;
     if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
-      error(n, fmt::format("{} must be an integer, got '{}'", path,
-                           n.IsScalar() ? n.Scalar() : std::string("a structure")));
+      error(
+          n,
+          fmt::format("{} must be an integer, got '{}'", path, n.IsScalar() ? n.Scalar() : std::string("a structure")),
+          path);
       return std::nullopt;
     }
     return v;
@@ -121,7 +130,7 @@ struct Parser {
   std::optional<std::string> text(const YAML::Node& n, const std::string& path) {
     note(path, n);
     if (!n.IsScalar()) {
-      error(n, fmt::format("{} must be a string", path));
+      error(n, fmt::format("{} must be a string", path), path);
       return std::nullopt;
     }
     return n.Scalar();
@@ -130,8 +139,10 @@ struct Parser {
     note(path, n);
     bool v = false;
     if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
-      error(n, fmt::format("{} must be true or false, got '{}'", path,
-                           n.IsScalar() ? n.Scalar() : std::string("a structure")));
+      error(n,
+            fmt::format("{} must be true or false, got '{}'", path,
+                        n.IsScalar() ? n.Scalar() : std::string("a structure")),
+            path);
       return std::nullopt;
     }
     return v;
@@ -140,12 +151,14 @@ struct Parser {
   std::optional<Vec3> vector(const YAML::Node& n, const std::string& path) {
     note(path, n);
     if (!n.IsSequence()) {
-      error(n, fmt::format("{} must be a list of {} number{}", path, dim, dim > 1 ? "s" : ""));
+      error(n, fmt::format("{} must be a list of {} number{}", path, dim, dim > 1 ? "s" : ""), path);
       return std::nullopt;
     }
     if (static_cast<int>(n.size()) != dim) {
-      error(n, fmt::format("{} has {} component{}, the dimension is {} (give {} number{})", path, n.size(),
-                           n.size() == 1 ? "" : "s", dim, dim, dim > 1 ? "s" : ""));
+      error(n,
+            fmt::format("{} has {} component{}, the dimension is {} (give {} number{})", path, n.size(),
+                        n.size() == 1 ? "" : "s", dim, dim, dim > 1 ? "s" : ""),
+            path);
       return std::nullopt;
     }
     Vec3 v;
@@ -168,8 +181,10 @@ struct Parser {
       names.push_back(name);
     }
     const std::string near = core::nearest(*s, names);
-    error(n, fmt::format("{} '{}' is not one of {}{}", path, *s, fmt::join(names, ", "),
-                         near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
+    error(n,
+          fmt::format("{} '{}' is not one of {}{}", path, *s, fmt::join(names, ", "),
+                      near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)),
+          path);
     return std::nullopt;
   }
 
@@ -213,9 +228,13 @@ struct Parser {
         error(root["dimension"], fmt::format("dimension must be 1, 2 or 3, got {}", *d));
       else if (d)
         dim = static_cast<int>(*d);
+      if (!d || *d < 1 || *d > 3) fatal = true;
     } else {
       error(root, "no 'dimension' (1, 2 or 3)");
+      fatal = true;
     }
+    // every vector's length depends on the dimension: nothing more to say without one
+    if (fatal) return;
     s.dimension = dim;
     // time
     if (const YAML::Node t = root["time"]) {
@@ -224,17 +243,17 @@ struct Parser {
         if (t["step"])
           s.step = number(t["step"], "time.step").value_or(0.0);
         else
-          error(t, "time has no 'step' (s)");
+          error(t, "time has no 'step' (s)", "time.step");
         if (t["end"])
           sc.end_time = number(t["end"], "time.end").value_or(0.0);
         else
-          error(t, "time has no 'end' (s)");
+          error(t, "time has no 'end' (s)", "time.end");
         s.start_time = number(t, "start", "time.start").value_or(0.0);
         if (t["end"] && !(sc.end_time > s.start_time))
           error(t["end"], fmt::format("time.end must be after the start ({} s), got {}", s.start_time, sc.end_time));
       }
     } else {
-      error(root, "no 'time' ({end: ..., step: ...} in seconds)");
+      error(root, "no 'time' ({end: ..., step: ...} in seconds)", "time");
     }
     if (root["integrator"])
       s.integrator = choice<IntegratorKind>(root["integrator"], "integrator",
@@ -280,7 +299,8 @@ struct Parser {
     if (root["contact"]) {
       s.contact = law(root["contact"], "contact", kLawKeys);
     } else {
-      error(root, "no 'contact' law (law: fractional | spring-dashpot | hertz | walton-braun, and its parameters)");
+      error(root, "no 'contact' law (law: fractional | spring-dashpot | hertz | walton-braun, and its parameters)",
+            "contact");
     }
     if (const YAML::Node list = root["interactions"]) {
       note("interactions", list);
@@ -378,7 +398,7 @@ struct Parser {
           note(path, it->second);
           if (!mapping(it->second, path, {"density"})) continue;
           const auto rho = number(it->second, "density", path + ".density");
-          if (!it->second["density"]) error(it->second, fmt::format("{} has no density (kg/m^3)", path));
+          if (!it->second["density"]) error(it->second, fmt::format("{} has no density (kg/m^3)", path), path);
           s.materials.emplace_back(name, rho.value_or(0.0));
         }
     }
@@ -398,12 +418,12 @@ struct Parser {
           if (p["radius"])
             ps.radius = number(p["radius"], path + ".radius").value_or(0.0);
           else
-            error(p, fmt::format("particle {} has no radius (m)", k));
+            error(p, fmt::format("particle {} has no radius (m)", k), path + ".radius");
           ps.mass = number(p, "mass", path + ".mass");
           if (p["position"])
             ps.position = vector(p["position"], path + ".position").value_or(Vec3{});
           else
-            error(p, fmt::format("particle {} has no position (m)", k));
+            error(p, fmt::format("particle {} has no position (m)", k), path + ".position");
           if (p["velocity"]) ps.velocity = vector(p["velocity"], path + ".velocity").value_or(Vec3{});
           s.particles.push_back(ps);
         }
@@ -480,10 +500,16 @@ struct Parser {
       if (!name) return;
       const std::filesystem::path base = std::filesystem::path(file).parent_path();
       const std::string csv = (base / *name).string();
+      if (!std::filesystem::exists(csv)) {
+        error(g["file"], fmt::format("{}.file: cannot read the particles file '{}' (looked for {})", path, *name, csv),
+              path);
+        return;
+      }
       try {
         for (auto& p : read_particles_csv(csv, dim)) s.particles.push_back(p);
       } catch (const InputError& e) {
         for (const auto& d : e.diagnostics) errors.push_back(d);
+        flagged.push_back(path);
       }
       sc.generated.push_back({first, s.particles.size(), at(g)});
       return;
@@ -637,7 +663,7 @@ struct Parser {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& text, const std::string& file) {
+Parsed parse_scenario_partial(const std::string& text, const std::string& file) {
   Parser p;
   p.file = file;
   p.sc.file = file;
@@ -645,19 +671,40 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw input_error({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+    Parsed out;
+    out.scenario.file = file;
+    out.errors.push_back({{file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg});
+    out.fatal = true;
+    return out;
   }
   p.parse(root);
+  return Parsed{std::move(p.sc), std::move(p.errors), std::move(p.flagged), p.fatal};
+}
+
+Parsed load_scenario_partial(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    Parsed out;
+    out.scenario.file = path;
+    out.errors.push_back({{path, 0, 0}, "cannot read the scenario file (does it exist?)"});
+    out.fatal = true;
+    return out;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario_partial(ss.str(), path);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  Parsed p = parse_scenario_partial(text, file);
   if (!p.errors.empty()) throw InputError{p.errors};
-  return std::move(p.sc);
+  return std::move(p.scenario);
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw input_error({path, 0, 0}, "cannot read the scenario file (does it exist?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(ss.str(), path);
+  Parsed p = load_scenario_partial(path);
+  if (!p.errors.empty()) throw InputError{p.errors};
+  return std::move(p.scenario);
 }
 
 }  // namespace fracdem::io

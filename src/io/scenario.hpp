@@ -36,6 +36,17 @@ struct Scenario {
   Location locate(const std::string& where) const;
 };
 
+/// A parse that went as far as it could: the scenario so far, its problems, and the fields they
+/// concern (so that checks of the Spec do not report them a second time).
+struct Parsed {
+  Scenario scenario;
+  std::vector<Diagnostic> errors;
+  std::vector<std::string> flagged;  // field paths with a problem ("time", "particles[2].radius")
+  bool fatal = false;                // nothing further can be checked (syntax, dimension)
+};
+Parsed parse_scenario_partial(const std::string& text, const std::string& file);
+Parsed load_scenario_partial(const std::string& path);
+
 /// Parse a scenario file. Throws InputError with every problem found.
 Scenario load_scenario(const std::string& path);
 /// Parse scenario text (for tests); `file` names it in diagnostics.

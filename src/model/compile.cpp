@@ -102,7 +102,8 @@ struct Checker {
         bad(where + ".alpha", "the fractional law needs alpha in [0, 1]");
       } else if (!(in.alpha >= 0.0 && in.alpha <= 1.0)) {
         bad(where + ".alpha", fmt::format("alpha must be in [0, 1], got {}", in.alpha));
-      } else if (in.alpha > 0.0 && (in.by_contact_time ? in.restitution == 1.0 : in.damping == 0.0)) {
+      } else if (in.alpha > 0.0 &&
+                 (in.by_contact_time ? ls.restitution && *ls.restitution == 1.0 : ls.damping && *ls.damping == 0.0)) {
         bad(where,
             "with alpha > 0 the damping must be positive: K = c^alpha k^(1-alpha) would be 0"
             " (a restitution of 1 gives c = 0)");
@@ -301,9 +302,10 @@ Compiled compile(const Spec& spec) {
 
   // sizes, tolerances, domain
   double rmin = std::numeric_limits<double>::infinity(), rmax = 0.0;
-  for (double r : m.radius) rmin = std::min(rmin, r), rmax = std::max(rmax, r);
-  if (np == 0) rmin = rmax = 0.0;
-  m.eps = spec.event_tolerance.value_or(1e-9 * (np ? rmin : 1.0));
+  for (double r : m.radius)
+    if (r > 0.0) rmin = std::min(rmin, r), rmax = std::max(rmax, r);
+  if (!std::isfinite(rmin)) rmin = 1.0;  // no valid radius: reported already
+  m.eps = spec.event_tolerance.value_or(1e-9 * rmin);
   if (!(m.eps > 0.0 && std::isfinite(m.eps)))
     ck.bad("event_tolerance", fmt::format("the event tolerance must be positive (m), got {}", m.eps));
   m.skin = spec.skin.value_or(0.2 * rmax);

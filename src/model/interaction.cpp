@@ -32,6 +32,13 @@ LawSpec LawSpec::merged_over(const LawSpec& base) const {
   take(r.history, history);
   take(r.history_tolerance, history_tolerance);
   take(r.no_tension, no_tension);
+  // another law does not inherit the fields of the default law's kind
+  if (kind && base.kind && *kind != *base.kind) {
+    if (!alpha) r.alpha.reset();
+    if (!history) r.history.reset();
+    if (!history_tolerance) r.history_tolerance.reset();
+    if (!unloading_stiffness) r.unloading_stiffness.reset();
+  }
   // giving (k, c) in an override replaces an inherited (t_c, e), and the other way round
   if (stiffness || damping) {
     if (!contact_time) r.contact_time.reset();

@@ -1,0 +1,441 @@
+#!/usr/bin/python3
+"""End-to-end tests of the fracdem command line (INTERFACE.md), run by ctest one case at a time:
+
+    test_cli.py CASE --fracdem BUILD/bin/fracdem --root SOURCE_DIR
+
+Cases: version, broken, golden, resume, interrupt, checkpoint_errors, vtk, kill, progress,
+calibrate, unstable. `golden --update` rewrites the stored outputs (after a deliberate change).
+"""
+import argparse
+import csv
+import filecmp
+import json
+import math
+import os
+import pty
+import random
+import select
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+
+ARGS = None
+
+
+def fail(msg):
+    print("FAIL:", msg)
+    sys.exit(1)
+
+
+def run(args, cwd=None, timeout=600):
+    return subprocess.run([ARGS.fracdem] + args, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+
+
+def scenario_path(*parts):
+    return os.path.join(ARGS.root, "tests", "scenarios", *parts)
+
+
+def with_end(src, dst, end):
+    """A copy of scenario `src` whose time.end is `end`."""
+    text = open(src).read()
+    import re
+    new, n = re.subn(r"end: [0-9.e+-]+", f"end: {end!r}", text, count=1)
+    if n != 1:
+        fail(f"no time.end in {src}")
+    open(dst, "w").write(new)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.reader(f))
+
+
+# ------------------------------------------------------------------------------------------------
+def case_version():
+    r = run(["--version"])
+    if r.returncode != 0 or not r.stdout.startswith("fracdem "):
+        fail(f"--version: {r.returncode} {r.stdout!r}")
+    r = run(["--help"])
+    if r.returncode != 0 or "run" not in r.stdout or "calibrate" not in r.stdout:
+        fail("--help does not list the commands")
+    for bad in (["run"], ["frobnicate"], ["run", "x.yaml", "--threads", "0"], ["calibrate", "--restitution", "0.5"]):
+        r = run(bad)
+        if r.returncode != 2:
+            fail(f"{bad}: exit {r.returncode}, want 2")
+    r = run(["run", "/nonexistent/scenario.yaml"])
+    if r.returncode != 2 or "fracdem: error: /nonexistent/scenario.yaml: cannot read the scenario file" not in r.stderr:
+        fail(f"missing scenario: {r.returncode} {r.stderr!r}")
+
+
+def case_broken():
+    """Every documented error path: exit 2 and exactly the expected FILE:LINE:COL messages."""
+    folder = scenario_path("broken")
+    expected = {}
+    for line in open(os.path.join(folder, "expected.tsv")):
+        name, message = line.rstrip("\n").split("\t", 1)
+        expected.setdefault(name, []).append("fracdem: error: " + message)
+    files = sorted(f for f in os.listdir(folder) if f.endswith(".yaml"))
+    if sorted(expected) != files:
+        fail(f"expected.tsv and the broken scenarios differ: {sorted(set(files) ^ set(expected))}")
+    for name in files:
+        for command in (["check", name], ["run", name, "-o", tempfile.mkdtemp()]):
+            r = run(command, cwd=folder)
+            got = [l for l in r.stderr.splitlines() if l.startswith("fracdem: error:")]
+            if r.returncode != 2 or got != expected[name]:
+                fail(f"{command}: exit {r.returncode}\n got:  {got}\n want: {expected[name]}")
+    print(f"{len(files)} broken scenarios rejected with located messages")
+
+
+def compare_csv(got_path, want_path, rel=1e-8, abs_scale=1e-12):
+    got, want = read_csv(got_path), read_csv(want_path)
+    if len(got) != len(want):
+        fail(f"{got_path}: {len(got)} rows, golden {len(want)}")
+    worst = 0.0
+    for r, (g, w) in enumerate(zip(got, want)):
+        if len(g) != len(w):
+            fail(f"{got_path}:{r + 1}: {len(g)} fields, golden {len(w)}")
+        for a, b in zip(g, w):
+            if a == b:
+                continue
+            try:
+                x, y = float(a), float(b)
+            except ValueError:
+                fail(f"{got_path}:{r + 1}: '{a}' != golden '{b}'")
+            if abs(x - y) > rel * abs(y) + abs_scale:
+                fail(f"{got_path}:{r + 1}: {x!r} differs from golden {y!r} by more than {rel} relative")
+            worst = max(worst, abs(x - y) / max(abs(y), 1e-300))
+    return worst
+
+
+def case_golden():
+    folder = scenario_path("golden")
+    for name in sorted(f[:-5] for f in os.listdir(folder) if f.endswith(".yaml")):
+        out = tempfile.mkdtemp()
+        r = run(["run", os.path.join(folder, name + ".yaml"), "-o", out, "--quiet"])
+        if r.returncode != 0:
+            fail(f"{name}: exit {r.returncode}: {r.stderr}")
+        store = os.path.join(folder, name)
+        files = ["trajectory.csv", "energy.csv", "contacts.csv", "clusters.csv"]
+        if ARGS.update:
+            os.makedirs(store, exist_ok=True)
+            for f in files:
+                shutil.copy(os.path.join(out, f), os.path.join(store, f))
+            print(f"{name}: golden outputs rewritten")
+            continue
+        worst = max(compare_csv(os.path.join(out, f), os.path.join(store, f)) for f in files)
+        print(f"{name}: matches its golden outputs (largest relative difference {worst:.1e}, tolerance 1e-8)")
+
+
+def outputs_identical(a, b):
+    """Every output but summary.json (which holds timings) byte for byte, frames included."""
+    names = sorted(set(os.listdir(a)) | set(os.listdir(b)))
+    for n in names:
+        if n in ("summary.json",):
+            continue
+        pa, pb = os.path.join(a, n), os.path.join(b, n)
+        if os.path.isdir(pa):
+            outputs_identical(pa, pb)
+            continue
+        if not os.path.exists(pa) or not os.path.exists(pb):
+            fail(f"{n} is in only one of {a}, {b}")
+        if not filecmp.cmp(pa, pb, shallow=False):
+            fail(f"{pa} and {pb} differ")
+    return len(names)
+
+
+def case_resume():
+    """A run stopped at 0.013 s and resumed to 0.03 s gives the same bytes as one run to 0.03 s."""
+    tmp = tempfile.mkdtemp()
+    full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
+    src = scenario_path("cohesive2d.yaml")
+    r = run(["run", src, "-o", full, "--quiet"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    short = os.path.join(tmp, "short.yaml")
+    with_end(src, short, 0.013)
+    r = run(["run", short, "-o", part, "--quiet"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    ck = os.path.join(tmp, "at-0.013.fdc")
+    shutil.copy(os.path.join(part, "checkpoint.fdc"), ck)
+    r = run(["run", src, "-o", part, "--resume", ck, "--quiet"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    n = outputs_identical(full, part)
+    summary = json.load(open(os.path.join(full, "summary.json")))
+    if summary["steps"] != 15000 or summary["contacts_open"] == 0:
+        fail(f"unexpected run: {summary}")
+    print(f"resumed run identical to the uninterrupted one ({n} outputs, {summary['contacts_open']} contacts open)")
+
+
+def case_interrupt():
+    """Ctrl-C writes a checkpoint and exits 130; resuming from it gives the uninterrupted bytes."""
+    tmp = tempfile.mkdtemp()
+    full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
+    src = os.path.join(tmp, "long.yaml")
+    with_end(scenario_path("cohesive2d.yaml"), src, 0.12)  # a few seconds: time to interrupt it
+    if run(["run", src, "-o", full, "--quiet"]).returncode != 0:
+        fail("the uninterrupted run failed")
+    for attempt in range(5):
+        shutil.rmtree(part, ignore_errors=True)
+        p = subprocess.Popen([ARGS.fracdem, "run", src, "-o", part, "--quiet"], stderr=subprocess.PIPE, text=True)
+        time.sleep(0.3 + 0.2 * attempt)
+        p.send_signal(signal.SIGINT)
+        err = p.communicate(timeout=120)[1]
+        if p.returncode == 0:
+            continue  # finished before the signal: try a shorter wait
+        if p.returncode != 130 or "resume with --resume" not in err:
+            fail(f"Ctrl-C: exit {p.returncode}, {err!r}")
+        if json.load(open(os.path.join(part, "summary.json")))["status"] != "interrupted":
+            fail("the summary does not say interrupted")
+        ck = os.path.join(tmp, "interrupted.fdc")
+        shutil.copy(os.path.join(part, "checkpoint.fdc"), ck)
+        r = run(["run", src, "-o", part, "--resume", ck, "--quiet"])
+        if r.returncode != 0:
+            fail(r.stderr)
+        outputs_identical(full, part)
+        print(f"interrupted, checkpointed, resumed: identical to the uninterrupted run")
+        return
+    fail("the run always finished before Ctrl-C reached it")
+
+
+def case_checkpoint_errors():
+    tmp = tempfile.mkdtemp()
+    src = scenario_path("cohesive2d.yaml")
+    short = os.path.join(tmp, "short.yaml")
+    with_end(src, short, 0.002)
+    if run(["run", short, "-o", tmp, "--quiet"]).returncode != 0:
+        fail("run failed")
+    good = open(os.path.join(tmp, "checkpoint.fdc"), "rb").read()
+    damaged = {
+        "corrupt": good[:100] + bytes([good[100] ^ 1]) + good[101:],
+        "truncated": good[: len(good) // 2],
+        "version": good[:8] + bytes([9]) + good[9:],
+        "empty": b"",
+    }
+    want = {
+        "corrupt": "checksum mismatch",
+        "truncated": "truncated",
+        "version": "checkpoint format version 9, this fracdem reads version 1",
+        "empty": "not a fracdem checkpoint",
+    }
+    for name, data in damaged.items():
+        path = os.path.join(tmp, name + ".fdc")
+        open(path, "wb").write(data)
+        r = run(["run", src, "-o", os.path.join(tmp, "o"), "--resume", path, "--quiet"])
+        if r.returncode != 2 or want[name] not in r.stderr or not r.stderr.startswith(f"fracdem: error: {path}: "):
+            fail(f"{name} checkpoint: exit {r.returncode}, {r.stderr!r}")
+    # a checkpoint of another scenario
+    r = run(["run", scenario_path("golden", "fig2-short.yaml"), "-o", os.path.join(tmp, "o2"), "--quiet",
+             "--resume", os.path.join(tmp, "checkpoint.fdc")])
+    if r.returncode != 2 or "written for another model" not in r.stderr:
+        fail(f"foreign checkpoint: {r.returncode} {r.stderr!r}")
+    print("damaged and foreign checkpoints refused with exit 2")
+
+
+def case_vtk():
+    """Every frame read back with VTK's own reader matches trajectory.csv."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    tmp = tempfile.mkdtemp()
+    short = os.path.join(tmp, "short.yaml")
+    with_end(scenario_path("cohesive2d.yaml"), short, 0.005)
+    if run(["run", short, "-o", tmp, "--quiet"]).returncode != 0:
+        fail("run failed")
+    rows = read_csv(os.path.join(tmp, "trajectory.csv"))[1:]
+    by_time = {}
+    for r in rows:
+        by_time.setdefault(r[0], []).append([float(v) for v in r[2:8]])
+    times = list(by_time)
+    collection = ET.parse(os.path.join(tmp, "frames.pvd")).getroot()
+    sets = collection.find("Collection").findall("DataSet")
+    if len(sets) != len(times):
+        fail(f"{len(sets)} frames in the collection, {len(times)} in trajectory.csv")
+    for k, ds in enumerate(sets):
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(tmp, ds.get("file")))
+        reader.Update()
+        poly = reader.GetOutput()
+        n = poly.GetNumberOfPoints()
+        if n != 60 or poly.GetNumberOfVerts() != 60:
+            fail(f"frame {k}: {n} points")
+        pts = vtk_to_numpy(poly.GetPoints().GetData())
+        vel = vtk_to_numpy(poly.GetPointData().GetArray("velocity"))
+        ids = vtk_to_numpy(poly.GetPointData().GetArray("id"))
+        rad = vtk_to_numpy(poly.GetPointData().GetArray("radius"))
+        cts = vtk_to_numpy(poly.GetPointData().GetArray("contacts"))
+        want = by_time[times[k]]
+        if abs(float(ds.get("timestep")) - float(times[k])) > 1e-12:
+            fail(f"frame {k}: timestep {ds.get('timestep')} vs {times[k]}")
+        for i in range(n):
+            if ids[i] != i or abs(rad[i] - 0.0014) > 1e-18 or cts[i] < 0:
+                fail(f"frame {k} point {i}: id {ids[i]} radius {rad[i]}")
+            for c in range(3):
+                if abs(pts[i][c] - want[i][c]) > 1e-12 * (1 + abs(want[i][c])) or abs(vel[i][c] - want[i][3 + c]) > 1e-12 * (1 + abs(want[i][3 + c])):
+                    fail(f"frame {k} point {i}: VTK {pts[i]} {vel[i]} vs CSV {want[i]}")
+    print(f"{len(sets)} frames read back with VTK {vtk.vtkVersion.GetVTKVersion()}, matching trajectory.csv")
+
+
+def check_intact(folder, particles=60):
+    """Every file present is complete: CSV rows whole, the collection valid, its frames readable."""
+    import vtk
+    widths = {"trajectory.csv": 8, "energy.csv": 6, "contacts.csv": 5, "clusters.csv": 3}
+    for name, width in widths.items():
+        path = os.path.join(folder, name)
+        if not os.path.exists(path):
+            continue
+        data = open(path).read()
+        if data and not data.endswith("\n"):
+            fail(f"{path}: a partial last line")
+        for r, row in enumerate(csv.reader(data.splitlines())):
+            if len(row) != width:
+                fail(f"{path}:{r + 1}: {len(row)} fields")
+            if r > 0 and name != "contacts.csv" and name != "clusters.csv":
+                [float(v) for v in row]
+    pvd = os.path.join(folder, "frames.pvd")
+    if os.path.exists(pvd):
+        for ds in ET.parse(pvd).getroot().find("Collection").findall("DataSet"):
+            reader = vtk.vtkXMLPolyDataReader()
+            reader.SetFileName(os.path.join(folder, ds.get("file")))
+            reader.Update()
+            if reader.GetOutput().GetNumberOfPoints() != particles:
+                fail(f"{ds.get('file')} unreadable after a kill")
+    for name in ("summary.json",):
+        if os.path.exists(os.path.join(folder, name)):
+            json.load(open(os.path.join(folder, name)))
+
+
+def case_kill():
+    """A run killed at any moment leaves every file it had written intact and parseable."""
+    rng = random.Random(1)
+    src = os.path.join(tempfile.mkdtemp(), "long.yaml")
+    with_end(scenario_path("cohesive2d.yaml"), src, 0.12)
+    for trial in range(4):
+        tmp = tempfile.mkdtemp()
+        p = subprocess.Popen([ARGS.fracdem, "run", src, "-o", tmp, "--quiet"])
+        time.sleep(rng.uniform(0.05, 1.5))
+        p.kill()
+        p.wait()
+        check_intact(tmp)
+        # and a killed run's last checkpoint still resumes
+        if os.path.exists(os.path.join(tmp, "checkpoint.fdc")):
+            ck = os.path.join(tmp, "saved.fdc")
+            shutil.copy(os.path.join(tmp, "checkpoint.fdc"), ck)
+            r = run(["run", src, "-o", tmp, "--resume", ck, "--quiet"])
+            if r.returncode != 0:
+                fail(f"resume after kill: {r.stderr}")
+            check_intact(tmp)
+    print("four runs killed at random moments left intact, parseable files")
+
+
+def case_progress():
+    src = os.path.join(tempfile.mkdtemp(), "p.yaml")
+    with_end(scenario_path("cohesive2d.yaml"), src, 0.004)
+    out = tempfile.mkdtemp()
+    # on a terminal: a live bar
+    pid, fd = pty.fork()
+    if pid == 0:
+        os.execv(ARGS.fracdem, [ARGS.fracdem, "run", src, "-o", out])
+    chunks = []
+    while True:
+        try:
+            r, _, _ = select.select([fd], [], [], 60)
+            if not r:
+                break
+            data = os.read(fd, 4096)
+        except OSError:
+            break
+        if not data:
+            break
+        chunks.append(data)
+    os.waitpid(pid, 0)
+    text = b"".join(chunks).decode(errors="replace")
+    if "\r[" not in text or "ETA" not in text or "particle-steps/s" not in text or "contacts" not in text or "100.0%" not in text:
+        fail(f"no progress bar on a terminal: {text[-300:]!r}")
+    # not a terminal: plain lines; quiet: nothing
+    r = run(["run", src, "-o", out])
+    lines = [l for l in r.stderr.splitlines() if l.startswith("fracdem: ") and "%" in l]
+    if r.returncode != 0 or not lines or "\r" in r.stderr:
+        fail(f"plain progress: {r.stderr!r}")
+    r = run(["run", src, "-o", out, "--quiet"])
+    if r.returncode != 0 or r.stderr or r.stdout:
+        fail(f"--quiet printed {r.stdout!r} {r.stderr!r}")
+    print("progress bar on a terminal, plain lines otherwise, nothing with --quiet")
+
+
+def case_calibrate():
+    for e, a in ((0.5, 0.242), (0.8, 0.102), (0.9, 0.052)):
+        r = run(["calibrate", "--restitution", str(e), "--contact-time", "1e-4", "--mass", "1.35e-5", "--json"])
+        if r.returncode != 0:
+            fail(r.stderr)
+        p = json.loads(r.stdout)
+        if set(p) != {"alpha", "K", "stiffness", "damping", "restitution", "contact_time"}:
+            fail(f"fields: {sorted(p)}")
+        if abs(p["alpha"] - a) > 5e-4 or abs(p["restitution"] - e) > 1e-9 or abs(p["contact_time"] - 1e-4) > 1e-12:
+            fail(f"e = {e}: {p}")
+        if abs(p["damping"] ** p["alpha"] * p["stiffness"] ** (1 - p["alpha"]) - p["K"]) > 1e-9 * p["K"]:
+            fail(f"(stiffness, damping) do not give K: {p}")
+        back = json.loads(run(["calibrate", "--alpha", repr(p["alpha"]), "--stiffness", repr(p["stiffness"]), "--damping",
+                               repr(p["damping"]), "--mass", "1.35e-5", "--json"]).stdout)
+        if abs(back["restitution"] - e) > 1e-9 or abs(back["contact_time"] - 1e-4) > 1e-12:
+            fail(f"reverse: {back}")
+    # a pair: m_eff = m1 m2 / (m1 + m2)
+    one = json.loads(run(["calibrate", "--restitution", "0.8", "--contact-time", "1e-4", "--mass", "0.675e-5", "--json"]).stdout)
+    two = json.loads(run(["calibrate", "--restitution", "0.8", "--contact-time", "1e-4", "--mass", "1.35e-5", "--mass2", "1.35e-5", "--json"]).stdout)
+    if abs(one["K"] - two["K"]) > 1e-12 * one["K"]:
+        fail("--mass2 does not use the effective mass")
+    # permanent cohesion: no contact time
+    r = run(["calibrate", "--alpha", "0.6", "--stiffness", "13339", "--damping", "0.0284", "--mass", "1.35e-5", "--json"])
+    if json.loads(r.stdout)["contact_time"] is not None:
+        fail("a never-ending contact has a contact time")
+    r = run(["calibrate", "--alpha", "0.6", "--stiffness", "13339", "--damping", "0.0284", "--mass", "1.35e-5"])
+    if "never ends" not in r.stdout:
+        fail(r.stdout)
+    for bad in (["calibrate", "--restitution", "1.5", "--contact-time", "1e-4", "--mass", "1"],
+                ["calibrate", "--restitution", "0.5", "--alpha", "0.1", "--mass", "1"],
+                ["calibrate", "--contact-time", "1e-4", "--mass", "1"]):
+        r = run(bad)
+        if r.returncode != 2 or not r.stderr.startswith("fracdem: error: "):
+            fail(f"{bad}: exit {r.returncode} {r.stderr!r}")
+    print("calibrate: both directions, JSON, pairs, cohesion, bad arguments")
+
+
+def case_unstable():
+    tmp = tempfile.mkdtemp()
+    path = os.path.join(tmp, "blowup.yaml")
+    # a soft contact hit hard: the overlap passes half the radius
+    open(path, "w").write("""dimension: 1
+time: {end: 0.01, step: 1.0e-6}
+contact: {law: spring-dashpot, stiffness: 10.0, damping: 0.0}
+walls:
+  - {name: plate, point: [0.0], normal: [1.0]}
+particles:
+  - {radius: 0.001, mass: 1.0e-5, position: [0.0011], velocity: [-50.0]}
+""")
+    r = run(["run", path, "-o", tmp, "--quiet"])
+    if r.returncode != 3 or "unstable" not in r.stderr or "overlaps by" not in r.stderr:
+        fail(f"exit {r.returncode}: {r.stderr!r}")
+    if json.load(open(os.path.join(tmp, "summary.json")))["status"] != "unstable":
+        fail("the summary does not say unstable")
+    check_intact(tmp, particles=1)
+    print("an unstable run stops with exit 3, its outputs intact")
+
+
+def main():
+    global ARGS
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case")
+    ap.add_argument("--fracdem", required=True)
+    ap.add_argument("--root", required=True)
+    ap.add_argument("--update", action="store_true")
+    ARGS = ap.parse_args()
+    ARGS.fracdem, ARGS.root = os.path.abspath(ARGS.fracdem), os.path.abspath(ARGS.root)
+    globals()["case_" + ARGS.case]()
+
+
+if __name__ == "__main__":
+    main()

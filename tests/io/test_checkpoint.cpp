@@ -1,0 +1,80 @@
+// Checkpoints: an exact round trip, and every kind of damage refused with a clear message.
+#include "io/checkpoint.hpp"
+
+#include <gtest/gtest.h>
+
+#include "fracdem/simulation.hpp"
+#include "io/diagnostic.hpp"
+
+namespace fracdem::io {
+namespace {
+
+Compiled cohesive_pair() {
+  Spec s;
+  s.dimension = 2;
+  s.step = 1e-6;
+  s.contact.kind = laws::Kind::Fractional;
+  s.contact.alpha = 0.6;
+  s.contact.contact_time = 1e-4;
+  s.contact.restitution = 0.9;
+  s.walls.push_back({"floor", {0, 0, 0}, {0, 1, 0}, std::nullopt});
+  s.particles.push_back({1e-3, 1e-5, "g", {0, 1.001e-3, 0}, {0, -0.1, 0}});
+  s.particles.push_back({1e-3, 1e-5, "g", {0, 3.2e-3, 0}, {0, -0.2, 0}});
+  return compile(s);
+}
+
+std::string message(const std::string& bytes, const Model& m) {
+  try {
+    decode_checkpoint(bytes, "ck.fdc", m);
+  } catch (const InputError& e) {
+    return format(e.diagnostics.at(0));
+  }
+  return "accepted";
+}
+
+TEST(Checkpoint, RoundTripIsExactAndResumesBitForBit) {
+  const Compiled c = cohesive_pair();
+  ASSERT_TRUE(c.ok());
+  State a = c.state;
+  for (int n = 0; n < 3000; ++n) step(c.model, a);
+  ASSERT_EQ(a.contacts.size(), 2u);
+  ASSERT_TRUE(a.contacts.histories[0].compressed);  // the fast history is active
+  Checkpoint ck{a, {}, 0.0};
+  ck.output.frames = 3, ck.output.frame_times = {0.0, 1e-3, 2e-3}, ck.output.contacts = 123;
+  const std::string bytes = encode_checkpoint(c.model, ck);
+  Checkpoint back = decode_checkpoint(bytes, "ck.fdc", c.model);
+  EXPECT_EQ(encode_checkpoint(c.model, back), bytes);
+  EXPECT_EQ(back.output.frame_times, ck.output.frame_times);
+  // both continue identically
+  State b = back.state;
+  for (int n = 0; n < 3000; ++n) step(c.model, a), step(c.model, b);
+  EXPECT_EQ(encode_checkpoint(c.model, {a, {}, 0.0}), encode_checkpoint(c.model, {b, {}, 0.0}));
+}
+
+TEST(Checkpoint, RefusesDamage) {
+  const Compiled c = cohesive_pair();
+  State a = c.state;
+  for (int n = 0; n < 500; ++n) step(c.model, a);
+  const std::string good = encode_checkpoint(c.model, {a, {}, 0.0});
+  std::string bytes = good;
+  bytes[bytes.size() / 2] ^= 0x20;
+  EXPECT_EQ(message(bytes, c.model), "ck.fdc: checksum mismatch: the checkpoint is corrupt");
+  EXPECT_NE(message(good.substr(0, good.size() - 9), c.model).find("truncated"), std::string::npos);
+  bytes = good;
+  bytes[8] = 7;
+  EXPECT_EQ(message(bytes, c.model), "ck.fdc: checkpoint format version 7, this fracdem reads version 1");
+  EXPECT_EQ(message("not a checkpoint at all, but long enough", c.model),
+            "ck.fdc: not a fracdem checkpoint (wrong magic bytes)");
+  Spec other;
+  other.dimension = 2;
+  other.step = 1e-6;
+  other.contact.kind = laws::Kind::SpringDashpot;
+  other.contact.contact_time = 1e-4;
+  other.contact.restitution = 0.9;
+  other.particles.push_back({1e-3, 1e-5, "g", {0, 0, 0}, {0, 0, 0}});
+  other.particles.push_back({1e-3, 1e-5, "g", {0, 0.01, 0}, {0, 0, 0}});
+  EXPECT_NE(message(good, compile(other).model).find("another model"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fracdem::io
