@@ -33,3 +33,10 @@ format:
 
 clean:
 	@rm -rf $(BUILD_DIR) build-debug build-asan
+
+# the paper's figures from fracdem runs (Fig. 2 so far; docs/img/)
+figures: build
+	@$(BUILD_DIR)/bin/fracdem run examples/fig2/fig2-stack.yaml --quiet
+	@$(BUILD_DIR)/bin/fracdem run examples/fig2/fig2-stack-cohesive.yaml --quiet
+	@/usr/bin/python3 examples/fig2/plot_fig2.py out/fig2 out/fig2-cohesive docs/img/fig2.png
+	@echo "fracdem: wrote docs/img/fig2.png"
