@@ -32,4 +32,5 @@ target_include_directories(fracdem
 # internal headers are used by tests and benchmarks through this target too
 target_include_directories(fracdem PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 find_package(yaml-cpp REQUIRED)
-target_link_libraries(fracdem PUBLIC fmt::fmt PRIVATE yaml-cpp fracdem_warnings)
+find_package(OpenMP REQUIRED)
+target_link_libraries(fracdem PUBLIC fmt::fmt OpenMP::OpenMP_CXX PRIVATE yaml-cpp fracdem_warnings)

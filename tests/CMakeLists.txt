@@ -22,6 +22,7 @@ fracdem_test(test_simulation
   simulation/test_classical_laws.cpp
   simulation/test_events.cpp
   simulation/test_external.cpp
+  simulation/test_threads.cpp
 )
 target_include_directories(test_simulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -167,6 +167,8 @@ struct Model {
   double skin = 0.0;                  // m
   double max_overlap_fraction = 0.5;  // an overlap beyond this fraction of the smaller radius is unstable
   double start_time = 0.0;
+  // execution, not physics: results are the same bits for every value (not in the fingerprint)
+  int threads = 1;
 
   std::size_t size() const { return radius.size(); }
   std::int32_t law_between(std::int32_t i, std::int32_t j) const {

@@ -1,6 +1,7 @@
 // Velocity Verlet (kick-drift-kick) with one force evaluation per step, as in LAMMPS and
 // LIGGGHTS: rate-dependent forces see the half-step velocity. Its path inside a step is
 // x0 + s v0 + s^2/2 a0, on which events are located exactly.
+#include "core/parallel.hpp"
 #include "integrate/integrators.hpp"
 #include "simulation/step_context.hpp"
 
@@ -12,11 +13,11 @@ void verlet_step(const Model& m, State& st, Cache& cache) {
   cache.x0 = st.x;
   cache.v0 = st.v;
   cache.a0.resize(n), cache.vh.resize(n), cache.x1.resize(n), cache.fe0.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  core::parallel_for(n, m.threads, [&](std::size_t i) {
     cache.a0[i] = st.f[i] * m.inv_mass[i];
     cache.vh[i] = st.v[i] + cache.a0[i] * (0.5 * dt);
     cache.x1[i] = st.x[i] + cache.vh[i] * dt;
-  }
+  });
   external_forces(m, t0, st.x, st.v, cache.fe0);
   cache.v1.resize(n);
   const Path path{Path::Kind::Quadratic, dt, &cache.x0, &cache.v0, &cache.a0, nullptr, nullptr};
@@ -39,7 +40,8 @@ void verlet_step(const Model& m, State& st, Cache& cache) {
   if (!released.empty()) event_quadrature(m, st, cache, path);
 
   // the closing kick, then velocities: Verlet gave dt/2 (P0 e0 + P1 e1) to an event contact
-  for (std::size_t i = 0; i < n; ++i) cache.v1[i] = cache.vh[i] + cache.f1[i] * (0.5 * dt * m.inv_mass[i]);
+  core::parallel_for(n, m.threads,
+                     [&](std::size_t i) { cache.v1[i] = cache.vh[i] + cache.f1[i] * (0.5 * dt * m.inv_mass[i]); });
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     StepInfo& in = cache.info[k];
     const Contact& c = contacts[k];
@@ -56,8 +58,8 @@ void verlet_step(const Model& m, State& st, Cache& cache) {
       }
     }
   }
-  double ext = 0.0;
-  for (std::size_t i = 0; i < n; ++i) ext += dot(cache.fe0[i], cache.v0[i]) + dot(cache.fe1[i], cache.v1[i]);
+  const double ext = core::parallel_sum(
+      n, m.threads, [&](std::size_t i) { return dot(cache.fe0[i], cache.v0[i]) + dot(cache.fe1[i], cache.v1[i]); });
   st.external_work += 0.5 * dt * ext;
   finish(m, st, cache);
 }

@@ -1,5 +1,6 @@
 #include "io/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -89,6 +90,7 @@ Loaded load_and_compile(const std::string& path, const std::function<void(const 
 
 RunResult run(const RunOptions& opt) {
   Loaded l = load_and_compile(opt.scenario, opt.warning);
+  l.compiled.model.threads = std::max(1, opt.threads);
   const Scenario& sc = l.scenario;
   const Model& m = l.compiled.model;
   RunResult result;

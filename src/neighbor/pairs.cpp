@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace fracdem::neighbor {
 
 Vec3 separation(const Model& m, const Vec3& xa, const Vec3& xb) {
@@ -95,53 +99,73 @@ void cell_pairs(const Model& m, const std::vector<Vec3>& x, double reach, std::v
   std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
   for (std::int32_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = i;
 
-  std::vector<std::int32_t> neighbours, partners;
-  for (std::int32_t i = 0; i < n; ++i) {
-    const int c0[3] = {cell_coord(x[i], 0), cell_coord(x[i], 1), cell_coord(x[i], 2)};
-    // the distinct cells of the stencil around i's cell
-    neighbours.clear();
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int d[3] = {dx, dy, dz};
-          int c[3];
-          bool inside = true;
-          for (int k = 0; k < 3; ++k) {
-            c[k] = c0[k] + d[k];
-            if (k >= m.dim || cells[k] == 1) {
-              if (d[k] != 0) inside = false;
-              c[k] = 0;
-            } else if (m.domain.periodic[k]) {
-              c[k] = (c[k] + cells[k]) % cells[k];
-            } else if (c[k] < 0 || c[k] >= cells[k]) {
-              inside = false;
+  // each thread takes a contiguous block of i and fills its own list; the blocks are joined in
+  // order, so the result is the same sorted list for any thread count
+  const int threads = n >= 1024 ? std::max(1, m.threads) : 1;
+  std::vector<std::vector<Pair>> blocks(threads);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+#ifdef _OPENMP
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+    const int t = 0, nt = 1;
+#endif
+    const std::int32_t first = static_cast<std::int32_t>(static_cast<std::int64_t>(n) * t / nt);
+    const std::int32_t last = static_cast<std::int32_t>(static_cast<std::int64_t>(n) * (t + 1) / nt);
+    std::vector<Pair>& mine = blocks[t];
+    std::vector<std::int32_t> neighbours, partners;
+    for (std::int32_t i = first; i < last; ++i) {
+      const int c0[3] = {cell_coord(x[i], 0), cell_coord(x[i], 1), cell_coord(x[i], 2)};
+      // the distinct cells of the stencil around i's cell
+      neighbours.clear();
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int d[3] = {dx, dy, dz};
+            int c[3];
+            bool inside = true;
+            for (int k = 0; k < 3; ++k) {
+              c[k] = c0[k] + d[k];
+              if (k >= m.dim || cells[k] == 1) {
+                if (d[k] != 0) inside = false;
+                c[k] = 0;
+              } else if (m.domain.periodic[k]) {
+                c[k] = (c[k] + cells[k]) % cells[k];
+              } else if (c[k] < 0 || c[k] >= cells[k]) {
+                inside = false;
+              }
             }
+            if (inside)
+              neighbours.push_back(
+                  static_cast<std::int32_t>((static_cast<std::int64_t>(c[2]) * cells[1] + c[1]) * cells[0] + c[0]));
           }
-          if (inside)
-            neighbours.push_back(
-                static_cast<std::int32_t>((static_cast<std::int64_t>(c[2]) * cells[1] + c[1]) * cells[0] + c[0]));
+      std::sort(neighbours.begin(), neighbours.end());
+      neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+      partners.clear();
+      for (std::int32_t c : neighbours)
+        for (std::int32_t q = start[c]; q < start[c + 1]; ++q) {
+          const std::int32_t j = order[q];
+          if (j > i && within(m, x, i, j, reach)) partners.push_back(j);
         }
-    std::sort(neighbours.begin(), neighbours.end());
-    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-    partners.clear();
-    for (std::int32_t c : neighbours)
-      for (std::int32_t q = start[c]; q < start[c + 1]; ++q) {
-        const std::int32_t j = order[q];
-        if (j > i && within(m, x, i, j, reach)) partners.push_back(j);
-      }
-    std::sort(partners.begin(), partners.end());
-    for (std::int32_t j : partners) out.push_back({i, j});
+      std::sort(partners.begin(), partners.end());
+      for (std::int32_t j : partners) mine.push_back({i, j});
+    }
   }
+  for (const auto& b : blocks) out.insert(out.end(), b.begin(), b.end());
 }
 
 bool VerletList::update(const Model& m, const std::vector<Vec3>& x, double skin) {
   bool fresh = skin != skin_ || x_built_.size() != x.size();
   if (!fresh) {
     const double limit = 0.25 * skin * skin;  // (skin/2)^2
-    for (std::size_t i = 0; i < x.size() && !fresh; ++i) {
+    const std::size_t n = x.size();
+    int moved = 0;
+#pragma omp parallel for schedule(static) num_threads(m.threads) if (m.threads > 1 && n >= 1024) reduction(| : moved)
+    for (std::size_t i = 0; i < n; ++i) {
       const Vec3 d = separation(m, x_built_[i], x[i]);
-      fresh = dot(d, d) > limit;
+      moved |= dot(d, d) > limit;
     }
+    fresh = moved != 0;
   }
   if (!fresh) return false;
   cell_pairs(m, x, skin, pairs_);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "neighbor/pairs.hpp"
 
 namespace fracdem::detail {
@@ -11,11 +12,11 @@ void external_forces(const Model& m, double t, const std::vector<Vec3>& x, const
                      std::vector<Vec3>& f) {
   const std::size_t n = x.size();
   f.resize(n);
-  for (std::size_t i = 0; i < n; ++i) f[i] = m.gravity * m.mass[i];
+  core::parallel_for(n, m.threads, [&](std::size_t i) { f[i] = m.gravity * m.mass[i]; });
   for (const auto& b : m.body_forces) {
     const Vec3 F = b.at(t);
     if (b.particles.empty())
-      for (std::size_t i = 0; i < n; ++i) f[i] += F;
+      core::parallel_for(n, m.threads, [&](std::size_t i) { f[i] += F; });
     else
       for (auto i : b.particles) f[i] += F;
   }

@@ -1,5 +1,7 @@
 #include "simulation/step_context.hpp"
 
+#include "core/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -91,8 +93,9 @@ void detect_events(const Model& m, State& st, Cache& cache, const Path& p) {
     return [&](double s) { return path_geometry(m, p, t0, c, s).overlap; };
   };
 
-  // contacts alive at t0
-  for (std::size_t k = 0; k < table.size(); ++k) {
+  // contacts alive at t0: each writes only its own record
+  const std::size_t alive = table.size();
+  core::parallel_for(alive, m.threads, [&](std::size_t k) {
     Contact& c = table.contacts[k];
     StepInfo& in = cache.info[k];
     const double d1 = path_geometry(m, p, t0, c, dt).overlap;
@@ -111,7 +114,7 @@ void detect_events(const Model& m, State& st, Cache& cache, const Path& p) {
     } else if (d1 < -eps) {
       in.remove = true;  // separated by more than eps: the end at c.t_end stands
     }
-  }
+  });
 
   // new contacts (eq. 12, 14): candidates from the neighbour structure at the step's end
   const auto& x1 = cache.x1;
@@ -138,29 +141,42 @@ void detect_events(const Model& m, State& st, Cache& cache, const Path& p) {
     st.events.push_back({ContactEvent::Type::Begin, i, j, t0 + s, 0.0, t0 + s});
     ++st.contacts_begun;
   };
-  // the overlap at the step's end first (cheap), the table only for pairs that touch
-  for (const auto& pr : *pairs) {
+  // the overlap at the step's end first (cheap, in parallel), then the table, in pair order,
+  // only for pairs that touch
+  const std::size_t np = pairs->size();
+  cache.flags.assign(np, 0);
+  core::parallel_for(np, m.threads, [&](std::size_t q) {
+    const auto& pr = (*pairs)[q];
     const Vec3 d = neighbor::separation(m, x1[pr.i], x1[pr.j]);
     const double r = m.radius[pr.i] + m.radius[pr.j];
-    if (dot(d, d) < r * r && table.find(pr.i, pr.j) < 0) begin(pr.i, pr.j);
+    cache.flags[q] = dot(d, d) < r * r;
+  });
+  for (std::size_t q = 0; q < np; ++q) {
+    const auto& pr = (*pairs)[q];
+    if (cache.flags[q] && table.find(pr.i, pr.j) < 0) begin(pr.i, pr.j);
   }
   const double t1 = t0 + dt;
   for (std::size_t w = 0; w < m.walls.size(); ++w) {
     const Wall& wl = m.walls[w];
     const Vec3 p1 = wl.point + wl.offset(t1);
     const auto jw = wall_partner(static_cast<std::int32_t>(w));
-    for (std::size_t i = 0; i < m.size(); ++i) {
+    const std::size_t n = m.size();
+    cache.flags.assign(n, 0);
+    core::parallel_for(n, m.threads,
+                       [&](std::size_t i) { cache.flags[i] = m.radius[i] - dot(x1[i] - p1, wl.normal) > 0.0; });
+    for (std::size_t i = 0; i < n; ++i) {
       const auto ii = static_cast<std::int32_t>(i);
-      if (m.radius[i] - dot(x1[i] - p1, wl.normal) > 0.0 && table.find(ii, jw) < 0) begin(ii, jw);
+      if (cache.flags[i] && table.find(ii, jw) < 0) begin(ii, jw);
     }
   }
 }
 
 void event_quadrature(const Model& m, const State& st, Cache& cache, const Path& p) {
   const double dt = m.dt, t0 = st.time;
-  for (std::size_t k = 0; k < st.contacts.size(); ++k) {
+  const std::size_t nc = st.contacts.size();
+  core::parallel_for(nc, m.threads, [&](std::size_t k) {
     StepInfo& in = cache.info[k];
-    if (!in.event) continue;
+    if (!in.event) return;
     const Contact& c = st.contacts.contacts[k];
     in.impulse = in.moment = Vec3{};
     in.work = in.wall_work = 0.0;
@@ -177,7 +193,7 @@ void event_quadrature(const Model& m, const State& st, Cache& cache, const Path&
         in.wall_work += w * P * dot(wl.normal, wl.velocity(t0 + s));
       }
     }
-  }
+  });
 }
 
 std::vector<std::int32_t> end_forces(const Model& m, State& st, Cache& cache, const Path& p, const std::vector<Vec3>& x,
@@ -185,8 +201,10 @@ std::vector<std::int32_t> end_forces(const Model& m, State& st, Cache& cache, co
   const double dt = m.dt, t0 = st.time, t1 = m.start_time + static_cast<double>(st.step + 1) * dt;
   external_forces(m, t1, x, v, cache.fe1);
   cache.f1 = cache.fe1;
-  std::vector<std::int32_t> released;
-  for (std::size_t k = 0; k < st.contacts.size(); ++k) {
+  // each contact's force in parallel (its own record only), then the sums in table order
+  const std::size_t nc = st.contacts.size();
+  cache.cut.assign(nc, 0);
+  core::parallel_for(nc, m.threads, [&](std::size_t k) {
     Contact& c = st.contacts.contacts[k];
     StepInfo& in = cache.info[k];
     in.end = state_geometry(m, x, v, t1, c);
@@ -201,13 +219,19 @@ std::vector<std::int32_t> end_forces(const Model& m, State& st, Cache& cache, co
       in.event = true;
       c.released = Contact::kTension;
       c.t_end = t0 + in.to;
-      released.push_back(static_cast<std::int32_t>(k));
+      cache.cut[k] = 1;
       P = 0.0;
     }
     in.force1 = P;
-    if (P != 0.0) {
-      cache.f1[c.i] -= in.end.e * P;
-      if (c.j >= 0) cache.f1[c.j] += in.end.e * P;
+  });
+  std::vector<std::int32_t> released;
+  for (std::size_t k = 0; k < nc; ++k) {
+    const Contact& c = st.contacts.contacts[k];
+    const StepInfo& in = cache.info[k];
+    if (cache.cut[k]) released.push_back(static_cast<std::int32_t>(k));
+    if (in.force1 != 0.0) {
+      cache.f1[c.i] -= in.end.e * in.force1;
+      if (c.j >= 0) cache.f1[c.j] += in.end.e * in.force1;
     }
   }
   return released;
@@ -216,10 +240,14 @@ std::vector<std::int32_t> end_forces(const Model& m, State& st, Cache& cache, co
 void finish(const Model& m, State& st, Cache& cache) {
   const double dt = m.dt;
   ContactTable& table = st.contacts;
-  // stability, before anything is committed
-  for (std::size_t i = 0; i < m.size(); ++i) {
+  // stability, before anything is committed (the check in parallel, the report for the first)
+  cache.flags.assign(m.size(), 0);
+  core::parallel_for(m.size(), m.threads, [&](std::size_t i) {
     const Vec3 &x = cache.x1[i], &v = cache.v1[i];
-    if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z))
+    cache.flags[i] = !std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+  });
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    if (cache.flags[i])
       throw UnstableError(fmt::format("particle {} has a non-finite position or velocity at t = {} s (step too large?)",
                                       i, st.time + dt));
   }
@@ -233,8 +261,9 @@ void finish(const Model& m, State& st, Cache& cache) {
                       c.i, c.j < 0 ? "wall:" + m.walls[wall_of(c.j)].name : std::to_string(c.j),
                       cache.info[k].end.overlap, st.time + dt, m.max_overlap_fraction, r));
   }
-  // commit every history and law state at t0 + dt
-  for (std::size_t k = 0; k < table.size(); ++k) {
+  // commit every history and law state at t0 + dt (each its own), then the work in table order
+  const std::size_t nc = table.size();
+  core::parallel_for(nc, m.threads, [&](std::size_t k) {
     Contact& c = table.contacts[k];
     const StepInfo& in = cache.info[k];
     if (c.history >= 0 && dt - in.h0 > 0.0)
@@ -243,8 +272,10 @@ void finish(const Model& m, State& st, Cache& cache) {
     c.force = in.force1;
     c.max_overlap = std::max(c.max_overlap, c.overlap);
     c.peak = std::max(c.peak, c.overlap);
-    st.contact_work += in.work;
-    st.external_work += in.wall_work;
+  });
+  for (std::size_t k = 0; k < nc; ++k) {
+    st.contact_work += cache.info[k].work;
+    st.external_work += cache.info[k].wall_work;
   }
   // confirmed ends, from the back so that the swap-removal keeps the indices still to visit
   for (std::size_t k = table.size(); k-- > 0;) {
@@ -254,7 +285,8 @@ void finish(const Model& m, State& st, Cache& cache) {
     ++st.contacts_ended;
     table.remove(static_cast<std::int32_t>(k));
   }
-  for (std::size_t i = 0; i < m.size(); ++i) st.x[i] = neighbor::wrap(m, cache.x1[i]);
+  const std::size_t n = m.size();
+  core::parallel_for(n, m.threads, [&](std::size_t i) { st.x[i] = neighbor::wrap(m, cache.x1[i]); });
   st.v = cache.v1;
   st.f = cache.f1;
   ++st.step;

@@ -48,15 +48,21 @@ struct StepInfo {
   Vec3 moment;             // int (dt - s) P e dt, N s^2 (its effect on the end position)
   double work = 0.0;       // int P d(overlap), J
   double wall_work = 0.0;  // int P n.u dt for a moving wall (external work), J
-  Vec3 stage[4];           // RK4: P e at each stage
-  double stage_work[4] = {0, 0, 0, 0}, stage_wall[4] = {0, 0, 0, 0};
+};
+
+/// RK4's samples of one contact's force at its four stages.
+struct StageRecord {
+  Vec3 force[4];                                          // P e
+  double work[4] = {0, 0, 0, 0}, wall[4] = {0, 0, 0, 0};  // P rate, P n.u
 };
 
 struct Cache {
   neighbor::VerletList list;
   std::vector<neighbor::Pair> pairs;
   std::vector<StepInfo> info;
+  std::vector<StageRecord> stages;  // RK4 only
   std::vector<Vec3> x0, v0, a0, x1, v1, vh, f1, fe0, fe1;
+  std::vector<std::uint8_t> flags, cut;  // scratch flags (per candidate pair, particle) and per contact
 };
 
 /// Geometry of contact c on the path at s.

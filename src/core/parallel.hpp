@@ -1,0 +1,52 @@
+#pragma once
+// Loops over particles or contacts whose iterations write disjoint data: run on `threads` OpenMP
+// threads when asked and worth it, as a plain loop otherwise (no runtime call at all). Anything
+// whose order matters (sums, table edits) stays outside, in a fixed order: results are the same
+// bits for every thread count.
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace fracdem::core {
+
+/// Below this many iterations one thread does the work: a parallel region costs microseconds.
+constexpr std::size_t kParallelMin = 256;
+
+template <class F>
+void parallel_for(std::size_t n, int threads, F&& body) {
+  if (threads <= 1 || n < kParallelMin) {
+    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
+  }
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) body(i);
+}
+
+/// sum_i term(i) for i < n, in blocks of a fixed size added in a fixed order: the same bits for
+/// every thread count.
+template <class F>
+double parallel_sum(std::size_t n, int threads, F&& term) {
+  constexpr std::size_t kBlock = 1024;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  if (blocks <= 1 || threads <= 1) {
+    double total = 0.0;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      double s = 0.0;
+      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) s += term(i);
+      total += s;
+    }
+    return total;
+  }
+  std::vector<double> partial(blocks, 0.0);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double s = 0.0;
+    for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) s += term(i);
+    partial[b] = s;
+  }
+  double total = 0.0;
+  for (double s : partial) total += s;
+  return total;
+}
+
+}  // namespace fracdem::core
