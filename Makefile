@@ -27,6 +27,7 @@ bench: build
 	@cmake --build --preset $(PRESET) -j $(JOBS) --target benchmarks
 	@$(BUILD_DIR)/bin/bench-fractional --benchmark_min_time=0.2
 	@$(BUILD_DIR)/bin/bench-engine
+	@bench/peers/run.sh
 
 format:
 	@find include src apps tests bench examples -name '*.[ch]pp' | xargs clang-format -i

@@ -352,16 +352,25 @@ Compiled compile(const Spec& spec) {
         ck.bad(fmt::format("particles[{}].position", i),
                fmt::format("particle {} is behind wall '{}' (its centre is {} m on the wrong side)", i, m.walls[w].name,
                            -dist));
-      else if (dist < m.radius[i])
+      else if (dist < m.radius[i] - m.eps)  // touching to within eps is touching
         ck.bad(fmt::format("particles[{}].position", i),
                fmt::format("particle {} overlaps wall '{}' by {} m at the start (move it at least {} m from the plane)",
                            i, m.walls[w].name, m.radius[i] - dist, m.radius[i]));
     }
   }
-  for (const auto& [i, j, overlap] : detail::initial_overlaps(m, s.x))
-    ck.bad(fmt::format("particles[{}].position", j),
-           fmt::format("particles {} and {} overlap by {} m at the start (contacts must begin during the run)", i, j,
-                       overlap));
+  // overlaps within eps are touching (a lattice of spacing one diameter has them by rounding);
+  // beyond, the first few are named and the rest counted
+  std::size_t overlaps = 0;
+  constexpr std::size_t kNamed = 10;
+  for (const auto& [i, j, overlap] : detail::initial_overlaps(m, s.x)) {
+    if (overlap <= m.eps) continue;
+    if (++overlaps <= kNamed)
+      ck.bad(fmt::format("particles[{}].position", j),
+             fmt::format("particles {} and {} overlap by {} m at the start (contacts must begin during the run)", i, j,
+                         overlap));
+  }
+  if (overlaps > kNamed)
+    ck.bad("particles", fmt::format("{} more overlapping pairs at the start ({} in all)", overlaps - kNamed, overlaps));
   if (!out.ok()) return out;
 
   // the step against the shortest contact time the laws imply

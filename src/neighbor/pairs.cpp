@@ -11,26 +11,6 @@
 
 namespace fracdem::neighbor {
 
-Vec3 separation(const Model& m, const Vec3& xa, const Vec3& xb) {
-  Vec3 d = xb - xa;
-  for (int k = 0; k < m.dim; ++k) {
-    if (!m.domain.periodic[k]) continue;
-    const double len = m.domain.upper[k] - m.domain.lower[k];
-    d[k] -= len * std::round(d[k] / len);
-  }
-  return d;
-}
-
-Vec3 wrap(const Model& m, Vec3 x) {
-  for (int k = 0; k < m.dim; ++k) {
-    if (!m.domain.periodic[k]) continue;
-    const double lo = m.domain.lower[k], len = m.domain.upper[k] - lo;
-    x[k] -= len * std::floor((x[k] - lo) / len);
-    if (x[k] >= lo + len) x[k] = lo;  // rounding of the subtraction
-  }
-  return x;
-}
-
 namespace {
 bool within(const Model& m, const std::vector<Vec3>& x, std::int32_t i, std::int32_t j, double reach) {
   const Vec3 d = separation(m, x[i], x[j]);

@@ -92,6 +92,21 @@ TEST(Compile, RejectsBadGeometryByParticle) {
   expect_problem(s, "particles[0].position", "beyond dimension 1");
 }
 
+// A lattice of spacing one diameter touches by rounding: overlaps within eps are touching, and
+// many real overlaps are named up to ten, then counted.
+TEST(Compile, TouchingWithinEpsIsAllowedAndManyOverlapsAreCounted) {
+  Spec s = good();
+  s.walls.clear();
+  s.particles.clear();
+  for (int i = 0; i < 30; ++i)
+    s.particles.push_back({0.0014, 1.35e-5, "grain", {i * 0.0028 * (1 - 1e-16), 0, 0}, {0, 0, 0}});
+  EXPECT_TRUE(compile(s).ok());
+  for (auto& p : s.particles) p.position.x *= 0.9;
+  const Compiled c = compile(s);
+  ASSERT_EQ(c.problems.size(), 11u);
+  EXPECT_EQ(c.problems[10].what, "19 more overlapping pairs at the start (29 in all)");
+}
+
 TEST(Compile, RejectsUnknownNamesWithASuggestion) {
   Spec s = good();
   s.materials = {{"grain", 1175.0}};
