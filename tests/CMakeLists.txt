@@ -6,6 +6,7 @@ function(fracdem_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE fracdem GTest::gtest GTest::gtest_main fracdem_warnings)
   target_compile_definitions(${name} PRIVATE FRACDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -24,7 +25,6 @@ fracdem_test(test_simulation
   simulation/test_external.cpp
   simulation/test_threads.cpp
 )
-target_include_directories(test_simulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 fracdem_test(test_engine
   model/test_compile.cpp

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "fracdem/simulation.hpp"
+#include "support/impact.hpp"
 
 namespace fracdem {
 namespace {
@@ -55,21 +56,12 @@ TEST(Calibrate, SimulatedCollisionsMeetTheTargets) {
     for (bool pair : {false, true}) {
       const double m_eff = pair ? 0.5 * m : m;
       const auto p = calibrate_fractional(e, tc, m_eff);
-      Spec s;
-      s.dimension = 1;
-      s.step = tc / 100;
-      s.contact.kind = laws::Kind::Fractional;
-      s.contact.alpha = p.alpha;
-      s.contact.stiffness = p.stiffness;
-      s.contact.damping = p.damping;
-      const double gap = v0 * s.step * 7.61;
-      if (pair) {
-        s.particles.push_back({r, m, "g", {0, 0, 0}, {0.5 * v0, 0, 0}});
-        s.particles.push_back({r, m, "g", {2 * r + gap, 0, 0}, {-0.5 * v0, 0, 0}});
-      } else {
-        s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
-        s.particles.push_back({r, m, "g", {r + gap, 0, 0}, {-v0, 0, 0}});
-      }
+      LawSpec law;
+      law.kind = laws::Kind::Fractional;
+      law.alpha = p.alpha;
+      law.stiffness = p.stiffness;
+      law.damping = p.damping;
+      const Spec s = testing::binary_contact(law, tc / 100, pair, IntegratorKind::Verlet, r, m, v0, 0.61);
       const Compiled c = compile(s);
       ASSERT_TRUE(c.ok());
       State st = c.state;

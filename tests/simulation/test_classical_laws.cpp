@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "fracdem/simulation.hpp"
+#include "support/impact.hpp"
 
 namespace fracdem {
 namespace {
@@ -19,20 +20,7 @@ struct Collision {
 // one particle on a wall (pair = false) or two head-on (pair = true), the contact beginning
 // 0.37 dt into a step; returns the located duration, the restitution and the largest force
 Collision collide(const LawSpec& law, double dt, bool pair, IntegratorKind integ = IntegratorKind::Verlet) {
-  Spec s;
-  s.dimension = 1;
-  s.step = dt;
-  s.integrator = integ;
-  s.contact = law;
-  const double gap = kSpeed * dt * 10.37;
-  if (pair) {
-    s.particles.push_back({kRadius, kMass, "grain", {0, 0, 0}, {0.5 * kSpeed, 0, 0}});
-    s.particles.push_back({kRadius, kMass, "grain", {2 * kRadius + gap, 0, 0}, {-0.5 * kSpeed, 0, 0}});
-  } else {
-    s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
-    s.particles.push_back({kRadius, kMass, "grain", {kRadius + gap, 0, 0}, {-kSpeed, 0, 0}});
-  }
-  const Compiled c = compile(s);
+  const Compiled c = compile(testing::binary_contact(law, dt, pair, integ, kRadius, kMass, kSpeed));
   EXPECT_TRUE(c.ok()) << (c.problems.empty() ? "" : c.problems[0].where + ": " + c.problems[0].what);
   State st = c.state;
   Collision r;

@@ -31,24 +31,14 @@ struct Outcome {
 
 // `pair`: two equal particles approaching at v0/2 each (m_eff = m/2) instead of one on a wall.
 Outcome simulate(double a, IntegratorKind integ, fractional::Scheme scheme, double dt, bool pair, double run_for) {
-  Spec s;
-  s.dimension = 1;
-  s.step = dt;
-  s.integrator = integ;
-  s.contact.kind = laws::Kind::Fractional;
-  s.contact.alpha = a;
-  s.contact.stiffness = stiffness();
-  s.contact.damping = damping();
-  s.contact.history = scheme;
+  LawSpec law;
+  law.kind = laws::Kind::Fractional;
+  law.alpha = a;
+  law.stiffness = stiffness();
+  law.damping = damping();
+  law.history = scheme;
+  const Compiled c = compile(testing::binary_contact(law, dt, pair, integ, kRadius, kMass, kSpeed));
   const double gap = kSpeed * dt * 10.37;  // the contact begins 0.37 dt into a step
-  if (pair) {
-    s.particles.push_back({kRadius, kMass, "grain", {0.0, 0, 0}, {0.5 * kSpeed, 0, 0}});
-    s.particles.push_back({kRadius, kMass, "grain", {2 * kRadius + gap, 0, 0}, {-0.5 * kSpeed, 0, 0}});
-  } else {
-    s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
-    s.particles.push_back({kRadius, kMass, "grain", {kRadius + gap, 0, 0}, {-kSpeed, 0, 0}});
-  }
-  const Compiled c = compile(s);
   EXPECT_TRUE(c.ok()) << (c.problems.empty() ? "" : c.problems[0].what);
   const double m_eff = pair ? 0.5 * kMass : kMass;
   const double K = std::pow(damping(), a) * std::pow(stiffness(), 1.0 - a);
@@ -153,20 +143,14 @@ TEST(Impact, NoTensionEndsWhereTheForceVanishes) {
     const double tp = 0.5 * (lo + hi);
     const double e = -fractional::mittag_leffler(al, 1.0, -lambda * std::pow(tp, al));
     for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
-      Spec s;
-      s.dimension = 1;
       const double dt = kTc / 100;
-      s.step = dt;
-      s.integrator = integ;
-      s.contact.kind = laws::Kind::Fractional;
-      s.contact.alpha = a;
-      s.contact.stiffness = stiffness();
-      s.contact.damping = damping();
-      s.contact.no_tension = true;
-      s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
-      const double gap = kSpeed * dt * 10.37;
-      s.particles.push_back({kRadius, kMass, "grain", {kRadius + gap, 0, 0}, {-kSpeed, 0, 0}});
-      const Compiled c = compile(s);
+      LawSpec law;
+      law.kind = laws::Kind::Fractional;
+      law.alpha = a;
+      law.stiffness = stiffness();
+      law.damping = damping();
+      law.no_tension = true;
+      const Compiled c = compile(testing::binary_contact(law, dt, false, integ, kRadius, kMass, kSpeed));
       ASSERT_TRUE(c.ok());
       State st = c.state;
       double t_begin = 0, t_end = -1, min_force = 0;

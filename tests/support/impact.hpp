@@ -10,6 +10,27 @@
 
 namespace fracdem::testing {
 
+/// A one-dimensional binary contact: one particle (radius r, mass m) moving at v0 onto a plate
+/// at x = 0, or (`pair`) two of them approaching at v0/2 each (m_eff = m/2). The contact begins
+/// `phase` of a step into the 11th step, so that t* = 10 + phase steps, inside a step.
+inline Spec binary_contact(const LawSpec& law, double dt, bool pair, IntegratorKind integ, double r, double m,
+                           double v0, double phase = 0.37) {
+  Spec s;
+  s.dimension = 1;
+  s.step = dt;
+  s.integrator = integ;
+  s.contact = law;
+  const double gap = v0 * dt * (10.0 + phase);
+  if (pair) {
+    s.particles.push_back({r, m, "grain", {0, 0, 0}, {0.5 * v0, 0, 0}});
+    s.particles.push_back({r, m, "grain", {2 * r + gap, 0, 0}, {-0.5 * v0, 0, 0}});
+  } else {
+    s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
+    s.particles.push_back({r, m, "grain", {r + gap, 0, 0}, {-v0, 0, 0}});
+  }
+  return s;
+}
+
 struct ExactImpact {
   double a, lambda, v0;
   double overlap(double tau) const {
