@@ -83,8 +83,7 @@ void cell_pairs(const Model& m, const std::vector<Vec3>& x, double reach, std::v
   // order, so the result is the same sorted list for any thread count
   const int threads = n >= 1024 ? std::max(1, m.threads) : 1;
   std::vector<std::vector<Pair>> blocks(threads);
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
+  const auto search = [&]() {
 #ifdef _OPENMP
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
 #else
@@ -130,6 +129,12 @@ void cell_pairs(const Model& m, const std::vector<Vec3>& x, double reach, std::v
       std::sort(partners.begin(), partners.end());
       for (std::int32_t j : partners) mine.push_back({i, j});
     }
+  };
+  if (threads > 1) {
+#pragma omp parallel num_threads(threads)
+    search();
+  } else {
+    search();  // no runtime call at all on one thread
   }
   for (const auto& b : blocks) out.insert(out.end(), b.begin(), b.end());
 }
@@ -139,13 +144,18 @@ bool VerletList::update(const Model& m, const std::vector<Vec3>& x, double skin)
   if (!fresh) {
     const double limit = 0.25 * skin * skin;  // (skin/2)^2
     const std::size_t n = x.size();
-    int moved = 0;
-#pragma omp parallel for schedule(static) num_threads(m.threads) if (m.threads > 1 && n >= 1024) reduction(| : moved)
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto moved = [&](std::size_t i) {
       const Vec3 d = separation(m, x_built_[i], x[i]);
-      moved |= dot(d, d) > limit;
+      return dot(d, d) > limit;
+    };
+    if (m.threads <= 1 || n < 1024) {
+      for (std::size_t i = 0; i < n && !fresh; ++i) fresh = moved(i);
+    } else {
+      int any = 0;
+#pragma omp parallel for schedule(static) num_threads(m.threads) reduction(| : any)
+      for (std::size_t i = 0; i < n; ++i) any |= moved(i);
+      fresh = any != 0;
     }
-    fresh = moved != 0;
   }
   if (!fresh) return false;
   cell_pairs(m, x, skin, pairs_);
