@@ -18,6 +18,7 @@ add_library(fracdem STATIC
   simulation/step.cpp
   simulation/diagnostics.cpp
   io/scenario.cpp
+  io/scenario_generate.cpp
   io/generate.cpp
   io/particles_csv.cpp
   io/files.cpp

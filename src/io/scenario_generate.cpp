@@ -1,0 +1,205 @@
+// Bulk particles in scenarios: lattices, random packings and particle files (docs/scenario.md).
+#include <filesystem>
+
+#include "io/generate.hpp"
+#include "io/particles_csv.hpp"
+#include "io/scenario_parser.hpp"
+
+namespace fracdem::io::detail {
+
+// a radius: a number, or {uniform: [min, max]}
+std::function<double(std::mt19937_64&)> Parser::radius_of(const YAML::Node& n, const std::string& path) {
+  if (n.IsMap()) {
+    note(path, n);
+    if (!mapping(n, path, {"uniform"}) || !n["uniform"] || !n["uniform"].IsSequence() || n["uniform"].size() != 2) {
+      error(n, fmt::format("{} must be a number or {{uniform: [min, max]}}", path));
+      return nullptr;
+    }
+    const double lo = number(n["uniform"][0], path).value_or(0.0), hi = number(n["uniform"][1], path).value_or(0.0);
+    if (!(lo > 0.0 && hi >= lo)) {
+      error(n, fmt::format("{}: uniform radii need 0 < min <= max, got [{}, {}]", path, lo, hi));
+      return nullptr;
+    }
+    return [lo, hi](std::mt19937_64& rng) { return lo + (hi - lo) * uniform01(rng); };
+  }
+  const auto r = number(n, path);
+  if (!r) return nullptr;
+  return [v = *r](std::mt19937_64&) { return v; };
+}
+
+void Parser::generate(const YAML::Node& g, const std::string& path) {
+  note(path, g);
+  if (!mapping(g, path, {"lattice", "random", "file", "particle", "velocity"})) return;
+  const int kinds = (g["lattice"] ? 1 : 0) + (g["random"] ? 1 : 0) + (g["file"] ? 1 : 0);
+  if (kinds != 1) {
+    error(g, fmt::format("{} needs exactly one of lattice, random or file", path));
+    return;
+  }
+  Spec& s = sc.spec;
+  const std::size_t first = s.particles.size();
+  if (g["file"]) {
+    if (g["particle"] || g["velocity"])
+      error(g, fmt::format("{}: a file gives radius, mass and velocity itself", path));
+    const auto name = text(g["file"], path + ".file");
+    if (!name) return;
+    const std::filesystem::path base = std::filesystem::path(file).parent_path();
+    const std::string csv = (base / *name).string();
+    if (!std::filesystem::exists(csv)) {
+      error(g["file"], fmt::format("{}.file: cannot read the particles file '{}' (looked for {})", path, *name, csv),
+            path);
+      return;
+    }
+    try {
+      for (auto& p : read_particles_csv(csv, dim)) s.particles.push_back(p);
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics) errors.push_back(d);
+      flagged.push_back(path);
+    }
+    sc.generated.push_back({first, s.particles.size(), at(g)});
+    return;
+  }
+  // a template particle
+  ParticleSpec proto;
+  std::function<double(std::mt19937_64&)> radius;
+  const YAML::Node pt = g["particle"];
+  if (!pt) {
+    error(g, fmt::format("{} needs particle: {{radius, mass or material with density}}", path));
+    return;
+  }
+  note(path + ".particle", pt);
+  if (!mapping(pt, path + ".particle", {"material", "radius", "mass"})) return;
+  if (pt["material"]) proto.material = text(pt["material"], path + ".particle.material").value_or("default");
+  proto.mass = number(pt, "mass", path + ".particle.mass");
+  if (pt["radius"])
+    radius = radius_of(pt["radius"], path + ".particle.radius");
+  else
+    error(pt, fmt::format("{}.particle has no radius", path));
+  if (!radius) return;
+  // velocities
+  std::function<Vec3(std::mt19937_64&)> velocity = [](std::mt19937_64&) { return Vec3{}; };
+  std::uint64_t vseed = 1;
+  if (const YAML::Node v = g["velocity"]) {
+    note(path + ".velocity", v);
+    if (!mapping(v, path + ".velocity", {"uniform", "normal", "value", "seed"})) return;
+    if (v["seed"]) vseed = static_cast<std::uint64_t>(integer(v["seed"], path + ".velocity.seed").value_or(1));
+    const int d = dim;
+    const int given = (v["uniform"] ? 1 : 0) + (v["normal"] ? 1 : 0) + (v["value"] ? 1 : 0);
+    if (given != 1) {
+      error(v, fmt::format("{}.velocity needs exactly one of uniform: [min, max], normal: sigma, value: [v...]", path));
+      return;
+    }
+    if (v["uniform"]) {
+      const YAML::Node u = v["uniform"];
+      if (!u.IsSequence() || u.size() != 2) {
+        error(u, fmt::format("{}.velocity.uniform must be [min, max] (m/s, per component)", path));
+        return;
+      }
+      const double lo = number(u[0], path + ".velocity.uniform").value_or(0.0);
+      const double hi = number(u[1], path + ".velocity.uniform").value_or(0.0);
+      velocity = [lo, hi, d](std::mt19937_64& rng) {
+        Vec3 r;
+        for (int k = 0; k < d; ++k) r[k] = lo + (hi - lo) * uniform01(rng);
+        return r;
+      };
+    } else if (v["normal"]) {
+      const double sigma = number(v["normal"], path + ".velocity.normal").value_or(0.0);
+      velocity = [sigma, d](std::mt19937_64& rng) {
+        Vec3 r;
+        for (int k = 0; k < d; ++k) r[k] = sigma * normal01(rng);
+        return r;
+      };
+    } else {
+      const Vec3 value = vector(v["value"], path + ".velocity.value").value_or(Vec3{});
+      velocity = [value](std::mt19937_64&) { return value; };
+    }
+  }
+  std::mt19937_64 vrng(vseed);
+  std::vector<Vec3> sites;
+  std::vector<double> radii;
+  if (const YAML::Node lat = g["lattice"]) {
+    note(path + ".lattice", lat);
+    if (!mapping(lat, path + ".lattice", {"kind", "spacing", "counts", "origin"})) return;
+    const LatticeKind kind =
+        lat["kind"] ? choice<LatticeKind>(lat["kind"], path + ".lattice.kind",
+                                          {{"cubic", LatticeKind::Cubic}, {"hexagonal", LatticeKind::Hexagonal}})
+                          .value_or(LatticeKind::Cubic)
+                    : LatticeKind::Cubic;
+    const auto spacing = number(lat, "spacing", path + ".lattice.spacing");
+    if (!spacing || !(*spacing > 0.0)) {
+      error(lat, fmt::format("{}.lattice needs a positive spacing (m)", path));
+      return;
+    }
+    std::vector<std::int64_t> counts;
+    const YAML::Node c = lat["counts"];
+    if (!c || !c.IsSequence() || static_cast<int>(c.size()) != dim) {
+      error(c ? c : lat, fmt::format("{}.lattice.counts must be a list of {} positive integers", path, dim));
+      return;
+    }
+    double total = 1.0;
+    for (int k = 0; k < dim; ++k) {
+      counts.push_back(integer(c[k], path + ".lattice.counts").value_or(0));
+      if (counts.back() < 1) {
+        error(c[k], fmt::format("{}.lattice.counts[{}] must be at least 1", path, k));
+        return;
+      }
+      total *= static_cast<double>(counts.back());
+    }
+    if (total > 5e7) {
+      error(c, fmt::format("{}.lattice would make {} particles; at most 5e7 per generator", path, total));
+      return;
+    }
+    const Vec3 origin = lat["origin"] ? vector(lat["origin"], path + ".lattice.origin").value_or(Vec3{}) : Vec3{};
+    sites = lattice_sites(kind, *spacing, counts, origin, dim);
+    std::mt19937_64 rrng(vseed ^ 0x9e3779b97f4a7c15ull);
+    for (std::size_t q = 0; q < sites.size(); ++q) radii.push_back(radius(rrng));
+  } else {
+    const YAML::Node rnd = g["random"];
+    note(path + ".random", rnd);
+    if (!mapping(rnd, path + ".random", {"region", "count", "seed", "attempts"})) return;
+    const YAML::Node region = rnd["region"];
+    if (!region || !mapping(region, path + ".random.region", {"lower", "upper"}) || !region["lower"] ||
+        !region["upper"]) {
+      error(region ? region : rnd, fmt::format("{}.random needs region: {{lower: [...], upper: [...]}}", path));
+      return;
+    }
+    const auto lo = vector(region["lower"], path + ".random.region.lower");
+    const auto hi = vector(region["upper"], path + ".random.region.upper");
+    const auto count = rnd["count"] ? integer(rnd["count"], path + ".random.count") : std::nullopt;
+    if (!count || *count < 1 || *count > 50000000) {
+      error(rnd["count"] ? rnd["count"] : rnd, fmt::format("{}.random needs count: a positive integer", path));
+      return;
+    }
+    if (!lo || !hi) return;
+    const std::uint64_t seed =
+        rnd["seed"] ? static_cast<std::uint64_t>(integer(rnd["seed"], path + ".random.seed").value_or(1)) : 1;
+    const int attempts =
+        rnd["attempts"] ? static_cast<int>(integer(rnd["attempts"], path + ".random.attempts").value_or(2000)) : 2000;
+    std::mt19937_64 rng(seed);
+    for (std::int64_t q = 0; q < *count; ++q) radii.push_back(radius(rng));
+    for (int k = 0; k < dim; ++k)
+      if (!((*hi)[k] > (*lo)[k])) {
+        error(region, fmt::format("{}.random.region: upper must exceed lower on axis {}", path, k));
+        return;
+      }
+    std::vector<Vec3> fixed_x;
+    std::vector<double> fixed_r;
+    for (const auto& p : s.particles) fixed_x.push_back(p.position), fixed_r.push_back(p.radius);
+    sites = random_packing(radii, *lo, *hi, dim, rng, fixed_x, fixed_r, attempts);
+    if (static_cast<std::int64_t>(sites.size()) < *count) {
+      error(rnd, fmt::format("{}.random placed only {} of {} particles without overlap in its region (make the region "
+                             "larger, the count smaller, or raise attempts)",
+                             path, sites.size(), *count));
+      return;
+    }
+  }
+  for (std::size_t q = 0; q < sites.size(); ++q) {
+    ParticleSpec p = proto;
+    p.radius = radii[q];
+    p.position = sites[q];
+    p.velocity = velocity(vrng);
+    s.particles.push_back(p);
+  }
+  sc.generated.push_back({first, s.particles.size(), at(g)});
+}
+
+}  // namespace fracdem::io::detail
