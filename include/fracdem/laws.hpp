@@ -13,7 +13,7 @@ enum class Kind : std::uint8_t { Fractional, SpringDashpot, Hertz, WaltonBraun }
 /// Fractional law (eq. 5): P = K D^a delta, K = c^a k^(1-a). The Caputo derivative comes from
 /// the contact's history (fractional/caputo.hpp).
 struct Fractional {
-  double K;  // N / m s^a... precisely N s^a / m
+  double K;  // c^a k^(1-a), N s^a / m
   double force(double caputo_derivative) const { return K * caputo_derivative; }
 };
 
