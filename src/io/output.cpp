@@ -11,7 +11,7 @@ namespace {
 std::string frame_name(std::int64_t k) { return fmt::format("vtk/frame_{:06d}.vtp", k); }
 }  // namespace
 
-Outputs::Outputs(const Scenario& sc, const Model& m, const std::string& directory, const OutputRecord* resume)
+Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputRecord* resume)
     : sc_(sc), dir_(directory) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -42,7 +42,6 @@ Outputs::Outputs(const Scenario& sc, const Model& m, const std::string& director
     replace_file(path("frames.pvd"), pvd_collection(frames));
     collection_frames_ = frames.size();
   }
-  (void)m;
 }
 
 double Outputs::next_frame_time() const {

@@ -24,7 +24,7 @@ struct OutputRecord {
 class Outputs {
  public:
   /// Create (or, with `resume`, reopen and cut back to the record) the files in `directory`.
-  Outputs(const Scenario& sc, const Model& m, const std::string& directory, const OutputRecord* resume);
+  Outputs(const Scenario& sc, const std::string& directory, const OutputRecord* resume);
 
   /// The next frame's time: start + frames * every.
   double next_frame_time() const;

@@ -62,6 +62,13 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
   replace_file(path, json);
 }
 
+// contacts touching now (the progress line: no need for the full diagnostics' clusters)
+std::int64_t touching(const State& st) {
+  std::int64_t n = 0;
+  for (const auto& c : st.contacts.contacts) n += c.released == Contact::kTouching;
+  return n;
+}
+
 }  // namespace
 
 Loaded load_and_compile(const std::string& path, const std::function<void(const Diagnostic&)>& warning) {
@@ -111,7 +118,7 @@ RunResult run(const RunOptions& opt) {
   } else {
     st = l.compiled.state;
   }
-  Outputs out(sc, m, result.directory, resuming ? &record : nullptr);
+  Outputs out(sc, result.directory, resuming ? &record : nullptr);
   if (!resuming) out.write_frame(m, st);
 
   const auto checkpoint = [&]() {
@@ -135,7 +142,7 @@ RunResult run(const RunOptions& opt) {
       if (opt.progress && result.steps % 256 == 0) {
         pr.time = st.time, pr.steps = result.steps;
         pr.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
-        pr.contacts = diagnostics(m, st).contacts;
+        pr.contacts = touching(st);
         opt.progress(pr);
       }
       if (opt.interrupt && opt.interrupt->load()) {
@@ -157,7 +164,7 @@ RunResult run(const RunOptions& opt) {
   write_summary((fs::path(result.directory) / "summary.json").string(), sc, m, st, result);
   if (opt.progress) {
     pr.time = st.time, pr.steps = result.steps, pr.loop_seconds = result.loop_seconds;
-    pr.contacts = diagnostics(m, st).contacts;
+    pr.contacts = touching(st);
     opt.progress(pr);
   }
   return result;

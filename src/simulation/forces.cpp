@@ -52,8 +52,7 @@ Geometry wall_geometry(const Wall& w, double t, double ri, const Vec3& x, const 
   return g;
 }
 
-double contact_force(const Model& m, const ContactTable& table, const Contact& c, const Geometry& g, double h) {
-  if (c.released != Contact::kTouching) return 0.0;
+double law_force(const Model& m, const ContactTable& table, const Contact& c, const Geometry& g, double h) {
   const Interaction& in = m.interactions[c.law];
   switch (in.kind) {
     case laws::Kind::Fractional:
@@ -68,6 +67,10 @@ double contact_force(const Model& m, const ContactTable& table, const Contact& c
       return laws::WaltonBraun{c.coef[0], c.coef[1]}.force(g.overlap, std::max(c.peak, g.overlap));
   }
   return 0.0;
+}
+
+double contact_force(const Model& m, const ContactTable& table, const Contact& c, const Geometry& g, double h) {
+  return c.released == Contact::kTouching ? law_force(m, table, c, g, h) : 0.0;
 }
 
 }  // namespace fracdem::detail

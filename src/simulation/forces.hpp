@@ -29,8 +29,10 @@ struct Geometry {
 Geometry pair_geometry(double ri, double rj, const Vec3& rel, const Vec3& relv);
 Geometry wall_geometry(const Wall& w, double t, double ri, const Vec3& x, const Vec3& v);
 
-/// The contact's force P for a trial state `g` at a time `h` after its newest committed history
-/// sample (fractional), given the law's state; 0 for released contacts.
+/// The law's force P for a trial state `g` at a time `h` after the contact's newest committed
+/// history sample (fractional), given the law's state, whether or not the contact is released.
+double law_force(const Model& m, const ContactTable& table, const Contact& c, const Geometry& g, double h);
+/// law_force(), or 0 for a released contact.
 double contact_force(const Model& m, const ContactTable& table, const Contact& c, const Geometry& g, double h);
 
 /// m_eff of contact partners (a wall has infinite mass).

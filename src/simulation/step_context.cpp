@@ -62,12 +62,6 @@ Geometry state_geometry(const Model& m, const std::vector<Vec3>& x, const std::v
   return pair_geometry(m.radius[c.i], m.radius[c.j], neighbor::separation(m, x[c.i], x[c.j]), v[c.j] - v[c.i]);
 }
 
-double law_force(const Model& m, const ContactTable& table, const Contact& c, const Geometry& g, double h) {
-  Contact touching = c;
-  touching.released = Contact::kTouching;
-  return contact_force(m, table, touching, g, h);
-}
-
 void begin_step(const Model& m, const State& st, Cache& cache) {
   cache.info.assign(st.contacts.size(), StepInfo{});
   for (std::size_t k = 0; k < st.contacts.size(); ++k) {

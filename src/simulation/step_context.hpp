@@ -70,8 +70,6 @@ Geometry path_geometry(const Model& m, const Path& p, double t0, const Contact& 
 /// Geometry of contact c at positions x, velocities v, time t.
 Geometry state_geometry(const Model& m, const std::vector<Vec3>& x, const std::vector<Vec3>& v, double t,
                         const Contact& c);
-/// The law's force ignoring the release state (contact_force() honours it).
-double law_force(const Model& m, const ContactTable& table, const Contact& c, const Geometry& g, double h);
 
 /// Start a step: one StepInfo per contact alive at t0.
 void begin_step(const Model& m, const State& st, Cache& cache);
