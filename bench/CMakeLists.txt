@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(bench-fractional bench_fractional.cpp)
-target_link_libraries(bench-fractional PRIVATE fracdem benchmark::benchmark fracdem_warnings)
+target_link_libraries(bench-fractional PRIVATE fracdem_internal benchmark::benchmark fracdem_warnings)
 add_executable(bench-engine bench_engine.cpp)
-target_link_libraries(bench-engine PRIVATE fracdem benchmark::benchmark fracdem_warnings)
+target_link_libraries(bench-engine PRIVATE fracdem_internal benchmark::benchmark fracdem_warnings)
 add_custom_target(benchmarks DEPENDS bench-fractional bench-engine)

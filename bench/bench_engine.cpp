@@ -48,7 +48,7 @@ void BM_WallImpactAccuracy(benchmark::State& state) {
       ++steps;
       for (const auto& ev : st.events) ended |= ev.type == ContactEvent::Type::End;
       st.events.clear();
-      samples.emplace_back(st.time, kRadius - st.x[0].x);
+      samples.emplace_back(st.time, kRadius - st.position(0).x);
     }
   }
   double worst = 0, peak = 0;

@@ -1,2 +1,2 @@
 add_executable(caputo-demo caputo_demo.cpp)
-target_link_libraries(caputo-demo PRIVATE fracdem fracdem_warnings)
+target_link_libraries(caputo-demo PRIVATE fracdem_internal fracdem_warnings)

@@ -1,4 +1,6 @@
-# The fracdem library: everything but the CLI. Sources are listed by folder (ARCHITECTURE.md).
+# The fracdem library: everything but the CLI. Sources are listed by folder (ARCHITECTURE.md), each
+# folder depending only on the ones above it: core, fractional, model, neighbor, contact,
+# integrate, simulation, io.
 add_library(fracdem STATIC
   fractional/mittag_leffler.cpp
   fractional/soe_kernel.cpp
@@ -9,13 +11,16 @@ add_library(fracdem STATIC
   model/interaction.cpp
   model/compile.cpp
   model/calibrate.cpp
-  neighbor/pairs.cpp
-  contact/contact_table.cpp
+  neighbor/grid.cpp
+  neighbor/list.cpp
+  neighbor/order.cpp
+  contact/contacts.cpp
+  contact/passes.cpp
   integrate/verlet.cpp
   integrate/rk4.cpp
-  simulation/forces.cpp
-  simulation/step_context.cpp
+  simulation/state.cpp
   simulation/step.cpp
+  simulation/population.cpp
   simulation/diagnostics.cpp
   io/scenario.cpp
   io/scenario_generate.cpp
@@ -27,11 +32,14 @@ add_library(fracdem STATIC
   io/checkpoint.cpp
   io/run.cpp
 )
-target_include_directories(fracdem
-  PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
-# internal headers are used by tests and benchmarks through this target too
-target_include_directories(fracdem PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+# the public API is include/fracdem/ alone
+target_include_directories(fracdem PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated
+                                   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 target_link_libraries(fracdem PUBLIC fmt::fmt OpenMP::OpenMP_CXX PRIVATE yaml-cpp fracdem_warnings)
+
+# the internal headers too, for the CLI, the tests and the benchmarks
+add_library(fracdem_internal INTERFACE)
+target_include_directories(fracdem_internal INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fracdem_internal INTERFACE fracdem)

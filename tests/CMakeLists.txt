@@ -4,7 +4,7 @@ include(GoogleTest)
 # One executable per folder of src/, each test file mirroring a source file.
 function(fracdem_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE fracdem GTest::gtest GTest::gtest_main fracdem_warnings)
+  target_link_libraries(${name} PRIVATE fracdem_internal GTest::gtest GTest::gtest_main fracdem_warnings)
   target_compile_definitions(${name} PRIVATE FRACDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

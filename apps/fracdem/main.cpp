@@ -108,7 +108,7 @@ int cmd_check(const std::string& scenario) {
   });
   const auto& m = l.compiled.model;
   fmt::print("{}: ok: {} particles, {} walls, dimension {}, step {} s to {} s ({} steps), {} integrator\n", scenario,
-             m.size(), m.walls.size(), m.dim, m.dt, l.scenario.end_time,
+             l.compiled.state.particles.size(), m.walls.size(), m.dim, m.dt, l.scenario.end_time,
              static_cast<long long>(std::llround((l.scenario.end_time - m.start_time) / m.dt)),
              m.integrator == fracdem::IntegratorKind::Verlet ? "verlet" : "rk4");
   return 0;

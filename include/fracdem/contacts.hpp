@@ -1,58 +1,76 @@
 #pragma once
-// The contact table: every contact alive now, with its law state and its fractional history.
-// Plain data, owned by the State; the logic that maintains it lives in src/contact/.
+// The contacts alive now: plain data owned by the State (structure of arrays over the slots of a
+// slab), maintained by the engine (src/contact/). A slot is live while its status is not Free;
+// freed slots are reused, so slot numbers carry no meaning: the engine's results never depend on
+// them (checkpoints list contacts by particle pair).
+//
+// The per-step values (overlap, force) are kept twice: [parity] for the last committed step and
+// [1 - parity] for the step in progress. A step writes the new values beside the old and commits
+// by flipping the parity, so a step that fails leaves the committed ones as they were.
+#include <algorithm>
+#include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
-#include "fractional/history.hpp"
+#include "fracdem/history.hpp"
 
 namespace fracdem {
 
-struct Contact {
-  std::int32_t i = 0, j = 0;  // particle i; particle j >= 0 or wall -1 - j
-  std::int32_t law = 0;       // index into Model::interactions
-  std::int32_t history = -1;  // slot in ContactTable::histories (fractional laws), else -1
-  double coef[2] = {0, 0};    // the law's coefficients for this pair (Interaction::coefficients)
-  double t_begin = 0.0;       // located begin t*, s
-  double t_end = 0.0;         // located end while separating (provisional), s
-  double max_overlap = 0.0;   // m
-  double overlap = 0.0;       // at the last committed step, m
-  double force = 0.0;         // P at the last committed step, N
-  double peak = 0.0;          // Walton-Braun: largest overlap of the load cycle, m
-  // Released: no force, end not yet confirmed (src/simulation/contact_update.cpp). kOverlap: the
-  // overlap returned to zero; a re-touch before the pair separates by eps continues this contact.
-  // kTension: the no-tension rule cut the force at P = 0 while the overlap was still positive.
-  enum Release : std::uint8_t { kTouching = 0, kOverlap = 1, kTension = 2 };
-  std::uint8_t released = kTouching;
+enum class ContactStatus : std::uint8_t {
+  Touching = 0,  // the law acts
+  Overlap = 1,   // released: the overlap returned to zero; a re-touch before the pair separates
+                 // by the event tolerance continues this contact (no chatter)
+  Tension = 2,   // released by the no-tension rule (P reached zero while overlapping)
+  Free = 255,    // not a contact
 };
 
-class ContactTable {
- public:
-  std::vector<Contact> contacts;               // in a deterministic order
-  std::vector<fractional::History> histories;  // slots; free ones listed in free_histories
+struct Contacts {
+  // per slot k < capacity()
+  std::vector<std::int32_t> i, j;           // particle indices, i < j for a pair; j < 0: wall -1 - j
+  std::vector<ContactStatus> status;        //
+  std::vector<std::int16_t> law;            // index into Model::interactions
+  std::vector<std::array<double, 2>> coef;  // the law's coefficients for this pair (Interaction::coefficients)
+  std::vector<double> overlap_[2];          // m, at the last committed step: [parity]
+  std::vector<double> force_[2];            // P, N, at the last committed step: [parity]
+  std::vector<double> t_begin;              // located begin t*, s
+  std::vector<double> t_end;                // located end while released, s
+  std::vector<double> max_overlap;          // largest committed overlap before the last step, m
+  std::vector<double> law_state;            // state_size doubles per slot, as the law declares
+  std::vector<std::int32_t> history;        // slot in `histories` (fractional laws), else -1
+  int state_size = 0;                       // doubles of law state per slot (Model::contact_state_size)
+  int parity = 0;
+  std::vector<std::int32_t> free_slots;  // a stack
+  std::size_t live = 0;                  // slots in use
+  // the memory of each fractional contact
+  std::vector<fractional::History> histories;
   std::vector<std::int32_t> free_histories;
 
-  static std::uint64_t key(std::int32_t i, std::int32_t j) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
-  }
-  /// Index of the contact between i and j (j as in Contact), or -1.
-  std::int32_t find(std::int32_t i, std::int32_t j) const {
-    const auto it = index_.find(key(i, j));
-    return it == index_.end() ? -1 : it->second;
-  }
-  std::int32_t add(const Contact& c);
-  /// Remove contact k (its history slot is freed); the last contact takes its place.
-  void remove(std::int32_t k);
-  fractional::History& history_of(const Contact& c) { return histories[c.history]; }
-  const fractional::History& history_of(const Contact& c) const { return histories[c.history]; }
-  std::int32_t allocate_history();
-  /// Rebuild the lookup after the vectors were replaced wholesale (checkpoint restore).
-  void reindex();
-  std::size_t size() const { return contacts.size(); }
+  std::size_t size() const { return live; }
+  std::size_t capacity() const { return status.size(); }
+  bool is_live(std::size_t k) const { return status[k] != ContactStatus::Free; }
+  bool touching(std::size_t k) const { return status[k] == ContactStatus::Touching; }
+  double overlap(std::size_t k) const { return overlap_[parity][k]; }
+  double force(std::size_t k) const { return force_[parity][k]; }
+  double largest_overlap(std::size_t k) const { return std::max(max_overlap[k], overlap(k)); }
+  double* state(std::size_t k) { return law_state.data() + k * static_cast<std::size_t>(state_size); }
+  const double* state(std::size_t k) const { return law_state.data() + k * static_cast<std::size_t>(state_size); }
 
- private:
-  std::unordered_map<std::uint64_t, std::int32_t> index_;
+  /// Live slots ordered by (i, j): a canonical order independent of slot numbers.
+  std::vector<std::int32_t> ordered() const;
+  /// The slot of the contact between particle i and j (j as in `j`), or -1. A linear search, for
+  /// tests and tools; the engine keeps contacts with its neighbour list instead.
+  std::int32_t find(std::int32_t a, std::int32_t b) const;
+
+  /// A free slot (reused, or the slab grows with headroom) holding a fresh Touching contact.
+  std::int32_t allocate(std::int32_t a, std::int32_t b, std::int16_t law_index);
+  /// Free slot k (and its history).
+  void release(std::int32_t k);
+  /// Give contact k a history slot, reused when one is free (with its vectors' capacity).
+  fractional::History& attach_history(std::int32_t k);
+  /// Drop every contact.
+  void clear();
+  /// Capacity for n slots at least (never shrinks).
+  void reserve(std::size_t n);
 };
 
 }  // namespace fracdem

@@ -2,7 +2,8 @@
 // Contact laws as small value types (ARCHITECTURE.md): what a contact pair's normal force is made
 // of, with coefficients already resolved for that pair. Physics only: no validation, no I/O.
 // P is the repulsive magnitude along the normal (negative = attraction); delta the overlap, m;
-// rate its time derivative, m/s.
+// rate its time derivative, m/s. Each law declares the per-contact state it needs (kStateSize
+// doubles, kept by the contact table, Contacts::law_state): the laws hold none themselves.
 #include <cmath>
 #include <cstdint>
 
@@ -13,12 +14,14 @@ enum class Kind : std::uint8_t { Fractional, SpringDashpot, Hertz, WaltonBraun }
 /// Fractional law (eq. 5): P = K D^a delta, K = c^a k^(1-a). The Caputo derivative comes from
 /// the contact's history (fractional/caputo.hpp).
 struct Fractional {
-  double K;  // c^a k^(1-a), N s^a / m
+  static constexpr int kStateSize = 0;  // its memory is a History (Contacts::histories)
+  double K;                             // c^a k^(1-a), N s^a / m
   double force(double caputo_derivative) const { return K * caputo_derivative; }
 };
 
 /// Linear spring-dashpot, the normal part of Cundall & Strack: P = k delta + c rate.
 struct SpringDashpot {
+  static constexpr int kStateSize = 0;
   double k;  // N/m
   double c;  // N s/m
   double force(double delta, double rate) const { return k * delta + c * rate; }
@@ -26,6 +29,7 @@ struct SpringDashpot {
 
 /// Hertz with Kuwabara-Kono damping: P = k delta^(3/2) + c delta^(1/2) rate.
 struct Hertz {
+  static constexpr int kStateSize = 0;
   double k;  // N/m^(3/2)
   double c;  // N s/m^(3/2)
   double force(double delta, double rate) const {
@@ -36,10 +40,11 @@ struct Hertz {
 
 /// Walton & Braun's hysteretic spring: loading along k1 delta, unloading along
 /// k2 (delta - delta0) from the largest overlap reached, never attractive.
-/// `peak` is the per-contact history: the largest overlap of the current load cycle.
+/// `peak` is its per-contact state: the largest overlap of the current load cycle.
 struct WaltonBraun {
-  double k1;  // N/m, loading
-  double k2;  // N/m, unloading (k2 >= k1; restitution sqrt(k1/k2))
+  static constexpr int kStateSize = 1;  // the largest committed overlap of the load cycle
+  double k1;                            // N/m, loading
+  double k2;                            // N/m, unloading (k2 >= k1; restitution sqrt(k1/k2))
   /// Force at overlap delta given the peak so far (peak >= delta on unloading).
   double force(double delta, double peak) const {
     const double unload = k2 * (delta - peak * (1.0 - k1 / k2));
@@ -47,5 +52,20 @@ struct WaltonBraun {
   }
   // the peak itself is max(peak, delta): reloading follows the unloading line back up to it
 };
+
+/// The per-contact state a law of kind k needs, in doubles.
+constexpr int state_size(Kind k) {
+  switch (k) {
+    case Kind::Fractional:
+      return Fractional::kStateSize;
+    case Kind::SpringDashpot:
+      return SpringDashpot::kStateSize;
+    case Kind::Hertz:
+      return Hertz::kStateSize;
+    case Kind::WaltonBraun:
+      return WaltonBraun::kStateSize;
+  }
+  return 0;
+}
 
 }  // namespace fracdem::laws

@@ -2,21 +2,34 @@
 // What a simulation is made of. A Spec is what the user says (names, optional fields, physical
 // units); compile() (simulation.hpp) validates it and builds the static Model and the initial
 // State. The Model never changes during a run; stage functions read (const Model&, State&).
+// Per-particle data lives in the State (particles.hpp); the Model keeps per-material, per-wall
+// and per-interaction tables only.
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "fracdem/history.hpp"
 #include "fracdem/laws.hpp"
 #include "fracdem/vec.hpp"
-#include "fractional/caputo.hpp"
 
 namespace fracdem {
+namespace fractional {
+class Caputo;  // the Caputo operator of one fractional interaction (built by compile)
+}
 
 enum class IntegratorKind : std::uint8_t { Verlet, RK4 };
 enum class NeighborKind : std::uint8_t { LinkedCells, VerletList };
+
+/// A problem found in a Spec: `where` names the field ("particles[3].radius", "contact.alpha"),
+/// `what` says what is wrong and what would be right.
+struct Problem {
+  std::string where;
+  std::string what;
+};
 
 // ---------------------------------------------------------------------------------------------
 // Spec: the user's description
@@ -59,7 +72,7 @@ struct WallSpec {
 struct BodyForceSpec {
   Vec3 constant, amplitude;
   double frequency = 0.0, phase = 0.0;
-  std::vector<std::int32_t> particles;  // empty: every particle
+  std::vector<std::int64_t> particles;  // ids; empty: every particle
 };
 
 struct ParticleSpec {
@@ -72,6 +85,26 @@ struct ParticleSpec {
 struct InteractionSpec {
   std::array<std::string, 2> between;  // material or wall names
   LawSpec law;
+};
+
+/// Particles poured in during the run: the k-th (k = 0 .. count-1) is due at start + k / rate and
+/// appears at a random place of the region (wholly inside it) where it overlaps nothing.
+struct InsertSpec {
+  Vec3 lower, upper;  // the region, m
+  std::string material = "default";
+  double radius_min = 0.0, radius_max = 0.0;  // m; uniform in [min, max] (equal: one radius)
+  std::optional<double> mass;                 // kg; or from the material's density
+  Vec3 velocity;                              // m/s
+  double rate = 0.0;                          // particles per second
+  std::int64_t count = 0;                     // in all
+  double start = 0.0;                         // s
+  std::uint64_t seed = 1;
+  int attempts = 100;  // random places tried per particle and step before it waits a step
+};
+
+/// Particles leave the run once their centre is behind this plane (dot(x - point, normal) < 0).
+struct RemoveSpec {
+  Vec3 point, normal;
 };
 
 struct DomainSpec {
@@ -90,11 +123,14 @@ struct Spec {
   std::vector<InteractionSpec> interactions;
   std::vector<WallSpec> walls;
   std::vector<std::pair<std::string, double>> materials;  // name, density kg/m^3
-  std::vector<ParticleSpec> particles;
+  std::vector<ParticleSpec> particles;                    // ids 0, 1, ... in this order
+  std::vector<InsertSpec> inserts;
+  std::vector<RemoveSpec> removes;
   std::optional<double> event_tolerance;  // eps, m; default 1e-9 of the smallest radius
   NeighborKind neighbor = NeighborKind::VerletList;
-  std::optional<double> skin;  // m; default 0.1 of the largest diameter
-  double start_time = 0.0;     // s
+  std::optional<double> skin;      // m; default 0.1 of the largest diameter
+  std::int64_t sort_every = 1000;  // steps between re-sorts of the particles in memory; 0: never
+  double start_time = 0.0;         // s
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -134,8 +170,27 @@ struct Wall {
 struct BodyForce {
   Vec3 constant, amplitude;
   double omega = 0.0, phase = 0.0;
-  std::vector<std::int32_t> particles;  // empty: all
+  std::vector<std::int64_t> particles;  // ids; empty: all
   Vec3 at(double t) const;
+};
+
+struct Inserter {
+  Vec3 lower, upper;  // the region, m
+  std::int32_t material = 0;
+  double radius_min = 0.0, radius_max = 0.0;  // m
+  double mass = 0.0;                          // kg; 0: from the density and the radius
+  double density = 0.0;                       // kg/m^3
+  Vec3 velocity;                              // m/s
+  double rate = 0.0, start = 0.0;             // 1/s, s
+  std::int64_t count = 0;
+  std::uint64_t seed = 1;
+  int attempts = 100;
+  /// The time particle k is due at, s.
+  double due(std::int64_t k) const { return start + static_cast<double>(k) / rate; }
+};
+
+struct Remover {
+  Vec3 point, normal;  // normal unit
 };
 
 struct Domain {
@@ -147,12 +202,8 @@ struct Domain {
 
 struct Model {
   int dim = 3;
-  // per particle, np
-  std::vector<double> radius;    // m
-  std::vector<double> mass;      // kg
-  std::vector<double> inv_mass;  // 1/kg
-  std::vector<std::int32_t> material;
   std::vector<std::string> material_names;
+  std::vector<double> material_density;  // kg/m^3; 0 where none was given
   std::vector<Wall> walls;
   // law tables: pair_law[a * nm + b], wall_law[a * nw + w] index into interactions
   std::vector<Interaction> interactions;
@@ -167,14 +218,22 @@ struct Model {
   double skin = 0.0;                  // m
   double max_overlap_fraction = 0.5;  // an overlap beyond this fraction of the smaller radius is unstable
   double start_time = 0.0;
-  // execution, not physics: results are the same bits for every value (not in the fingerprint)
+  std::vector<Inserter> inserters;
+  std::vector<Remover> removers;
+  int contact_state_size = 0;          // doubles of law state per contact: the largest a law declares
+  std::uint64_t particles_digest = 0;  // of the initial particles (checkpoints belong to one set)
+  // execution, not physics: results are the same bits for every value of threads; sort_every
+  // changes the order of sums, not the physics (neither is in the fingerprint)
   int threads = 1;
+  std::int64_t sort_every = 1000;
 
-  std::size_t size() const { return radius.size(); }
-  std::int32_t law_between(std::int32_t i, std::int32_t j) const {
-    return pair_law[material[i] * material_names.size() + material[j]];
+  /// The interaction between materials a and b, and between material a and wall w.
+  std::int32_t law_between(std::int32_t a, std::int32_t b) const {
+    return pair_law[static_cast<std::size_t>(a) * material_names.size() + static_cast<std::size_t>(b)];
   }
-  std::int32_t law_with_wall(std::int32_t i, std::int32_t w) const { return wall_law[material[i] * walls.size() + w]; }
+  std::int32_t law_with_wall(std::int32_t a, std::int32_t w) const {
+    return wall_law[static_cast<std::size_t>(a) * walls.size() + static_cast<std::size_t>(w)];
+  }
 };
 
 }  // namespace fracdem

@@ -1,5 +1,6 @@
 #pragma once
 // The engine's entry points. A step reads (const Model&, State&): the signature says what changes.
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -8,13 +9,6 @@
 #include "fracdem/state.hpp"
 
 namespace fracdem {
-
-/// A problem found in a Spec: `where` names the field ("particles[3].radius", "contact.alpha"),
-/// `what` says what is wrong and what would be right.
-struct Problem {
-  std::string where;
-  std::string what;
-};
 
 struct Compiled {
   Model model;
@@ -29,15 +23,31 @@ struct Compiled {
 Compiled compile(const Spec& spec);
 
 /// The run became unstable (non-finite values, or an overlap beyond Model::max_overlap_fraction
-/// of the smaller radius): the state at the start of the failing step is kept.
+/// of the smaller radius). The State is left exactly as it was at the start of the failing step.
 class UnstableError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
 /// Advance one step of model.dt with the model's integrator, locating every contact begin and
-/// end inside the step and appending them to state.events. Throws UnstableError.
+/// end inside the step and appending them to state.events; then remove the particles behind the
+/// model's remove planes, insert those its inserters have due, and every Model::sort_every steps
+/// re-sort the particles in memory along the cell grid. Throws UnstableError (the State as it was).
 void step(const Model& model, State& state);
+
+/// A particle to add to a running State.
+struct NewParticle {
+  Vec3 position, velocity;     // m, m/s
+  double radius = 0.0;         // m
+  std::optional<double> mass;  // kg; or from the material's density
+  std::int32_t material = 0;   // index into Model::material_names
+};
+/// Add a particle at the State's time; returns its id (the next unused one). Throws
+/// std::invalid_argument (naming what is wrong) if it overlaps a particle or a wall, lies outside
+/// a bounded domain, or its radius, mass or material are unusable.
+std::int64_t insert_particle(const Model& model, State& state, const NewParticle& p);
+/// Remove particle `id` from the run (its contacts end now). Returns false if it is not in the run.
+bool remove_particle(const Model& model, State& state, std::int64_t id);
 
 struct Diagnostics {
   double time = 0.0;           // s
@@ -48,11 +58,12 @@ struct Diagnostics {
   Vec3 momentum;               // kg m/s
   std::int64_t contacts = 0;   // touching now (released contacts excluded)
   std::int64_t clusters = 0;   // groups of two or more particles joined by contacts
+  std::int64_t particles = 0;  // in the run now
 };
 Diagnostics diagnostics(const Model& model, const State& state);
 
-/// Groups of particles connected by particle-particle contacts (walls do not join groups), each
-/// sorted, groups ordered by their smallest member. Singletons are omitted.
-std::vector<std::vector<std::int32_t>> clusters(const Model& model, const State& state);
+/// Groups of particles (by id) connected by particle-particle contacts (walls do not join groups),
+/// each sorted, groups ordered by their smallest member. Singletons are omitted.
+std::vector<std::vector<std::int64_t>> clusters(const Model& model, const State& state);
 
 }  // namespace fracdem

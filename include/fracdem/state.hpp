@@ -1,33 +1,47 @@
 #pragma once
-// What changes during a run. A checkpoint is this State, nothing more (plus the cache, which is
-// rebuilt and never affects results).
+// What changes during a run. A checkpoint is this State, nothing more (the cache beside it holds
+// the neighbour list and scratch, which are rebuilt and never change results).
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "fracdem/contacts.hpp"
 #include "fracdem/events.hpp"
-#include "fracdem/vec.hpp"
+#include "fracdem/particles.hpp"
 
 namespace fracdem {
 
 namespace detail {
-struct Cache;  // neighbour structures and scratch (src/simulation/cache.hpp)
+struct Cache;  // neighbour list and per-step scratch (src/simulation/cache.hpp)
 }
 
 struct State {
   std::int64_t step = 0;  // steps taken since the model's start time
   double time = 0.0;      // start_time + step * dt, s
-  std::vector<Vec3> x;    // position, m (np)
-  std::vector<Vec3> v;    // velocity, m/s (np)
-  std::vector<Vec3> f;    // total force at `time`, N (np): Verlet's first half kick needs it
-  ContactTable contacts;
+  Particles particles;
+  std::int64_t next_id = 0;  // the id the next inserted particle takes
+  Contacts contacts;
   std::vector<ContactEvent> events;  // since the sink last drained them
   // running integrals since the start (diagnostics)
   double contact_work = 0.0;   // sum over contacts of int P d(delta), J
   double external_work = 0.0;  // work of gravity, body forces and moving walls on particles, J
   double initial_kinetic = 0.0;
+  double removed_kinetic = 0.0;   // kinetic energy carried out by removed particles, J
+  double inserted_kinetic = 0.0;  // kinetic energy brought in by inserted particles, J
   std::int64_t contacts_begun = 0, contacts_ended = 0;
+  std::vector<std::int64_t> inserted;  // per Model::inserters: particles placed so far
+  std::int64_t particles_removed = 0;
+
+  /// The index of particle `id` now, or -1 if it is not (or no longer) in the run.
+  std::int32_t index_of(std::int64_t id) const {
+    return id >= 0 && static_cast<std::size_t>(id) < index_of_id.size() ? index_of_id[id] : -1;
+  }
+  /// Position and velocity of particle `id` (which must be in the run).
+  const Vec3& position(std::int64_t id) const { return particles.x[index_of(id)]; }
+  const Vec3& velocity(std::int64_t id) const { return particles.v[index_of(id)]; }
+  /// id -> index, kept by the engine (rebuilt from particles.id when they move in memory).
+  std::vector<std::int32_t> index_of_id;
+  void reindex();
 
   State();
   ~State();

@@ -22,6 +22,18 @@ void parallel_for(std::size_t n, int threads, F&& body) {
   for (std::size_t i = 0; i < n; ++i) body(i);
 }
 
+/// A loop over blocks of unequal cost (rows of a pair pass): dynamically scheduled on `threads`
+/// OpenMP threads when there are two blocks or more. Each block writes its own output only.
+template <class F>
+void parallel_for_blocks(std::size_t blocks, int threads, F&& body) {
+  if (threads <= 1 || blocks < 2) {
+    for (std::size_t b = 0; b < blocks; ++b) body(b);
+    return;
+  }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::size_t b = 0; b < blocks; ++b) body(b);
+}
+
 /// sum_i term(i) for i < n, in blocks of a fixed size added in a fixed order: the same bits for
 /// every thread count.
 template <class F>

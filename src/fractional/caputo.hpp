@@ -12,16 +12,11 @@
 #include <optional>
 #include <string_view>
 
-#include "fractional/history.hpp"
+#include "fracdem/history.hpp"
 #include "fractional/soe_kernel.hpp"
 
 namespace fracdem::fractional {
 
-enum class Scheme : std::uint8_t {
-  DirectL1,      // eq. 8: f' constant on each interval, error O(h^(2-a)), O(m) per evaluation
-  DirectLinear,  // eq. 10-11: f' linear on each interval, error O(h^(3-a)), O(m) per evaluation
-  Fast,          // eq. 8 with the old history in a sum of exponentials: O(1) per step
-};
 std::string_view to_string(Scheme s);
 std::optional<Scheme> parse_scheme(std::string_view name);  // "direct-l1" | "direct-linear" | "fast"
 

@@ -1,11 +1,11 @@
 #pragma once
-// One file per scheme (ARCHITECTURE.md): each advances the State by one step through the shared
-// contact machinery of simulation/step_context.hpp.
+// One file per scheme (ARCHITECTURE.md): each advances the State by one step through the contact
+// passes of contact/pass.hpp. A failed step throws UnstableError with the State as it was.
+#include "contact/cache.hpp"
 #include "fracdem/model.hpp"
 #include "fracdem/state.hpp"
 
-namespace fracdem::detail {
-struct Cache;
-void verlet_step(const Model& m, State& st, Cache& cache);
-void rk4_step(const Model& m, State& st, Cache& cache);
-}  // namespace fracdem::detail
+namespace fracdem::integrate {
+void verlet_step(const Model& m, State& st, detail::Cache& c);
+void rk4_step(const Model& m, State& st, detail::Cache& c);
+}  // namespace fracdem::integrate

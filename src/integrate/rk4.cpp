@@ -1,126 +1,168 @@
 // Classical Runge-Kutta (the paper's choice) for x'' = F(x, x', t) / m. Each stage evaluates the
 // fractional term from the committed history plus the stage's provisional newest interval
-// (MODEL.md section 5); histories are committed once, at the step's end. The path inside the
-// step, for event location, is the cubic Hermite interpolant of (x0, v0) and (x1, v1).
-#include "core/parallel.hpp"
+// (MODEL.md section 5); histories are committed once, at the step's end. Stages see the contacts
+// touching at t0; contacts that begin inside the step enter through the event correction. The
+// path inside the step, for event location, is the cubic Hermite interpolant of (x0, v0) and
+// (x1, v1).
+#include "contact/events.hpp"
+#include "contact/pass.hpp"
 #include "integrate/integrators.hpp"
-#include "simulation/step_context.hpp"
+#include "integrate/path.hpp"
 
-namespace fracdem::detail {
+namespace fracdem::integrate {
 namespace {
 
 constexpr double kStageTime[4] = {0.0, 0.5, 0.5, 1.0};
 constexpr double kStageWeight[4] = {1.0, 2.0, 2.0, 1.0};
 
-// accelerations at a stage from the contacts touching at t0; records each contact's force
-double stage_accelerations(const Model& m, State& st, Cache& cache, int stage, const std::vector<Vec3>& X,
-                           const std::vector<Vec3>& V, std::vector<Vec3>& A) {
-  const double tau = st.time + kStageTime[stage] * m.dt;
-  external_forces(m, tau, X, V, A);
-  double ext_power = 0.0;
-  ext_power = core::parallel_sum(m.size(), m.threads, [&](std::size_t i) { return dot(A[i], V[i]); });
-  // each contact's force in parallel, then the sums into A in table order
-  const std::size_t nc = st.contacts.size();
-  core::parallel_for(nc, m.threads, [&](std::size_t k) {
-    const Contact& c = st.contacts.contacts[k];
-    StepInfo& in = cache.info[k];
-    if (!in.active0) return;
-    const Geometry g = state_geometry(m, X, V, tau, c);
-    const double P = g.overlap > 0.0 ? law_force(m, st.contacts, c, g, kStageTime[stage] * m.dt) : 0.0;
-    StageRecord& sr = cache.stages[k];
-    sr.force[stage] = g.e * P;
-    sr.work[stage] = P * g.rate;
-    if (c.j < 0) {
-      const Wall& w = m.walls[wall_of(c.j)];
-      sr.wall[stage] = P * dot(w.normal, w.velocity(tau));
+// accelerations at a stage from the contacts touching at t0; records each contact's force there.
+// Returns the power of the external forces.
+template <class L>
+double stage(const Model& m, State& st, detail::Cache& c, int s, double t0) {
+  const Particles& P = st.particles;
+  Contacts& ct = st.contacts;
+  const double tau = t0 + kStageTime[s] * m.dt;
+  contact::external_forces(m, st, tau, c.fe0);
+  const double power = core::parallel_sum(P.size(), m.threads, [&](std::size_t i) { return dot(c.fe0[i], c.V[i]); });
+  // each contact's force (its own record only), then the sums per particle in a fixed order
+  core::parallel_for(ct.capacity(), m.threads, [&](std::size_t k) {
+    c.F[k] = Vec3{};
+    if (!ct.is_live(k) || !ct.touching(k)) return;
+    const contact::Geometry g = contact::state_geometry(m, st, c, c.X, c.V, tau, k);
+    const double F = g.overlap > 0.0 ? L::force(m, ct, k, g, kStageTime[s] * m.dt) : 0.0;
+    c.F[k] = g.e * F;
+    c.stage_force[k][s] = c.F[k];
+    c.stage_work[k][s] = F * g.rate;
+    c.stage_wall[k][s] = 0.0;
+    if (ct.j[k] < 0) {
+      const Wall& w = m.walls[wall_of(ct.j[k])];
+      c.stage_wall[k][s] = F * dot(w.normal, w.velocity(tau));
     }
   });
-  for (std::size_t k = 0; k < nc; ++k) {
-    const Contact& c = st.contacts.contacts[k];
-    const StepInfo& in = cache.info[k];
-    if (!in.active0) continue;
-    A[c.i] -= cache.stages[k].force[stage];
-    if (c.j >= 0) A[c.j] += cache.stages[k].force[stage];
-  }
-  core::parallel_for(m.size(), m.threads, [&](std::size_t i) { A[i] *= m.inv_mass[i]; });
-  return ext_power;
+  contact::gather(m, st, c, c.fe0, c.A);
+  core::parallel_for(P.size(), m.threads, [&](std::size_t i) { c.A[i] *= P.inv_mass[i]; });
+  return power;
 }
 
-}  // namespace
+// what RK4 gave contact k's partners: dt^2/6 (F1 + F2 + F3) in position, dt/6 (F1 + 2F2 + 2F3 + F4)
+// in velocity (zero for a contact not touching at t0)
+void own(const detail::Cache& c, const detail::Event& e, double dt, Vec3& moment, Vec3& impulse) {
+  moment = impulse = Vec3{};
+  if (!e.active0) return;
+  const auto& F = c.stage_force[e.k];
+  moment = (F[0] + F[1] + F[2]) * (dt * dt / 6.0);
+  impulse = (F[0] + F[1] * 2.0 + F[2] * 2.0 + F[3]) * (dt / 6.0);
+}
 
-void rk4_step(const Model& m, State& st, Cache& cache) {
-  const std::size_t n = m.size();
-  const double dt = m.dt;
-  cache.x0 = st.x;
-  cache.v0 = st.v;
-  begin_step(m, st, cache);
-  cache.stages.assign(st.contacts.size(), StageRecord{});
-  std::vector<Vec3> X = st.x, V = st.v, A(n), sumV(n), sumA(n);
+void push(State& st, detail::Cache& c, std::vector<Vec3>& y, std::int32_t k, const Vec3& d) {
+  const auto& P = st.particles;
+  const std::int32_t i = st.contacts.i[k], j = st.contacts.j[k];
+  y[i] -= d * P.inv_mass[i];
+  if (!c.moved[i]) c.moved[i] = 1, c.moved_list.push_back(i);
+  if (j >= 0) {
+    y[j] += d * P.inv_mass[j];
+    if (!c.moved[j]) c.moved[j] = 1, c.moved_list.push_back(j);
+  }
+}
+
+template <class L>
+void step(const Model& m, State& st, detail::Cache& c) {
+  Particles& P = st.particles;
+  const std::size_t n = P.size();
+  const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
+  const double t_next = m.start_time + static_cast<double>(st.step + 1) * dt;
+  contact::prepare(m, st, c);
+  const std::size_t cap = st.contacts.capacity();
+  c.F.resize(std::max(c.F.size(), cap));
+  c.stage_force.resize(std::max(c.stage_force.size(), cap));
+  c.stage_work.resize(std::max(c.stage_work.size(), cap));
+  c.stage_wall.resize(std::max(c.stage_wall.size(), cap));
+  c.moved.resize(n, 0);
+  c.moved_list.clear();
+  c.X = P.x, c.V = P.v;
+  c.A.resize(n);
+  c.sumV.assign(n, Vec3{}), c.sumA.assign(n, Vec3{});
   double ext = 0.0;
   for (int s = 0; s < 4; ++s) {
     if (s > 0) {
       const double h = kStageTime[s] * dt;
       core::parallel_for(n, m.threads, [&](std::size_t i) {
-        X[i] = cache.x0[i] + V[i] * h;  // V, A still hold the previous stage's derivatives
-        V[i] = cache.v0[i] + A[i] * h;
+        c.X[i] = P.x[i] + c.V[i] * h;  // V, A still hold the previous stage's derivatives
+        c.V[i] = P.v[i] + c.A[i] * h;
       });
     }
-    ext += kStageWeight[s] * stage_accelerations(m, st, cache, s, X, V, A);
+    ext += kStageWeight[s] * stage<L>(m, st, c, s, t0);
     core::parallel_for(n, m.threads, [&](std::size_t i) {
-      sumV[i] += V[i] * kStageWeight[s];
-      sumA[i] += A[i] * kStageWeight[s];
+      c.sumV[i] += c.V[i] * kStageWeight[s];
+      c.sumA[i] += c.A[i] * kStageWeight[s];
     });
   }
-  cache.x1.resize(n), cache.v1.resize(n);
+  c.x1.resize(n), c.v1.resize(n);
   core::parallel_for(n, m.threads, [&](std::size_t i) {
-    cache.x1[i] = cache.x0[i] + sumV[i] * (dt / 6.0);
-    cache.v1[i] = cache.v0[i] + sumA[i] * (dt / 6.0);
+    c.x1[i] = P.x[i] + c.sumV[i] * (dt / 6.0);
+    c.v1[i] = P.v[i] + c.sumA[i] * (dt / 6.0);
   });
-  st.external_work += ext * dt / 6.0;
+  if (!contact::all_finite(m, c.x1, c.v1)) contact::fail_nonfinite(m, st, c, contact::first_nonfinite(c.x1, c.v1), t1);
+  c.path_x1 = c.x1, c.path_v1 = c.v1;  // the path is RK4's own, before any correction
 
-  const Path path{Path::Kind::Hermite, dt, &cache.x0, &cache.v0, nullptr, &cache.x1, &cache.v1};
-  detect_events(m, st, cache, path);
-  event_quadrature(m, st, cache, path);
-  // RK4 gave a contact dt^2/6 (F1 + F2 + F3) in position and dt/6 (F1 + 2F2 + 2F3 + F4) in velocity
-  const auto& contacts = st.contacts.contacts;
-  cache.stages.resize(contacts.size());  // contacts begun in this step: no samples
-  const auto own = [&](std::size_t k, Vec3& moment, Vec3& impulse) {
-    const Vec3* F = cache.stages[k].force;
-    moment = (F[0] + F[1] + F[2]) * (dt * dt / 6.0);
-    impulse = (F[0] + F[1] * 2.0 + F[2] * 2.0 + F[3]) * (dt / 6.0);
-  };
-  for (std::size_t k = 0; k < contacts.size(); ++k) {
-    const StepInfo& in = cache.info[k];
-    if (!in.event) continue;
+  // the list, the fused pass at the step's end (its forces are the State's f), new contacts
+  const double limit = 0.25 * c.list.skin * c.list.skin;
+  bool moved = m.neighbor == NeighborKind::LinkedCells;
+  for (std::size_t i = 0; i < n && !moved; ++i) {
+    const Vec3 d = c.box.separation(c.list.x_ref[i], c.x1[i]);
+    moved = dot(d, d) > limit;
+  }
+  if (moved) contact::rebuild(m, st, c, c.x1);
+  contact::classify<L>(m, st, c, c.x1, c.v1, t0, false);
+  contact::merge_blocks(m, st, c, t0);
+  const std::size_t nb = contact::block_count(n);
+  for (std::size_t b = 0; b < nb; ++b)
+    if (c.blocks[b].unstable >= 0)
+      contact::fail_overlap(m, st, c, c.blocks[b].unstable, c.blocks[b].unstable_overlap, t1);
+
+  // events on the Hermite path; their quadrature replaces RK4's own samples of their force
+  const HermitePath path{dt, P.x, P.v, c.path_x1, c.path_v1};
+  contact::resolve_events<L>(m, st, c, c.events, path, t0);
+  for (const auto& e : c.events) {
     Vec3 om, oi;
-    own(k, om, oi);
-    apply_correction(m, contacts[k], in.moment - om, in.impulse - oi, cache);
+    own(c, e, dt, om, oi);
+    if (e.kind != detail::Event::Tension) push(st, c, c.x1, e.k, e.moment - om);  // a release: velocities only
+    push(st, c, c.v1, e.k, e.impulse - oi);
   }
-  // what each contact has given the velocities so far, should the no-tension rule cut it below
-  std::vector<Vec3> given(contacts.size());
-  for (std::size_t k = 0; k < contacts.size(); ++k) {
-    Vec3 om;
-    if (cache.info[k].event)
-      given[k] = cache.info[k].impulse;
-    else
-      own(k, om, given[k]);
-  }
-  const auto released = end_forces(m, st, cache, path, cache.x1, cache.v1);
-  if (!released.empty()) {
-    // the rule cut these forces inside the step: velocities only, positions stand
-    event_quadrature(m, st, cache, path);
-    for (auto k : released) apply_correction(m, contacts[k], Vec3{}, cache.info[k].impulse - given[k], cache);
-  }
-  for (std::size_t k = 0; k < contacts.size(); ++k) {
-    StepInfo& in = cache.info[k];
-    if (in.event) continue;
-    in.work = in.wall_work = 0.0;
+  contact::refresh<L>(m, st, c, c.x1, c.v1, t0, false);
+  double over = 0.0;
+  if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
+  contact::external_forces(m, st, t_next, c.fe1);
+  contact::gather(m, st, c, c.fe1, c.f1);
+
+  // the work of the contacts without events from the stages, in row order (each contact once)
+  double work = 0.0, wall_work = 0.0;
+  const auto stages_of = [&](std::int32_t k, double& w, double& ww) {
+    if (k < 0 || c.in_event[k] || !st.contacts.touching(k)) return;
     for (int s = 0; s < 4; ++s) {
-      in.work += kStageWeight[s] * cache.stages[k].work[s] * dt / 6.0;
-      in.wall_work += kStageWeight[s] * cache.stages[k].wall[s] * dt / 6.0;
+      w += kStageWeight[s] * c.stage_work[k][s] * dt / 6.0;
+      ww += kStageWeight[s] * c.stage_wall[k][s] * dt / 6.0;
     }
+  };
+  const std::size_t nw = m.walls.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::int32_t s = c.list.row_upper(i); s < c.list.row_end(i); ++s)
+      stages_of(c.list.contact[s], work, wall_work);
+    for (std::size_t w = 0; w < nw; ++w) stages_of(c.wall_contact[i * nw + w], work, wall_work);
   }
-  finish(m, st, cache);
+  for (const auto& e : c.events) work += e.work, wall_work += e.wall_work;
+  if (!contact::all_finite(m, c.x1, c.v1)) contact::fail_nonfinite(m, st, c, contact::first_nonfinite(c.x1, c.v1), t1);
+
+  for (const auto i : c.moved_list) c.moved[i] = 0;
+  st.contact_work += work;
+  st.external_work += ext * dt / 6.0 + wall_work;
+  contact::commit(m, st, c);
 }
 
-}  // namespace fracdem::detail
+}  // namespace
+
+void rk4_step(const Model& m, State& st, detail::Cache& c) {
+  contact::with_law(m, [&]<class L>() { step<L>(m, st, c); });
+}
+
+}  // namespace fracdem::integrate

@@ -1,67 +1,119 @@
 // Velocity Verlet (kick-drift-kick) with one force evaluation per step, as in LAMMPS and
 // LIGGGHTS: rate-dependent forces see the half-step velocity. Its path inside a step is
-// x0 + s v0 + s^2/2 a0, on which events are located exactly.
-#include "core/parallel.hpp"
+// x0 + s v0 + s^2/2 a0, on which events are located exactly. Contacts that go on through the step
+// cost what they cost in LAMMPS (one fused pass); only event contacts are located, integrated by
+// quadrature and corrected (docs/model.md, "Impulses of contacts that act over part of a step").
+#include "contact/events.hpp"
+#include "contact/pass.hpp"
 #include "integrate/integrators.hpp"
-#include "simulation/step_context.hpp"
+#include "integrate/path.hpp"
 
-namespace fracdem::detail {
+namespace fracdem::integrate {
+namespace {
 
-void verlet_step(const Model& m, State& st, Cache& cache) {
-  const std::size_t n = m.size();
-  const double dt = m.dt, t0 = st.time;
-  cache.x0 = st.x;
-  cache.v0 = st.v;
-  cache.a0.resize(n), cache.vh.resize(n), cache.x1.resize(n), cache.fe0.resize(n);
-  core::parallel_for(n, m.threads, [&](std::size_t i) {
-    cache.a0[i] = st.f[i] * m.inv_mass[i];
-    cache.vh[i] = st.v[i] + cache.a0[i] * (0.5 * dt);
-    cache.x1[i] = st.x[i] + cache.vh[i] * dt;
-  });
-  external_forces(m, t0, st.x, st.v, cache.fe0);
-  cache.v1.resize(n);
-  const Path path{Path::Kind::Quadratic, dt, &cache.x0, &cache.v0, &cache.a0, nullptr, nullptr};
-  begin_step(m, st, cache);
-  detect_events(m, st, cache, path);
-  event_quadrature(m, st, cache, path);
+using contact::Geometry;
 
-  // positions: Verlet moved by dt^2/2 P0 e0 for a contact touching at t0
-  const auto& contacts = st.contacts.contacts;
-  const auto start_normal = [&](const Contact& c, const StepInfo& in) {
-    return in.active0 ? state_geometry(m, cache.x0, cache.v0, t0, c).e : Vec3{};
-  };
-  for (std::size_t k = 0; k < contacts.size(); ++k) {
-    const StepInfo& in = cache.info[k];
-    if (!in.event) continue;
-    const Vec3 own = start_normal(contacts[k], in) * (0.5 * dt * dt * contacts[k].force);
-    apply_correction(m, contacts[k], in.moment - own, Vec3{}, cache);
-  }
-  const auto released = end_forces(m, st, cache, path, cache.x1, cache.vh);
-  if (!released.empty()) event_quadrature(m, st, cache, path);
-
-  // the closing kick, then velocities: Verlet gave dt/2 (P0 e0 + P1 e1) to an event contact
-  core::parallel_for(n, m.threads,
-                     [&](std::size_t i) { cache.v1[i] = cache.vh[i] + cache.f1[i] * (0.5 * dt * m.inv_mass[i]); });
-  for (std::size_t k = 0; k < contacts.size(); ++k) {
-    StepInfo& in = cache.info[k];
-    const Contact& c = contacts[k];
-    if (in.event) {
-      const Vec3 own = (start_normal(c, in) * c.force + in.end.e * in.force1) * (0.5 * dt);
-      apply_correction(m, c, Vec3{}, in.impulse - own, cache);
-    } else {
-      // trapezoidal work over the whole step
-      in.work = 0.5 * (c.force + in.force1) * (in.end.overlap - c.overlap);
-      if (c.j < 0) {
-        const Wall& w = m.walls[wall_of(c.j)];
-        in.wall_work =
-            0.5 * dt * (c.force * dot(w.normal, w.velocity(t0)) + in.force1 * dot(w.normal, w.velocity(t0 + dt)));
-      }
-    }
-  }
-  const double ext = core::parallel_sum(
-      n, m.threads, [&](std::size_t i) { return dot(cache.fe0[i], cache.v0[i]) + dot(cache.fe1[i], cache.v1[i]); });
-  st.external_work += 0.5 * dt * ext;
-  finish(m, st, cache);
+// The contact's force vector at t0 as the previous step gathered it (P0 e0), zero if not touching.
+Vec3 start_force(const Model& m, const State& st, const detail::Cache& c, const detail::Event& e, double t0) {
+  if (!e.active0) return Vec3{};
+  const auto& P = st.particles;
+  return contact::state_geometry(m, st, c, P.x, P.v, t0, e.k).e * st.contacts.force(e.k);
 }
 
-}  // namespace fracdem::detail
+// apply d to the contact's partners: -d / m_i on i, +d / m_j on j; mark them moved
+void push(State& st, detail::Cache& c, std::vector<Vec3>& y, std::int32_t k, const Vec3& d) {
+  const auto& P = st.particles;
+  const std::int32_t i = st.contacts.i[k], j = st.contacts.j[k];
+  y[i] -= d * P.inv_mass[i];
+  if (!c.moved[i]) c.moved[i] = 1, c.moved_list.push_back(i);
+  if (j >= 0) {
+    y[j] += d * P.inv_mass[j];
+    if (!c.moved[j]) c.moved[j] = 1, c.moved_list.push_back(j);
+  }
+}
+
+template <class L>
+void step(const Model& m, State& st, detail::Cache& c) {
+  Particles& P = st.particles;
+  const std::size_t n = P.size();
+  const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
+  const double t_next = m.start_time + static_cast<double>(st.step + 1) * dt;  // the State's next time
+  contact::prepare(m, st, c);
+  c.x1.resize(n), c.v1.resize(n), c.moved.resize(n, 0);
+  c.moved_list.clear();
+
+  // kick and drift (c.v1 holds the half-step velocity until the closing kick); has any particle
+  // moved more than skin / 2 since the list was built?
+  const double limit = 0.25 * c.list.skin * c.list.skin;
+  const std::size_t nb = contact::block_count(n);
+  if (c.blocks.size() < nb) c.blocks.resize(nb);
+  core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
+    detail::Block& out = c.blocks[b];
+    out.moved = false;
+    for (std::size_t i = b * contact::kRowsPerBlock; i < std::min(n, (b + 1) * contact::kRowsPerBlock); ++i) {
+      const Vec3 a0 = P.f[i] * P.inv_mass[i];
+      c.v1[i] = P.v[i] + a0 * (0.5 * dt);
+      c.x1[i] = P.x[i] + c.v1[i] * dt;
+      const Vec3 d = c.box.separation(c.list.x_ref[i], c.x1[i]);
+      out.moved = out.moved || !(dot(d, d) <= limit);  // a non-finite position counts as moved
+    }
+  });
+  bool moved = m.neighbor == NeighborKind::LinkedCells;
+  for (std::size_t b = 0; b < nb; ++b) moved = moved || c.blocks[b].moved;
+  if (moved) {
+    if (const auto i = contact::first_nonfinite(c.x1, c.v1); i >= 0) contact::fail_nonfinite(m, st, c, i, t1);
+    contact::rebuild(m, st, c, c.x1);
+  }
+
+  // the fused pass, then the new contacts
+  contact::classify<L>(m, st, c, c.x1, c.v1, t0, true);
+  contact::merge_blocks(m, st, c, t0);
+  for (std::size_t b = 0; b < nb; ++b)
+    if (c.blocks[b].unstable >= 0)
+      contact::fail_overlap(m, st, c, c.blocks[b].unstable, c.blocks[b].unstable_overlap, t1);
+
+  // events on Verlet's own path
+  const QuadraticPath path{P.x, P.v, P.f, P.inv_mass};
+  contact::resolve_events<L>(m, st, c, c.events, path, t0);
+  // positions: Verlet moved by dt^2/2 P0 e0 for a contact touching at t0; the event gives its
+  // moment instead (a no-tension release changes velocities only: positions stand)
+  for (const auto& e : c.events) {
+    if (e.kind == detail::Event::Tension) continue;
+    push(st, c, c.x1, e.k, e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt));
+  }
+  contact::refresh<L>(m, st, c, c.x1, c.v1, t0, true);
+  double over = 0.0;
+  if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
+
+  // forces at the step's end, the closing kick; velocities: Verlet gave dt/2 (P0 e0 + P1 e1) to an
+  // event contact, the event gives its impulse instead
+  contact::external_forces(m, st, t_next, c.fe1);
+  contact::gather(m, st, c, c.fe1, c.f1);
+  core::parallel_for(n, m.threads, [&](std::size_t i) { c.v1[i] += c.f1[i] * (0.5 * dt * P.inv_mass[i]); });
+  double work = 0.0, wall_work = 0.0;
+  for (std::size_t b = 0; b < nb; ++b) work += c.blocks[b].work, wall_work += c.blocks[b].wall_work;
+  for (std::size_t q = 0; q < c.moved_work.size(); ++q) work += c.moved_work[q], wall_work += c.moved_wall_work[q];
+  for (const auto& e : c.events) {
+    push(st, c, c.v1, e.k, e.impulse - (start_force(m, st, c, e, t0) + c.F[e.k]) * (0.5 * dt));
+    work += e.work, wall_work += e.wall_work;
+  }
+  contact::external_forces(m, st, t0, c.fe0);
+  const double ext =
+      core::parallel_sum(n, m.threads, [&](std::size_t i) { return dot(c.fe0[i], P.v[i]) + dot(c.fe1[i], c.v1[i]); });
+  if (!contact::all_finite(m, c.x1, c.v1) || !std::isfinite(ext))
+    contact::fail_nonfinite(m, st, c, std::max(contact::first_nonfinite(c.x1, c.v1), 0), t1);
+
+  // nothing can fail any more
+  for (const auto i : c.moved_list) c.moved[i] = 0;
+  st.contact_work += work;
+  st.external_work += 0.5 * dt * ext + wall_work;
+  contact::commit(m, st, c);
+}
+
+}  // namespace
+
+void verlet_step(const Model& m, State& st, detail::Cache& c) {
+  contact::with_law(m, [&]<class L>() { step<L>(m, st, c); });
+}
+
+}  // namespace fracdem::integrate

@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "core/hash.hpp"
 #include "fmt/core.h"
+#include "fractional/caputo.hpp"
 #include "io/diagnostic.hpp"
 #include "io/files.hpp"
 
@@ -14,30 +16,6 @@ namespace fracdem::io {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'R', 'A', 'C', 'D', 'E', 'M', 'C'};
-
-// FNV-1a, 64 bit
-std::uint64_t fnv1a(const char* data, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 1099511628211ull;
-  return h;
-}
-
-struct Writer {
-  std::string out;
-  template <class T>
-  void put(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out.append(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) {
-    put<std::uint64_t>(v.size());
-    for (const auto& x : v) put(x);
-  }
-  void str(const std::string& s) {
-    put<std::uint64_t>(s.size());
-    out += s;
-  }
-};
 
 struct Reader {
   const std::string& in;
@@ -48,6 +26,7 @@ struct Reader {
   }
   template <class T>
   T get() {
+    static_assert(std::is_trivially_copyable_v<T>);
     if (end - pos < sizeof(T)) fail("truncated");
     T v;
     std::memcpy(&v, in.data() + pos, sizeof(T));
@@ -59,29 +38,19 @@ struct Reader {
     const auto n = get<std::uint64_t>();
     if (n > (end - pos) / sizeof(T)) fail("a length runs past the end");
     std::vector<T> v(n);
-    for (auto& x : v) x = get<T>();
+    if (n) std::memcpy(v.data(), in.data() + pos, n * sizeof(T));
+    pos += n * sizeof(T);
     return v;
   }
 };
 
-void put_vec3s(Writer& w, const std::vector<Vec3>& v) {
-  w.put<std::uint64_t>(v.size());
-  for (const auto& x : v) w.put(x.x), w.put(x.y), w.put(x.z);
-}
-std::vector<Vec3> get_vec3s(Reader& r) {
-  const auto n = r.get<std::uint64_t>();
-  if (n > (r.end - r.pos) / 24) r.fail("a length runs past the end");
-  std::vector<Vec3> v(n);
-  for (auto& x : v) x.x = r.get<double>(), x.y = r.get<double>(), x.z = r.get<double>();
-  return v;
-}
-
 }  // namespace
 
 std::uint64_t model_fingerprint(const Model& m) {
-  Writer w;
+  core::ByteWriter w;
   w.put(m.dim), w.put(m.dt), w.put(m.eps), w.put(m.start_time), w.put(static_cast<int>(m.integrator));
-  w.vec(m.radius), w.vec(m.mass), w.vec(m.material);
+  for (const auto& name : m.material_names) w.str(name);
+  w.vec(m.material_density);
   w.put(m.gravity);
   for (const auto& in : m.interactions) {
     w.put(static_cast<int>(in.kind)), w.put(in.alpha), w.put(in.by_contact_time), w.put(in.stiffness),
@@ -99,27 +68,41 @@ std::uint64_t model_fingerprint(const Model& m) {
   for (const auto& b : m.body_forces)
     w.put(b.constant), w.put(b.amplitude), w.put(b.omega), w.put(b.phase), w.vec(b.particles);
   w.put(m.domain.bounded), w.put(m.domain.lower), w.put(m.domain.upper), w.put(m.domain.periodic);
-  return fnv1a(w.out.data(), w.out.size());
+  for (const auto& in : m.inserters)
+    w.put(in.lower), w.put(in.upper), w.put(in.material), w.put(in.radius_min), w.put(in.radius_max), w.put(in.mass),
+        w.put(in.density), w.put(in.velocity), w.put(in.rate), w.put(in.start), w.put(in.count), w.put(in.seed),
+        w.put(in.attempts);
+  for (const auto& r : m.removers) w.put(r.point), w.put(r.normal);
+  w.put(m.particles_digest);
+  return w.digest();
 }
 
 std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
   const State& st = ck.state;
-  Writer w;
+  const Particles& P = st.particles;
+  const Contacts& ct = st.contacts;
+  core::ByteWriter w;
   w.put(model_fingerprint(m));
-  w.put(st.step), w.put(st.time);
-  put_vec3s(w, st.x), put_vec3s(w, st.v), put_vec3s(w, st.f);
-  w.put(st.contact_work), w.put(st.external_work), w.put(st.initial_kinetic), w.put(st.contacts_begun),
-      w.put(st.contacts_ended);
-  w.put<std::uint64_t>(st.contacts.contacts.size());
-  for (const auto& c : st.contacts.contacts) {
-    w.put(c.i), w.put(c.j), w.put(c.law), w.put(c.history), w.put(c.coef[0]), w.put(c.coef[1]), w.put(c.t_begin);
-    w.put(c.t_end), w.put(c.max_overlap), w.put(c.overlap), w.put(c.force), w.put(c.peak), w.put(c.released);
+  w.put(st.step), w.put(st.time), w.put(st.next_id);
+  w.vec(P.x), w.vec(P.v), w.vec(P.f), w.vec(P.radius), w.vec(P.mass), w.vec(P.inv_mass), w.vec(P.material), w.vec(P.id);
+  w.put(st.contact_work), w.put(st.external_work), w.put(st.initial_kinetic), w.put(st.removed_kinetic),
+      w.put(st.inserted_kinetic);
+  w.put(st.contacts_begun), w.put(st.contacts_ended), w.put(st.particles_removed);
+  w.vec(st.inserted);
+  // contacts by particle pair: a canonical order, whatever their slots
+  const auto order = ct.ordered();
+  w.put<std::uint64_t>(order.size());
+  for (const auto k : order) {
+    w.put(ct.i[k]), w.put(ct.j[k]), w.put(ct.status[k]), w.put(ct.law[k]), w.put(ct.coef[k]);
+    w.put(ct.overlap(k)), w.put(ct.force(k)), w.put(ct.t_begin[k]), w.put(ct.t_end[k]), w.put(ct.max_overlap[k]);
+    for (int q = 0; q < ct.state_size; ++q) w.put(ct.state(k)[q]);
+    w.put<std::uint8_t>(ct.history[k] >= 0);
+    if (ct.history[k] >= 0) {
+      const auto& h = ct.histories[ct.history[k]];
+      w.put(h.f0), w.vec(h.h), w.vec(h.f), w.put<std::uint8_t>(h.compressed), w.put(h.merged), w.put(h.f_merged),
+          w.vec(h.soe);
+    }
   }
-  w.put<std::uint64_t>(st.contacts.histories.size());
-  for (const auto& h : st.contacts.histories) {
-    w.put(h.f0), w.vec(h.h), w.vec(h.f), w.put(h.compressed), w.put(h.merged), w.put(h.f_merged), w.vec(h.soe);
-  }
-  w.vec(st.contacts.free_histories);
   w.put<std::uint64_t>(st.events.size());
   for (const auto& e : st.events)
     w.put(e.type), w.put(e.i), w.put(e.j), w.put(e.time), w.put(e.max_overlap), w.put(e.begin);
@@ -127,13 +110,13 @@ std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
   w.put(o.frames), w.vec(o.frame_times), w.put(o.trajectory), w.put(o.energy), w.put(o.clusters), w.put(o.contacts);
   w.put(ck.next_checkpoint);
 
-  Writer file;
+  core::ByteWriter file;
   file.out.append(kMagic, 8);
   file.put(kCheckpointVersion);
   file.put<std::uint32_t>(0);
   file.put<std::uint64_t>(w.out.size());
   file.out += w.out;
-  file.put(fnv1a(w.out.data(), w.out.size()));
+  file.put(core::fnv1a(w.out.data(), w.out.size()));
   return file.out;
 }
 
@@ -156,7 +139,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
         fmt::format("truncated or padded checkpoint: {} bytes, the header promises {}", bytes.size(), 24 + size + 8));
   std::uint64_t sum;
   std::memcpy(&sum, bytes.data() + 24 + size, 8);
-  if (sum != fnv1a(bytes.data() + 24, size)) throw bad("checksum mismatch: the checkpoint is corrupt");
+  if (sum != core::fnv1a(bytes.data() + 24, size)) throw bad("checksum mismatch: the checkpoint is corrupt");
 
   Reader r{bytes, 24, 24 + size, path};
   if (r.get<std::uint64_t>() != model_fingerprint(m))
@@ -164,45 +147,62 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
         "the checkpoint was written for another model (particles, laws, walls or step differ from this scenario)");
   Checkpoint ck;
   State& st = ck.state;
+  Particles& P = st.particles;
   st.step = r.get<std::int64_t>();
   st.time = r.get<double>();
-  st.x = get_vec3s(r), st.v = get_vec3s(r), st.f = get_vec3s(r);
-  if (st.x.size() != m.size() || st.v.size() != m.size() || st.f.size() != m.size()) r.fail("particle count");
+  st.next_id = r.get<std::int64_t>();
+  P.x = r.vec<Vec3>(), P.v = r.vec<Vec3>(), P.f = r.vec<Vec3>();
+  P.radius = r.vec<double>(), P.mass = r.vec<double>(), P.inv_mass = r.vec<double>();
+  P.material = r.vec<std::int32_t>(), P.id = r.vec<std::int64_t>();
+  const std::size_t n = P.x.size();
+  if (P.v.size() != n || P.f.size() != n || P.radius.size() != n || P.mass.size() != n || P.inv_mass.size() != n ||
+      P.material.size() != n || P.id.size() != n)
+    r.fail("the particle arrays differ in length");
+  if (st.next_id < 0 || st.next_id > (std::int64_t{1} << 40)) r.fail("the next particle id is out of range");
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(st.next_id), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.id[i] < 0 || P.id[i] >= st.next_id || seen[P.id[i]]++) r.fail(fmt::format("particle {} has a bad id", i));
+    if (P.material[i] < 0 || static_cast<std::size_t>(P.material[i]) >= m.material_names.size() ||
+        !(P.radius[i] > 0.0) || !(P.mass[i] > 0.0))
+      r.fail(fmt::format("particle {} has an unusable radius, mass or material", P.id[i]));
+  }
   st.contact_work = r.get<double>(), st.external_work = r.get<double>(), st.initial_kinetic = r.get<double>();
+  st.removed_kinetic = r.get<double>(), st.inserted_kinetic = r.get<double>();
   st.contacts_begun = r.get<std::int64_t>(), st.contacts_ended = r.get<std::int64_t>();
+  st.particles_removed = r.get<std::int64_t>();
+  st.inserted = r.vec<std::int64_t>();
+  if (st.inserted.size() != m.inserters.size()) r.fail("the inserters differ");
+  // contacts, into fresh slots in the order written
+  Contacts& ct = st.contacts;
+  ct.state_size = m.contact_state_size;
   const auto nc = r.get<std::uint64_t>();
   if (nc > (r.end - r.pos) / 16) r.fail("contact count");
-  for (std::uint64_t k = 0; k < nc; ++k) {
-    Contact c;
-    c.i = r.get<std::int32_t>(), c.j = r.get<std::int32_t>(), c.law = r.get<std::int32_t>(),
-    c.history = r.get<std::int32_t>();
-    c.coef[0] = r.get<double>(), c.coef[1] = r.get<double>(), c.t_begin = r.get<double>(), c.t_end = r.get<double>();
-    c.max_overlap = r.get<double>(), c.overlap = r.get<double>(), c.force = r.get<double>(), c.peak = r.get<double>();
-    c.released = r.get<std::uint8_t>();
+  ct.reserve(nc);
+  for (std::uint64_t q = 0; q < nc; ++q) {
+    const auto i = r.get<std::int32_t>(), j = r.get<std::int32_t>();
+    const auto status = r.get<ContactStatus>();
+    const auto law = r.get<std::int16_t>();
     const bool ok =
-        c.i >= 0 && static_cast<std::size_t>(c.i) < m.size() &&
-        (c.j >= 0 ? static_cast<std::size_t>(c.j) < m.size() : static_cast<std::size_t>(-1 - c.j) < m.walls.size()) &&
-        c.law >= 0 && static_cast<std::size_t>(c.law) < m.interactions.size() && c.released <= Contact::kTension;
-    if (!ok) r.fail(fmt::format("contact {} refers to particles, walls or laws that do not exist", k));
-    st.contacts.contacts.push_back(c);
-  }
-  const auto nh = r.get<std::uint64_t>();
-  if (nh > (r.end - r.pos) / 8) r.fail("history count");
-  for (std::uint64_t k = 0; k < nh; ++k) {
-    fractional::History h;
-    h.f0 = r.get<double>(), h.h = r.vec<double>(), h.f = r.vec<double>(), h.compressed = r.get<std::uint8_t>() != 0;
-    h.merged = r.get<std::int64_t>(), h.f_merged = r.get<double>(), h.soe = r.vec<double>();
-    if (h.h.size() != h.f.size()) r.fail("a history's intervals and values differ in number");
-    st.contacts.histories.push_back(std::move(h));
-  }
-  st.contacts.free_histories = r.vec<std::int32_t>();
-  for (const auto& c : st.contacts.contacts) {
-    const bool frac = m.interactions[c.law].kind == laws::Kind::Fractional;
-    if (frac != (c.history >= 0) || (c.history >= 0 && static_cast<std::uint64_t>(c.history) >= nh))
-      r.fail("a contact's history slot is missing or out of range");
-    if (c.history >= 0) {
-      const auto& h = st.contacts.histories[c.history];
-      const auto* kernel = m.interactions[c.law].caputo->kernel();
+        i >= 0 && static_cast<std::size_t>(i) < n &&
+        (j >= 0 ? static_cast<std::size_t>(j) < n && j > i : static_cast<std::size_t>(-1 - j) < m.walls.size()) &&
+        law >= 0 && static_cast<std::size_t>(law) < m.interactions.size() &&
+        static_cast<int>(status) <= static_cast<int>(ContactStatus::Tension);
+    if (!ok) r.fail(fmt::format("contact {} refers to particles, walls or laws that do not exist", q));
+    const std::int32_t k = ct.allocate(i, j, law);
+    ct.status[k] = status;
+    ct.coef[k] = r.get<std::array<double, 2>>();
+    ct.overlap_[ct.parity][k] = r.get<double>(), ct.force_[ct.parity][k] = r.get<double>();
+    ct.t_begin[k] = r.get<double>(), ct.t_end[k] = r.get<double>(), ct.max_overlap[k] = r.get<double>();
+    for (int s = 0; s < ct.state_size; ++s) ct.state(k)[s] = r.get<double>();
+    const bool has_history = r.get<std::uint8_t>() != 0;
+    const bool fractional = m.interactions[law].kind == laws::Kind::Fractional;
+    if (has_history != fractional) r.fail("a contact's history is missing or out of place");
+    if (has_history) {
+      fractional::History& h = ct.attach_history(k);
+      h.f0 = r.get<double>(), h.h = r.vec<double>(), h.f = r.vec<double>(), h.compressed = r.get<std::uint8_t>() != 0;
+      h.merged = r.get<std::int64_t>(), h.f_merged = r.get<double>(), h.soe = r.vec<double>();
+      if (h.h.size() != h.f.size()) r.fail("a history's intervals and values differ in number");
+      const auto* kernel = m.interactions[law].caputo->kernel();
       if (h.compressed && (!kernel || h.soe.size() != kernel->size()))
         r.fail("a fast history does not fit this model's kernel");
     }
@@ -213,7 +213,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
     ContactEvent e;
     const auto type = r.get<std::uint8_t>();
     if (type > 1) r.fail("an event of unknown type");
-    e.type = static_cast<ContactEvent::Type>(type), e.i = r.get<std::int32_t>(), e.j = r.get<std::int32_t>();
+    e.type = static_cast<ContactEvent::Type>(type), e.i = r.get<std::int64_t>(), e.j = r.get<std::int64_t>();
     e.time = r.get<double>(), e.max_overlap = r.get<double>(), e.begin = r.get<double>();
     st.events.push_back(e);
   }
@@ -223,7 +223,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
   o.contacts = r.get<std::uint64_t>();
   ck.next_checkpoint = r.get<double>();
   if (r.pos != r.end) r.fail("unexpected bytes at the end");
-  st.contacts.reindex();
+  st.reindex();
   return ck;
 }
 

@@ -1,5 +1,6 @@
 #include "io/output.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "fmt/format.h"
@@ -50,11 +51,14 @@ double Outputs::next_frame_time() const {
 
 void Outputs::write_frame(const Model& m, const State& st) {
   if (sc_.output.csv) {
+    // the particles alive now, by id
     std::string rows;
-    for (std::size_t i = 0; i < m.size(); ++i) {
-      const Vec3 &x = st.x[i], &v = st.v[i];
+    const Particles& P = st.particles;
+    for (const std::int32_t i : st.index_of_id) {
+      if (i < 0) continue;
+      const Vec3 &x = P.x[i], &v = P.v[i];
       fmt::format_to(std::back_inserter(rows), "{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}\n", st.time,
-                     i, x.x, x.y, x.z, v.x, v.y, v.z);
+                     P.id[i], x.x, x.y, x.z, v.x, v.y, v.z);
     }
     trajectory_.append(rows);
     const Diagnostics d = diagnostics(m, st);
@@ -88,7 +92,7 @@ void Outputs::write_collection(bool force) {
   collection_frames_ = rec_.frame_times.size();
 }
 
-std::string Outputs::partner(const Model& m, std::int32_t j) const {
+std::string Outputs::partner(const Model& m, std::int64_t j) const {
   return j >= 0 ? std::to_string(j) : "wall:" + m.walls[wall_of(j)].name;
 }
 
@@ -107,11 +111,31 @@ void Outputs::write_events(const Model& m, State& st) {
 
 void Outputs::write_open_contacts(const Model& m, const State& st) {
   if (!sc_.output.csv) return;
+  // by particle ids; a released contact (its end located, the pair not yet eps apart) has its end,
+  // a touching one none
+  const Contacts& ct = st.contacts;
+  const Particles& P = st.particles;
+  struct Row {
+    std::int64_t i, j;
+    std::int32_t k;
+  };
+  std::vector<Row> open;
+  for (std::size_t k = 0; k < ct.capacity(); ++k) {
+    if (!ct.is_live(k)) continue;
+    std::int64_t a = P.id[ct.i[k]], b = ct.j[k] >= 0 ? P.id[ct.j[k]] : ct.j[k];
+    if (b >= 0 && b < a) std::swap(a, b);
+    open.push_back({a, b, static_cast<std::int32_t>(k)});
+  }
+  // pairs by (i, j), then each particle's walls
+  std::sort(open.begin(), open.end(), [](const Row& x, const Row& y) {
+    const bool wx = x.j < 0, wy = y.j < 0;
+    if (wx != wy) return wy;
+    return x.i != y.i ? x.i < y.i : (wx ? x.j > y.j : x.j < y.j);
+  });
   std::string rows;
-  // a released contact (its end located, the pair not yet eps apart) has its end; a touching one none
-  for (const auto& c : st.contacts.contacts)
-    fmt::format_to(std::back_inserter(rows), "{},{},{:.15g},{},{:.15g}\n", c.i, partner(m, c.j), c.t_begin,
-                   c.released == Contact::kTouching ? std::string() : fmt::format("{:.15g}", c.t_end), c.max_overlap);
+  for (const auto& r : open)
+    fmt::format_to(std::back_inserter(rows), "{},{},{:.15g},{},{:.15g}\n", r.i, partner(m, r.j), ct.t_begin[r.k],
+                   ct.touching(r.k) ? std::string() : fmt::format("{:.15g}", ct.t_end[r.k]), ct.largest_overlap(r.k));
   contacts_.append(rows);
 }
 

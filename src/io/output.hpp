@@ -47,7 +47,7 @@ class Outputs {
   AppendFile trajectory_, energy_, clusters_, contacts_;
   std::chrono::steady_clock::time_point collection_written_{};
   std::size_t collection_frames_ = 0;
-  std::string partner(const Model& m, std::int32_t j) const;
+  std::string partner(const Model& m, std::int64_t j) const;
 };
 
 }  // namespace fracdem::io

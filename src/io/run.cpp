@@ -31,8 +31,9 @@ std::string json_string(const std::string& s) {
 
 void write_summary(const std::string& path, const Scenario& sc, const Model& m, const State& st, const RunResult& r) {
   const Diagnostics d = diagnostics(m, st);
-  const double psps =
-      r.loop_seconds > 0 ? static_cast<double>(r.steps) * static_cast<double>(m.size()) / r.loop_seconds : 0.0;
+  std::int64_t inserted = 0;
+  for (auto k : st.inserted) inserted += k;
+  const double psps = r.loop_seconds > 0 ? r.particle_steps / r.loop_seconds : 0.0;
   const char* status = r.status == RunStatus::Completed     ? "completed"
                        : r.status == RunStatus::Interrupted ? "interrupted"
                                                             : "unstable";
@@ -43,6 +44,8 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       "  \"status\": \"{}\",\n"
       "  \"message\": {},\n"
       "  \"particles\": {},\n"
+      "  \"particles_inserted\": {},\n"
+      "  \"particles_removed\": {},\n"
       "  \"dimension\": {},\n"
       "  \"time\": {:.17g},\n"
       "  \"steps\": {},\n"
@@ -56,8 +59,9 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       "  \"energy_balance_error\": {:.17g},\n"
       "  \"energy_balance_error_relative\": {:.6g}\n"
       "}}\n",
-      json_string(sc.name), kVersion, status, json_string(r.message), m.size(), m.dim, st.time, st.step, r.steps,
-      r.loop_seconds, psps, st.contacts_begun, st.contacts_ended, st.contacts.size(), d.kinetic, d.energy_error,
+      json_string(sc.name), kVersion, status, json_string(r.message), st.particles.size(), inserted,
+      st.particles_removed, m.dim, st.time, st.step, r.steps, r.loop_seconds, psps, st.contacts_begun,
+      st.contacts_ended, st.contacts.size(), d.kinetic, d.energy_error,
       st.initial_kinetic > 0 ? d.energy_error / st.initial_kinetic : 0.0);
   replace_file(path, json);
 }
@@ -65,7 +69,8 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
 // contacts touching now (the progress line: no need for the full diagnostics' clusters)
 std::int64_t touching(const State& st) {
   std::int64_t n = 0;
-  for (const auto& c : st.contacts.contacts) n += c.released == Contact::kTouching;
+  const Contacts& ct = st.contacts;
+  for (std::size_t k = 0; k < ct.capacity(); ++k) n += ct.is_live(k) && ct.touching(k);
   return n;
 }
 
@@ -116,8 +121,10 @@ RunResult run(const RunOptions& opt) {
     record = ck.output;
     if (sc.output.checkpoint_every > 0) next_checkpoint = ck.next_checkpoint;
   } else {
-    st = l.compiled.state;
+    st = std::move(l.compiled.state);
   }
+  // the scenario's particle list has done its work (the State holds the particles now)
+  std::vector<ParticleSpec>().swap(l.scenario.spec.particles);
   Outputs out(sc, result.directory, resuming ? &record : nullptr);
   if (!resuming) out.write_frame(m, st);
 
@@ -127,12 +134,13 @@ RunResult run(const RunOptions& opt) {
   };
   const double end = sc.end_time;
   const auto t_begin = std::chrono::steady_clock::now();
-  Progress pr{st.time, m.start_time, end, 0.0, 0, m.size(), 0};
+  Progress pr{st.time, m.start_time, end, 0.0, 0, st.particles.size(), 0};
   try {
     // the last step ends within half a step of time.end
     while (st.time < end - 0.5 * m.dt) {
       step(m, st);
       ++result.steps;
+      result.particle_steps += static_cast<double>(st.particles.size());
       out.write_events(m, st);
       if (out.frame_due(m, st)) out.write_frame(m, st);
       if (st.time >= next_checkpoint - 0.5 * m.dt) {
@@ -143,6 +151,7 @@ RunResult run(const RunOptions& opt) {
         pr.time = st.time, pr.steps = result.steps;
         pr.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
         pr.contacts = touching(st);
+        pr.particles = st.particles.size();
         opt.progress(pr);
       }
       if (opt.interrupt && opt.interrupt->load()) {
@@ -156,11 +165,10 @@ RunResult run(const RunOptions& opt) {
     result.message = e.what();
   }
   result.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
-  if (result.status != RunStatus::Unstable) {
-    // the checkpoint first: it records the outputs before the open contacts' rows
-    checkpoint();
-    if (result.status == RunStatus::Completed) out.write_open_contacts(m, st);
-  }
+  // the checkpoint first: it records the outputs before the open contacts' rows. After an
+  // unstable step the State is the last good one (the failed step left it as it was)
+  checkpoint();
+  if (result.status == RunStatus::Completed) out.write_open_contacts(m, st);
   write_summary((fs::path(result.directory) / "summary.json").string(), sc, m, st, result);
   if (opt.progress) {
     pr.time = st.time, pr.steps = result.steps, pr.loop_seconds = result.loop_seconds;

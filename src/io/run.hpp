@@ -38,6 +38,7 @@ struct RunResult {
   std::string message;    // why it stopped, for Unstable
   std::string directory;  // the outputs
   std::int64_t steps = 0;
+  double particle_steps = 0.0;  // particles in the run, summed over the steps
   double loop_seconds = 0.0;
 };
 

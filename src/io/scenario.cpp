@@ -91,13 +91,14 @@ void Parser::parse(const YAML::Node& root) {
   if (root["event_tolerance"]) s.event_tolerance = number(root["event_tolerance"], "event_tolerance");
   if (const YAML::Node nb = root["neighbor"]) {
     note("neighbor", nb);
-    if (mapping(nb, "neighbor", {"method", "skin"})) {
+    if (mapping(nb, "neighbor", {"method", "skin", "sort_every"})) {
       if (nb["method"])
         s.neighbor = choice<NeighborKind>(
                          nb["method"], "neighbor.method",
                          {{"verlet-list", NeighborKind::VerletList}, {"linked-cells", NeighborKind::LinkedCells}})
                          .value_or(NeighborKind::VerletList);
       s.skin = number(nb, "skin", "neighbor.skin");
+      if (nb["sort_every"]) s.sort_every = integer(nb["sort_every"], "neighbor.sort_every").value_or(1000);
     }
   }
   if (const YAML::Node d = root["domain"]) {
@@ -262,6 +263,34 @@ void Parser::parse(const YAML::Node& root) {
       error(gens, "generate must be a list of {lattice | random | file, particle, velocity}");
     else
       for (std::size_t k = 0; k < gens.size(); ++k) generate(gens[k], fmt::format("generate[{}]", k));
+  }
+  // particles entering and leaving during the run
+  if (const YAML::Node list = root["insert"]) {
+    note("insert", list);
+    if (!list.IsSequence())
+      error(list, "insert must be a list of {region, particle, velocity, rate, count, start, seed}");
+    else
+      for (std::size_t k = 0; k < list.size(); ++k) insert(list[k], fmt::format("insert[{}]", k));
+  }
+  if (const YAML::Node list = root["remove"]) {
+    note("remove", list);
+    if (!list.IsSequence())
+      error(list, "remove must be a list of {point, normal} planes (particles behind one leave the run)");
+    else
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::string path = fmt::format("remove[{}]", k);
+        const YAML::Node r = list[k];
+        note(path, r);
+        if (!mapping(r, path, {"point", "normal"})) continue;
+        RemoveSpec rs;
+        if (r["point"] && r["normal"]) {
+          rs.point = vector(r["point"], path + ".point").value_or(Vec3{});
+          rs.normal = vector(r["normal"], path + ".normal").value_or(Vec3{});
+        } else {
+          error(r, fmt::format("{} needs point and normal (particles behind the plane leave)", path), path);
+        }
+        s.removes.push_back(rs);
+      }
   }
   // output
   if (const YAML::Node o = root["output"]) {

@@ -202,4 +202,56 @@ void Parser::generate(const YAML::Node& g, const std::string& path) {
   sc.generated.push_back({first, s.particles.size(), at(g)});
 }
 
+void Parser::insert(const YAML::Node& g, const std::string& path) {
+  note(path, g);
+  if (!mapping(g, path, {"region", "particle", "velocity", "rate", "count", "start", "seed", "attempts"})) return;
+  InsertSpec is;
+  const YAML::Node region = g["region"];
+  if (!region || !mapping(region, path + ".region", {"lower", "upper"}) || !region["lower"] || !region["upper"]) {
+    error(region ? region : g, fmt::format("{} needs region: {{lower: [...], upper: [...]}}", path), path + ".region");
+  } else {
+    note(path + ".region", region);
+    is.lower = vector(region["lower"], path + ".region.lower").value_or(Vec3{});
+    is.upper = vector(region["upper"], path + ".region.upper").value_or(Vec3{});
+  }
+  const YAML::Node pt = g["particle"];
+  if (!pt) {
+    error(g, fmt::format("{} needs particle: {{radius, mass or material with density}}", path), path + ".particle");
+  } else {
+    note(path + ".particle", pt);
+    if (mapping(pt, path + ".particle", {"material", "radius", "mass"})) {
+      if (pt["material"]) is.material = text(pt["material"], path + ".particle.material").value_or("default");
+      is.mass = number(pt, "mass", path + ".particle.mass");
+      const YAML::Node r = pt["radius"];
+      const std::string rp = path + ".particle.radius";
+      if (!r) {
+        error(pt, fmt::format("{}.particle has no radius", path), rp);
+      } else if (r.IsMap()) {
+        note(rp, r);
+        if (!mapping(r, rp, {"uniform"}) || !r["uniform"] || !r["uniform"].IsSequence() || r["uniform"].size() != 2) {
+          error(r, fmt::format("{} must be a number or {{uniform: [min, max]}}", rp), rp);
+        } else {
+          is.radius_min = number(r["uniform"][0], rp).value_or(0.0);
+          is.radius_max = number(r["uniform"][1], rp).value_or(0.0);
+        }
+      } else {
+        is.radius_min = is.radius_max = number(r, rp).value_or(0.0);
+      }
+    }
+  }
+  if (g["velocity"]) is.velocity = vector(g["velocity"], path + ".velocity").value_or(Vec3{});
+  if (g["rate"])
+    is.rate = number(g["rate"], path + ".rate").value_or(0.0);
+  else
+    error(g, fmt::format("{} needs rate (particles per second)", path), path + ".rate");
+  if (g["count"])
+    is.count = integer(g["count"], path + ".count").value_or(0);
+  else
+    error(g, fmt::format("{} needs count (particles in all)", path), path + ".count");
+  is.start = number(g, "start", path + ".start").value_or(0.0);
+  if (g["seed"]) is.seed = static_cast<std::uint64_t>(integer(g["seed"], path + ".seed").value_or(1));
+  if (g["attempts"]) is.attempts = static_cast<int>(integer(g["attempts"], path + ".attempts").value_or(100));
+  sc.spec.inserts.push_back(is);
+}
+
 }  // namespace fracdem::io::detail

@@ -18,9 +18,9 @@ namespace fracdem::io::detail {
 
 using Keys = std::vector<std::string>;
 
-const Keys kTopKeys{"name",    "dimension",       "time",     "integrator", "gravity",   "domain",
-                    "contact", "interactions",    "walls",    "materials",  "particles", "generate",
-                    "output",  "event_tolerance", "neighbor", "body_forces"};
+const Keys kTopKeys{"name",    "dimension",    "time",   "integrator",      "gravity",   "domain",
+                    "contact", "interactions", "walls",  "materials",       "particles", "generate",
+                    "insert",  "remove",       "output", "event_tolerance", "neighbor",  "body_forces"};
 const Keys kLawKeys{"law",
                     "alpha",
                     "contact_time",
@@ -191,6 +191,7 @@ struct Parser {
   // a radius: a number, or {uniform: [min, max]}
   std::function<double(std::mt19937_64&)> radius_of(const YAML::Node& n, const std::string& path);
   void generate(const YAML::Node& g, const std::string& path);
+  void insert(const YAML::Node& g, const std::string& path);
 };
 
 }  // namespace fracdem::io::detail

@@ -21,22 +21,33 @@ void block(std::string& out, const std::vector<T>& data) {
 
 }  // namespace
 
-std::string vtp_frame(const Model& m, const State& st) {
+std::string vtp_frame(const Model& /*m*/, const State& st) {
   static_assert(std::endian::native == std::endian::little, "the VTK writer assumes a little-endian machine");
-  const std::size_t n = m.size();
-  std::vector<std::int32_t> id(n), contacts(n, 0);
-  std::vector<double> radius(m.radius), velocity(3 * n), points(3 * n);
-  std::vector<std::int64_t> connectivity(n), offsets(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    id[i] = static_cast<std::int32_t>(i);
-    for (int k = 0; k < 3; ++k) velocity[3 * i + k] = st.v[i][k], points[3 * i + k] = st.x[i][k];
-    connectivity[i] = static_cast<std::int64_t>(i);
-    offsets[i] = static_cast<std::int64_t>(i + 1);
+  // points in id order (a frame lists the particles alive now; ids never change)
+  const Particles& P = st.particles;
+  const std::size_t n = P.size();
+  std::vector<std::int32_t> contacts_of(n, 0);
+  const Contacts& ct = st.contacts;
+  for (std::size_t k = 0; k < ct.capacity(); ++k) {
+    if (!ct.is_live(k) || !ct.touching(k)) continue;
+    ++contacts_of[ct.i[k]];
+    if (ct.j[k] >= 0) ++contacts_of[ct.j[k]];
   }
-  for (const auto& c : st.contacts.contacts) {
-    if (c.released != Contact::kTouching) continue;
-    ++contacts[c.i];
-    if (c.j >= 0) ++contacts[c.j];
+  std::vector<std::int64_t> id;
+  std::vector<std::int32_t> contacts;
+  std::vector<double> radius, velocity, points;
+  std::vector<std::int64_t> connectivity(n), offsets(n);
+  id.reserve(n), contacts.reserve(n), radius.reserve(n), velocity.reserve(3 * n), points.reserve(3 * n);
+  for (std::int32_t i : st.index_of_id) {
+    if (i < 0) continue;
+    id.push_back(P.id[i]);
+    contacts.push_back(contacts_of[i]);
+    radius.push_back(P.radius[i]);
+    for (int k = 0; k < 3; ++k) velocity.push_back(P.v[i][k]), points.push_back(P.x[i][k]);
+  }
+  for (std::size_t q = 0; q < n; ++q) {
+    connectivity[q] = static_cast<std::int64_t>(q);
+    offsets[q] = static_cast<std::int64_t>(q + 1);
   }
   std::string data;
   std::vector<std::size_t> offset;
@@ -55,7 +66,7 @@ std::string vtp_frame(const Model& m, const State& st) {
       "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
       "NumberOfPolys=\"0\">\n"
       "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n"
-      "        <DataArray type=\"Int32\" Name=\"id\" format=\"appended\" offset=\"{}\"/>\n"
+      "        <DataArray type=\"Int64\" Name=\"id\" format=\"appended\" offset=\"{}\"/>\n"
       "        <DataArray type=\"Float64\" Name=\"radius\" format=\"appended\" offset=\"{}\"/>\n"
       "        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"appended\" "
       "offset=\"{}\"/>\n"

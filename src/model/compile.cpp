@@ -1,5 +1,4 @@
-// Spec -> Model + initial State, validating everything first (ARCHITECTURE.md habit 7: errors are
-// values at the boundary). Every problem is collected; nothing is built from a broken Spec.
+// Spec -> Model + initial particles (model/build.hpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,13 +6,19 @@
 #include <numbers>
 #include <set>
 
+#include "core/hash.hpp"
 #include "core/nearest.hpp"
 #include "fmt/core.h"
-#include "fracdem/simulation.hpp"
-#include "neighbor/pairs.hpp"
-#include "simulation/forces.hpp"
+#include "fractional/caputo.hpp"
+#include "model/build.hpp"
+#include "neighbor/list.hpp"
 
-namespace fracdem {
+namespace fracdem::model {
+
+double sphere_mass(double radius, double density) {
+  return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+}
+
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -35,7 +40,7 @@ std::string law_name(laws::Kind k) {
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 struct Checker {
-  Compiled& out;
+  Built& out;
   void bad(std::string where, std::string what) { out.problems.push_back({std::move(where), std::move(what)}); }
   void warn(std::string where, std::string what) { out.warnings.push_back({std::move(where), std::move(what)}); }
 
@@ -123,11 +128,11 @@ struct Checker {
 
 }  // namespace
 
-Compiled compile(const Spec& spec) {
-  Compiled out;
+Built build(const Spec& spec) {
+  Built out;
   Checker ck{out};
   Model& m = out.model;
-  State& s = out.state;
+  Particles& ps = out.particles;
   const int dim = spec.dimension;
   if (dim < 1 || dim > 3) {
     ck.bad("dimension", fmt::format("dimension must be 1, 2 or 3, got {}", dim));
@@ -140,6 +145,10 @@ Compiled compile(const Spec& spec) {
   m.integrator = spec.integrator;
   m.neighbor = spec.neighbor;
   m.start_time = spec.start_time;
+  m.sort_every = spec.sort_every;
+  if (spec.sort_every < 0)
+    ck.bad("neighbor.sort_every",
+           fmt::format("sort_every must be zero (never) or a positive number of steps, got {}", spec.sort_every));
   ck.check_vec("gravity", spec.gravity, dim, "gravity");
   m.gravity = spec.gravity;
 
@@ -185,20 +194,68 @@ Compiled compile(const Spec& spec) {
       if (!(mass > 0.0 && std::isfinite(mass)))
         ck.bad(where + ".mass", fmt::format("particle {}: mass must be positive (kg), got {}", i, mass));
     } else if (mi >= 0 && density[mi] > 0.0) {
-      mass = density[mi] * 4.0 / 3.0 * kPi * p.radius * p.radius * p.radius;  // spheres in every dimension
+      mass = sphere_mass(p.radius, density[mi]);
     } else {
       ck.bad(where + ".mass", fmt::format("particle {}: no mass, and its material '{}' has no density", i, p.material));
     }
     ck.check_vec(where + ".position", p.position, dim, "position");
     ck.check_vec(where + ".velocity", p.velocity, dim, "velocity");
-    m.radius.push_back(p.radius);
-    m.mass.push_back(mass);
-    m.inv_mass.push_back(mass > 0.0 ? 1.0 / mass : 0.0);
-    m.material.push_back(std::max(mi, 0));
-    s.x.push_back(p.position);
-    s.v.push_back(p.velocity);
+    ps.push_back(p.position, p.velocity, p.radius, mass > 0.0 ? mass : 1.0, std::max(mi, 0),
+                 static_cast<std::int64_t>(i));
+    ps.mass.back() = mass;
   }
-  if (m.material_names.empty()) m.material_names.push_back("default");
+
+  // particles poured in, and the planes they leave by
+  std::int64_t to_insert = 0;
+  for (std::size_t k = 0; k < spec.inserts.size(); ++k) {
+    const auto& is = spec.inserts[k];
+    const std::string where = fmt::format("insert[{}]", k);
+    Inserter in;
+    ck.check_vec(where + ".region.lower", is.lower, dim, "lower");
+    ck.check_vec(where + ".region.upper", is.upper, dim, "upper");
+    in.lower = is.lower, in.upper = is.upper;
+    in.material = std::max(material_of(is.material, where + ".particle.material"), 0);
+    in.radius_min = is.radius_min, in.radius_max = is.radius_max;
+    if (!(is.radius_min > 0.0 && is.radius_max >= is.radius_min && std::isfinite(is.radius_max)))
+      ck.bad(where + ".particle.radius",
+             fmt::format("radii must be positive, with min <= max; got [{}, {}]", is.radius_min, is.radius_max));
+    for (int a = 0; a < dim; ++a)
+      if (!(is.upper[a] - is.lower[a] > 2.0 * is.radius_max))
+        ck.bad(where + ".region", fmt::format("the region is {} m wide on axis {}; a particle of radius {} m needs "
+                                              "more than {} m (it must lie wholly inside)",
+                                              is.upper[a] - is.lower[a], a, is.radius_max, 2.0 * is.radius_max));
+    if (is.mass) {
+      in.mass = *is.mass;
+      if (!(in.mass > 0.0 && std::isfinite(in.mass)))
+        ck.bad(where + ".particle.mass", fmt::format("mass must be positive (kg), got {}", in.mass));
+    } else if (in.material < static_cast<std::int32_t>(density.size()) && density[in.material] > 0.0) {
+      in.density = density[in.material];
+    } else {
+      ck.bad(where + ".particle.mass", fmt::format("no mass, and the material '{}' has no density", is.material));
+    }
+    ck.check_vec(where + ".velocity", is.velocity, dim, "velocity");
+    in.velocity = is.velocity;
+    if (!(is.rate > 0.0 && std::isfinite(is.rate)))
+      ck.bad(where + ".rate", fmt::format("rate must be positive (particles per second), got {}", is.rate));
+    if (is.count < 1 || is.count > 1'000'000'000)
+      ck.bad(where + ".count", fmt::format("count must be between 1 and 1e9, got {}", is.count));
+    if (!std::isfinite(is.start)) ck.bad(where + ".start", "start must be finite (s)");
+    if (is.attempts < 1) ck.bad(where + ".attempts", fmt::format("attempts must be at least 1, got {}", is.attempts));
+    in.rate = is.rate, in.count = is.count, in.start = is.start, in.seed = is.seed, in.attempts = is.attempts;
+    to_insert += std::max<std::int64_t>(is.count, 0);
+    m.inserters.push_back(in);
+  }
+  for (std::size_t k = 0; k < spec.removes.size(); ++k) {
+    const auto& rs = spec.removes[k];
+    const std::string where = fmt::format("remove[{}]", k);
+    ck.check_vec(where + ".point", rs.point, dim, "point");
+    ck.check_vec(where + ".normal", rs.normal, dim, "normal");
+    const double n = norm(rs.normal);
+    if (!(n > 0.0)) ck.bad(where + ".normal", "the normal must be a non-zero vector (particles behind it leave)");
+    m.removers.push_back({rs.point, n > 0.0 ? rs.normal * (1.0 / n) : Vec3{}});
+  }
+  if (m.material_names.empty()) m.material_names.push_back("default"), density.push_back(0.0);
+  m.material_density = density;
   const std::size_t nm = m.material_names.size();
 
   // walls
@@ -252,9 +309,10 @@ Compiled compile(const Spec& spec) {
     ck.check_vec(where + ".amplitude", bs.amplitude, dim, "amplitude");
     if (!(bs.frequency >= 0.0 && std::isfinite(bs.frequency)))
       ck.bad(where + ".frequency", fmt::format("frequency must be zero or positive (Hz), got {}", bs.frequency));
+    const std::int64_t ids = static_cast<std::int64_t>(np) + to_insert;  // inserted particles take the next ids
     for (auto id : bs.particles)
-      if (id < 0 || static_cast<std::size_t>(id) >= np)
-        ck.bad(where + ".particles", fmt::format("no particle {} (ids are 0 to {})", id, np == 0 ? 0 : np - 1));
+      if (id < 0 || id >= ids)
+        ck.bad(where + ".particles", fmt::format("no particle {} (ids are 0 to {})", id, ids == 0 ? 0 : ids - 1));
     m.body_forces.push_back({bs.constant, bs.amplitude, 2.0 * kPi * bs.frequency, bs.phase, bs.particles});
   }
 
@@ -302,8 +360,10 @@ Compiled compile(const Spec& spec) {
 
   // sizes, tolerances, domain
   double rmin = std::numeric_limits<double>::infinity(), rmax = 0.0;
-  for (double r : m.radius)
+  for (double r : ps.radius)
     if (r > 0.0) rmin = std::min(rmin, r), rmax = std::max(rmax, r);
+  for (const auto& in : m.inserters)
+    if (in.radius_min > 0.0) rmin = std::min(rmin, in.radius_min), rmax = std::max(rmax, in.radius_max);
   if (!std::isfinite(rmin)) rmin = 1.0;  // no valid radius: reported already
   m.eps = spec.event_tolerance.value_or(1e-9 * rmin);
   if (!(m.eps > 0.0 && std::isfinite(m.eps)))
@@ -334,13 +394,19 @@ Compiled compile(const Spec& spec) {
                            k, d.upper[k] - d.lower[k], 2.0 * cutoff));
     }
   }
-  if (!out.ok()) return out;
+  if (!out.problems.empty()) return out;
   // periodic axes: a position outside the box means its image inside
-  for (auto& x : s.x) x = neighbor::wrap(m, x);
+  const neighbor::Box box = neighbor::Box::of(m);
+  for (auto& x : ps.x) x = box.wrap(x);
+  for (const auto& in : m.inserters)
+    for (int k = 0; k < dim && m.domain.bounded; ++k)
+      if (!m.domain.periodic[k] && (in.lower[k] < m.domain.lower[k] || in.upper[k] > m.domain.upper[k]))
+        ck.bad("insert", fmt::format("an insert region leaves the domain on axis {} ([{}, {}] not in [{}, {}])", k,
+                                     in.lower[k], in.upper[k], m.domain.lower[k], m.domain.upper[k]));
 
   // initial geometry: inside the domain, in front of every wall, no overlaps
   for (std::size_t i = 0; i < np; ++i) {
-    const Vec3& x = s.x[i];
+    const Vec3& x = ps.x[i];
     for (int k = 0; k < dim && m.domain.bounded; ++k)
       if (!m.domain.periodic[k] && (x[k] < m.domain.lower[k] || x[k] > m.domain.upper[k]))
         ck.bad(fmt::format("particles[{}].position", i),
@@ -352,33 +418,43 @@ Compiled compile(const Spec& spec) {
         ck.bad(fmt::format("particles[{}].position", i),
                fmt::format("particle {} is behind wall '{}' (its centre is {} m on the wrong side)", i, m.walls[w].name,
                            -dist));
-      else if (dist < m.radius[i] - m.eps)  // touching to within eps is touching
+      else if (dist < ps.radius[i] - m.eps)  // touching to within eps is touching
         ck.bad(fmt::format("particles[{}].position", i),
                fmt::format("particle {} overlaps wall '{}' by {} m at the start (move it at least {} m from the plane)",
-                           i, m.walls[w].name, m.radius[i] - dist, m.radius[i]));
+                           i, m.walls[w].name, ps.radius[i] - dist, ps.radius[i]));
     }
   }
   // overlaps within eps are touching (a lattice of spacing one diameter has them by rounding);
   // beyond, the first few are named and the rest counted
   std::size_t overlaps = 0;
   constexpr std::size_t kNamed = 10;
-  for (const auto& [i, j, overlap] : detail::initial_overlaps(m, s.x)) {
-    if (overlap <= m.eps) continue;
-    if (++overlaps <= kNamed)
-      ck.bad(fmt::format("particles[{}].position", j),
-             fmt::format("particles {} and {} overlap by {} m at the start (contacts must begin during the run)", i, j,
-                         overlap));
-  }
+  neighbor::List touching;
+  touching.build(box, ps.x, ps.radius, 0.0, 1);
+  for (std::size_t i = 0; i < np; ++i)
+    for (std::int32_t q = touching.row_upper(i); q < touching.row_end(i); ++q) {
+      const std::int32_t j = touching.partner[q];
+      const double overlap = ps.radius[i] + ps.radius[j] - norm(box.separation(ps.x[i], ps.x[j]));
+      if (overlap <= m.eps) continue;
+      if (++overlaps <= kNamed)
+        ck.bad(fmt::format("particles[{}].position", j),
+               fmt::format("particles {} and {} overlap by {} m at the start (contacts must begin during the run)", i,
+                           j, overlap));
+    }
   if (overlaps > kNamed)
     ck.bad("particles", fmt::format("{} more overlapping pairs at the start ({} in all)", overlaps - kNamed, overlaps));
-  if (!out.ok()) return out;
+  if (!out.problems.empty()) return out;
 
   // the step against the shortest contact time the laws imply
   std::vector<double> mat_min_mass(nm, std::numeric_limits<double>::infinity());
   double vmax = 0.0;
   for (std::size_t i = 0; i < np; ++i) {
-    mat_min_mass[m.material[i]] = std::min(mat_min_mass[m.material[i]], m.mass[i]);
-    vmax = std::max(vmax, norm(s.v[i]));
+    mat_min_mass[ps.material[i]] = std::min(mat_min_mass[ps.material[i]], ps.mass[i]);
+    vmax = std::max(vmax, norm(ps.v[i]));
+  }
+  for (const auto& in : m.inserters) {
+    const double mass = in.mass > 0.0 ? in.mass : sphere_mass(in.radius_min, in.density);
+    mat_min_mass[in.material] = std::min(mat_min_mass[in.material], mass);
+    vmax = std::max(vmax, norm(in.velocity));
   }
   double extent = 0.0;
   if (m.domain.bounded) extent = norm(m.domain.length());
@@ -399,7 +475,7 @@ Compiled compile(const Spec& spec) {
   for (std::size_t a = 0; a < nm; ++a) {
     if (!std::isfinite(mat_min_mass[a])) continue;
     for (std::size_t b = a; b < nm; ++b) {
-      if (!std::isfinite(mat_min_mass[b]) || (a == b && np < 2)) continue;
+      if (!std::isfinite(mat_min_mass[b]) || (a == b && np < 2 && m.inserters.empty())) continue;
       const double ma = mat_min_mass[a], mb = mat_min_mass[b];
       judge(m.pair_law[a * nm + b], ma * mb / (ma + mb),
             fmt::format("{}-{} contacts", m.material_names[a], m.material_names[b]));
@@ -408,7 +484,7 @@ Compiled compile(const Spec& spec) {
       judge(m.wall_law[a * nw + w], mat_min_mass[a],
             fmt::format("{} on wall '{}'", m.material_names[a], m.walls[w].name));
   }
-  if (!out.ok()) return out;
+  if (!out.problems.empty()) return out;
 
   // the fractional operators, one per interaction (their kernels depend on a and the step)
   for (std::size_t k = 0; k < m.interactions.size(); ++k) {
@@ -418,14 +494,14 @@ Compiled compile(const Spec& spec) {
     const fractional::FastOptions fo{.step = m.dt, .tolerance = ls.history_tolerance.value_or(1e-9)};
     in.caputo = std::make_shared<const fractional::Caputo>(in.alpha, ls.history.value_or(fractional::Scheme::Fast), fo);
   }
+  for (const auto& in : m.interactions)
+    m.contact_state_size = std::max(m.contact_state_size, laws::state_size(in.kind));
 
-  // the initial state
-  s.step = 0;
-  s.time = m.start_time;
-  s.f.assign(np, Vec3{});
-  detail::external_forces(m, s.time, s.x, s.v, s.f);
-  for (std::size_t i = 0; i < np; ++i) s.initial_kinetic += 0.5 * m.mass[i] * dot(s.v[i], s.v[i]);
+  // a checkpoint resumes only with the particles it started from
+  core::ByteWriter w;
+  w.vec(ps.x), w.vec(ps.v), w.vec(ps.radius), w.vec(ps.mass), w.vec(ps.material);
+  m.particles_digest = w.digest();
   return out;
 }
 
-}  // namespace fracdem
+}  // namespace fracdem::model

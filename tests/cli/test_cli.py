@@ -220,7 +220,7 @@ def case_checkpoint_errors():
     want = {
         "corrupt": "checksum mismatch",
         "truncated": "truncated",
-        "version": "checkpoint format version 9, this fracdem reads version 1",
+        "version": "checkpoint format version 9, this fracdem reads version 2",
         "empty": "not a fracdem checkpoint",
     }
     for name, data in damaged.items():

@@ -72,7 +72,7 @@ TEST(Calibrate, SimulatedCollisionsMeetTheTargets) {
         st.events.clear();
         ASSERT_LT(st.time, 0.01);
       }
-      const double restitution = pair ? (st.v[1].x - st.v[0].x) / v0 : st.v[0].x / v0;
+      const double restitution = pair ? (st.velocity(1).x - st.velocity(0).x) / v0 : st.velocity(0).x / v0;
       EXPECT_NEAR(restitution / e, 1.0, 1e-3) << "e = " << e << (pair ? " pair" : " wall");
       EXPECT_NEAR((t_end - t_begin) / tc, 1.0, 1e-3) << "e = " << e << (pair ? " pair" : " wall");
     }

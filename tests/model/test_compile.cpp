@@ -34,8 +34,8 @@ void expect_problem(const Spec& s, const std::string& where, const std::string& 
 TEST(Compile, AcceptsAGoodSpec) {
   const Compiled c = compile(good());
   EXPECT_TRUE(c.ok());
-  EXPECT_EQ(c.model.size(), 2u);
-  EXPECT_EQ(c.state.f.size(), 2u);
+  EXPECT_EQ(c.state.particles.size(), 2u);
+  EXPECT_EQ(c.state.particles.f.size(), 2u);
 }
 
 TEST(Compile, RejectsEachBadParameterByName) {
@@ -147,8 +147,9 @@ TEST(Compile, OverridesInheritTheDefaultLaw) {
   s.interactions.push_back(is);
   const Compiled c = compile(s);
   ASSERT_TRUE(c.ok());
-  const Interaction& wall = c.model.interactions[c.model.law_with_wall(0, 0)];
-  const Interaction& pair = c.model.interactions[c.model.law_between(0, 1)];
+  const auto& mat = c.state.particles.material;  // the laws are per material pair
+  const Interaction& wall = c.model.interactions[c.model.law_with_wall(mat[0], 0)];
+  const Interaction& pair = c.model.interactions[c.model.law_between(mat[0], mat[1])];
   EXPECT_DOUBLE_EQ(wall.alpha, 0.3);
   EXPECT_DOUBLE_EQ(pair.alpha, 0.1);
   EXPECT_DOUBLE_EQ(wall.contact_time, 1e-4);  // inherited

@@ -29,11 +29,11 @@ Collision collide(const LawSpec& law, double dt, bool pair, IntegratorKind integ
     step(c.model, st);
     for (const auto& ev : st.events) (ev.type == ContactEvent::Type::Begin ? t_begin : t_end) = ev.time;
     st.events.clear();
-    for (const auto& ct : st.contacts.contacts) r.peak_force = std::max(r.peak_force, ct.force);
+    for (const auto k : st.contacts.ordered()) r.peak_force = std::max(r.peak_force, st.contacts.force(k));
   }
   EXPECT_GE(t_end, 0.0) << "the contact never ended";
   r.duration = t_end - t_begin;
-  r.restitution = pair ? (st.v[1].x - st.v[0].x) / kSpeed : st.v[0].x / kSpeed;
+  r.restitution = pair ? (st.velocity(1).x - st.velocity(0).x) / kSpeed : st.velocity(0).x / kSpeed;
   std::printf("  %s %s: %lld steps, duration %.6e s, restitution %.6f, peak force %.6e N\n", pair ? "pair" : "wall",
               integ == IntegratorKind::Verlet ? "verlet" : "rk4", static_cast<long long>(st.step), r.duration,
               r.restitution, r.peak_force);

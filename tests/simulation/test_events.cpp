@@ -67,7 +67,7 @@ TEST(Events, Fig2StackEventsAreConsistent) {
     const Compiled c = compile(fig2_stack(alpha));
     ASSERT_TRUE(c.ok());
     State st = c.state;
-    std::map<std::pair<int, int>, double> open;  // pair -> begin time
+    std::map<std::pair<std::int64_t, std::int64_t>, double> open;  // pair of ids -> begin time
     int begins = 0, ends = 0, plate_hits_0 = 0;
     double last_time = 0.0;
     while (st.time < 0.3) {
@@ -95,7 +95,9 @@ TEST(Events, Fig2StackEventsAreConsistent) {
     }
     // every contact still open is in the table, and every contact in the table is open
     EXPECT_EQ(open.size(), st.contacts.size());
-    for (const auto& ct : st.contacts.contacts) EXPECT_TRUE(open.count({ct.i, ct.j}));
+    const auto& ct = st.contacts;
+    for (const auto k : ct.ordered())
+      EXPECT_TRUE(open.count({st.particles.id[ct.i[k]], ct.j[k] < 0 ? ct.j[k] : st.particles.id[ct.j[k]]}));
     EXPECT_EQ(begins, st.contacts_begun);
     EXPECT_EQ(ends, st.contacts_ended);
     const auto d = diagnostics(c.model, st);
@@ -112,7 +114,7 @@ TEST(Events, Fig2StackEventsAreConsistent) {
       EXPECT_EQ(ends, 0);
       ASSERT_EQ(d.clusters, 1);
       EXPECT_EQ(clusters(c.model, st)[0].size(), 4u);
-      EXPECT_GE(st.contacts.find(0, wall_partner(0)), 0);
+      EXPECT_GE(st.contacts.find(st.index_of(0), wall_partner(0)), 0);
     }
   }
 }
@@ -145,7 +147,7 @@ TEST(Events, MomentumConservedToRoundOff) {
       State st = c.state;
       const Vec3 p0 = diagnostics(c.model, st).momentum;
       double scale = 0.0;
-      for (std::size_t i = 0; i < c.model.size(); ++i) scale += c.model.mass[i] * norm(st.v[i]);
+      for (std::size_t i = 0; i < st.particles.size(); ++i) scale += st.particles.mass[i] * norm(st.particles.v[i]);
       for (int n = 0; n < 20000; ++n) step(c.model, st);
       const Vec3 dp = diagnostics(c.model, st).momentum - p0;
       EXPECT_LT(norm(dp), 1e-13 * scale);
@@ -182,20 +184,16 @@ TEST(Events, EnergyBalanceConvergesWithTheStep) {
 
 TEST(Events, ClustersAreConnectedComponents) {
   Model m;
-  m.radius.assign(6, 1.0);
   State st;
-  for (auto [i, j] : {std::pair{0, 2}, {2, 4}, {1, 5}}) {
-    Contact c;
-    c.i = i, c.j = j;
-    st.contacts.add(c);
-  }
-  Contact wall;
-  wall.i = 3, wall.j = -1;
-  st.contacts.add(wall);  // walls do not join groups
+  for (int i = 0; i < 6; ++i) st.particles.push_back({}, {}, 1.0, 1.0, 0, i);
+  st.next_id = 6;
+  st.reindex();
+  for (auto [i, j] : {std::pair{0, 2}, {2, 4}, {1, 5}}) st.contacts.allocate(i, j, 0);
+  st.contacts.allocate(3, wall_partner(0), 0);  // walls do not join groups
   const auto groups = clusters(m, st);
   ASSERT_EQ(groups.size(), 2u);
-  EXPECT_EQ(groups[0], (std::vector<std::int32_t>{0, 2, 4}));
-  EXPECT_EQ(groups[1], (std::vector<std::int32_t>{1, 5}));
+  EXPECT_EQ(groups[0], (std::vector<std::int64_t>{0, 2, 4}));
+  EXPECT_EQ(groups[1], (std::vector<std::int64_t>{1, 5}));
 }
 
 }  // namespace

@@ -33,12 +33,12 @@ TEST(External, FreeFallIsExactForVerlet) {
   for (int n = 0; n < 10000; ++n) step(c.model, st);
   const double t = st.time;
   // exact but for the rounding of 10^4 steps
-  EXPECT_NEAR(st.x[0].y, 1.0 + 2.0 * t - 0.5 * 9.81 * t * t, 1e-11);
-  EXPECT_NEAR(st.x[0].x, 0.3 * t, 1e-12);
-  EXPECT_NEAR(st.v[0].y, 2.0 - 9.81 * t, 1e-10);
+  EXPECT_NEAR(st.position(0).y, 1.0 + 2.0 * t - 0.5 * 9.81 * t * t, 1e-11);
+  EXPECT_NEAR(st.position(0).x, 0.3 * t, 1e-12);
+  EXPECT_NEAR(st.velocity(0).y, 2.0 - 9.81 * t, 1e-10);
   // the work of gravity is the potential energy lost
   const auto d = diagnostics(c.model, st);
-  EXPECT_NEAR(d.external_work, -1e-5 * 9.81 * (st.x[0].y - 1.0), 1e-15);
+  EXPECT_NEAR(d.external_work, -1e-5 * 9.81 * (st.position(0).y - 1.0), 1e-15);
   EXPECT_NEAR(d.energy_error, 0.0, 1e-15);
 }
 
@@ -56,8 +56,8 @@ TEST(External, SinusoidalBodyForce) {
     const double t = st.time;
     const double v = A / (m * w) * (std::cos(phi) - std::cos(w * t + phi));
     const double x = A / (m * w) * (std::cos(phi) * t - (std::sin(w * t + phi) - std::sin(phi)) / w);
-    errors[k] = std::abs(st.x[0].x - x) / std::abs(x);
-    EXPECT_NEAR(st.v[0].x, v, 1e-3 * A / (m * w));
+    errors[k] = std::abs(st.position(0).x - x) / std::abs(x);
+    EXPECT_NEAR(st.velocity(0).x, v, 1e-3 * A / (m * w));
     EXPECT_NEAR(diagnostics(c.model, st).energy_error, 0.0, 1e-6 * 0.5 * m * v * v + 1e-18);
   }
   EXPECT_NEAR(std::log2(errors[0] / errors[1]), 2.0, 0.1);
@@ -86,16 +86,16 @@ TEST(External, CreepUnderConstantLoadFollowsTheExactSolution) {
     double worst = 0, peak = 0, lambda = 0;
     while (st.time < 0.02) {
       step(c.model, st);
-      if (st.contacts.size() == 1) lambda = st.contacts.contacts[0].coef[0] / m;
+      if (st.contacts.size() == 1) lambda = st.contacts.coef[st.contacts.ordered()[0]][0] / m;
       const double t = st.time;
       const double exact = 9.81 * t * t * fractional::mittag_leffler(2.0 - a, 3.0, -lambda * std::pow(t, 2.0 - a));
-      worst = std::max(worst, std::abs((r - st.x[0].x) - exact));
+      worst = std::max(worst, std::abs((r - st.position(0).x) - exact));
       peak = std::max(peak, exact);
     }
     const double t = st.time;
     const double creep = m * 9.81 * std::pow(t, a) / (lambda * m * std::tgamma(1.0 + a));
     std::printf("a = %.1f: overlap error %.2e of its largest value; at t = %.3f s overlap %.4e m, creep law %.4e m\n",
-                a, worst / peak, t, r - st.x[0].x, creep);
+                a, worst / peak, t, r - st.position(0).x, creep);
     EXPECT_LT(worst / peak, 1e-3);
     EXPECT_EQ(st.contacts_ended, 0);
   }
@@ -127,7 +127,7 @@ TEST(External, VibratingPlateWorkClosesTheBalance) {
     }
     EXPECT_GT(st.contacts_begun, 3);
     // the plate did real work: what is left of the external work after gravity's
-    const double wall_work = st.external_work - 1e-5 * -9.81 * (st.x[0].x - 1.5e-3);
+    const double wall_work = st.external_work - 1e-5 * -9.81 * (st.position(0).x - 1.5e-3);
     EXPECT_GT(std::abs(wall_work), 0.1 * scale);
     const double rel = worst / scale;
     std::printf("dt = %.1e: %lld impacts, max |energy error| %.2e of the peak kinetic energy\n", s.step,

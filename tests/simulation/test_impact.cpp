@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "fractional/caputo.hpp"
 #include "support/impact.hpp"
 
 namespace fracdem {
@@ -54,7 +55,7 @@ Outcome simulate(double a, IntegratorKind integ, fractional::Scheme scheme, doub
     for (const auto& ev : st.events) out.ended |= ev.type == ContactEvent::Type::End;
     st.events.clear();
     const double tau = st.time - t_star;
-    const double overlap = pair ? 2 * kRadius - (st.x[1].x - st.x[0].x) : kRadius - st.x[0].x;
+    const double overlap = pair ? 2 * kRadius - (st.position(1).x - st.position(0).x) : kRadius - st.position(0).x;
     if (tau > 0 && (!duration || tau < *duration)) {
       worst = std::max(worst, std::abs(overlap - exact.overlap(tau)));
       peak = std::max(peak, exact.overlap(tau));
@@ -63,7 +64,7 @@ Outcome simulate(double a, IntegratorKind integ, fractional::Scheme scheme, doub
     if (out.ended && st.time > out.t_end + 3 * dt) break;
   }
   out.overlap_error = worst / peak;
-  out.restitution = pair ? (st.v[1].x - st.v[0].x) / kSpeed : st.v[0].x / kSpeed;
+  out.restitution = pair ? (st.velocity(1).x - st.velocity(0).x) / kSpeed : st.velocity(0).x / kSpeed;
   return out;
 }
 
@@ -158,14 +159,15 @@ TEST(Impact, NoTensionEndsWhereTheForceVanishes) {
         step(c.model, st);
         for (const auto& ev : st.events) (ev.type == ContactEvent::Type::Begin ? t_begin : t_end) = ev.time;
         st.events.clear();
-        for (const auto& ct : st.contacts.contacts) min_force = std::min(min_force, ct.force);
+        for (const auto k : st.contacts.ordered()) min_force = std::min(min_force, st.contacts.force(k));
       }
       ASSERT_GE(t_end, 0.0) << "a = " << a << ": the contact never ended";
       EXPECT_EQ(min_force, 0.0) << "no tension means no attraction";
       EXPECT_NEAR((t_end - t_begin) / tp, 1.0, 1e-3) << "a = " << a;
-      EXPECT_NEAR(st.v[0].x / kSpeed / e, 1.0, 1e-3) << "a = " << a;
+      EXPECT_NEAR(st.velocity(0).x / kSpeed / e, 1.0, 1e-3) << "a = " << a;
       std::printf("no tension, a = %.1f %s: force vanishes after %.4e s (exact %.4e), restitution %.5f (exact %.5f)\n",
-                  a, integ == IntegratorKind::Verlet ? "verlet" : "rk4", t_end - t_begin, tp, st.v[0].x / kSpeed, e);
+                  a, integ == IntegratorKind::Verlet ? "verlet" : "rk4", t_end - t_begin, tp, st.velocity(0).x / kSpeed,
+                  e);
     }
   }
 }

@@ -1,0 +1,41 @@
+#pragma once
+// The particles of a run, structure of arrays: one vector per field, all of the same length,
+// index i in [0, size()). Indices change when particles are re-sorted in memory, inserted or
+// removed; `id` is the particle's stable name for its whole life (never reused).
+#include <cstdint>
+#include <vector>
+
+#include "fracdem/vec.hpp"
+
+namespace fracdem {
+
+struct Particles {
+  std::vector<Vec3> x;                 // position, m
+  std::vector<Vec3> v;                 // velocity, m/s
+  std::vector<Vec3> f;                 // total force at the State's time, N
+  std::vector<double> radius;          // m
+  std::vector<double> mass;            // kg
+  std::vector<double> inv_mass;        // 1/kg
+  std::vector<std::int32_t> material;  // index into Model::material_names
+  std::vector<std::int64_t> id;        // stable id
+
+  std::size_t size() const { return x.size(); }
+  /// Append one particle (every field); returns its index.
+  std::int32_t push_back(const Vec3& position, const Vec3& velocity, double r, double m, std::int32_t mat,
+                         std::int64_t particle_id) {
+    x.push_back(position), v.push_back(velocity), f.push_back(Vec3{});
+    radius.push_back(r), mass.push_back(m), inv_mass.push_back(1.0 / m);
+    material.push_back(mat), id.push_back(particle_id);
+    return static_cast<std::int32_t>(x.size()) - 1;
+  }
+  /// Apply a permutation: the particle now at index k was at index from[k] (every field).
+  /// `scratch` is reused storage.
+  template <class T>
+  static void permute(std::vector<T>& a, const std::vector<std::int32_t>& from, std::vector<T>& scratch) {
+    scratch.resize(from.size());
+    for (std::size_t k = 0; k < from.size(); ++k) scratch[k] = a[from[k]];
+    a.swap(scratch);
+  }
+};
+
+}  // namespace fracdem

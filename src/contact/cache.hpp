@@ -1,0 +1,96 @@
+#pragma once
+// What a step works in besides the State: the neighbour list (with each pair's contact), each
+// particle's wall contacts, and per-step scratch. Arrays grow but never shrink (MuJoCo's arena
+// habit), so a step in steady state does not allocate. Nothing here is part of the results: it is
+// rebuilt from the State after a resume, a re-sort or a change of the particle set.
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "fracdem/model.hpp"
+#include "fracdem/state.hpp"
+#include "neighbor/box.hpp"
+#include "neighbor/grid.hpp"
+#include "neighbor/list.hpp"
+
+namespace fracdem::detail {
+
+/// A contact whose overlap changes sign in the step, or whose release state changes: located on
+/// the integrator's path (Algorithm 1), then its force integrated over the part of the step it
+/// really acts.
+struct Event {
+  enum Kind : std::uint8_t { Begin, End, Retouch, Tension };
+  std::int32_t k = -1;  // contact slot
+  Kind kind = Begin;
+  bool active0 = false;         // touching at t0: the integrator sampled its force there
+  bool cut = false;             // Begin or Retouch whose force at the step's end is not positive under
+                                // the no-tension rule: released at the step's end
+  double from = 0.0, to = 0.0;  // s: where its force acts in the step
+  double h0 = 0.0;              // s of its newest committed history sample (a fresh contact: its begin)
+  double p1 = 0.0;              // Tension: the trial force at the step's end
+  Vec3 impulse, moment;         // int P e ds and int (dt - s) P e ds over [from, to]
+  double work = 0.0;            // int P d(overlap)
+  double wall_work = 0.0;       // int P n.u ds for a moving wall (external work)
+};
+
+/// A particle pair (or particle-wall pair, j < 0) that touches at the step's end without a contact.
+struct Candidate {
+  std::int32_t i, j;
+};
+
+/// What one block of rows found in a pass (blocks are merged in order: the same result for every
+/// thread count).
+struct Block {
+  std::vector<Candidate> begins;
+  std::vector<Event> events;
+  std::vector<std::int32_t> removals;  // contacts whose end is confirmed (the pair separated by eps)
+  double work = 0.0, wall_work = 0.0;  // trapezoidal, of the contacts without events
+  std::int32_t unstable = -1;          // a contact overlapping beyond the bound
+  double unstable_overlap = 0.0;
+  bool nonfinite = false;
+  std::int32_t nonfinite_particle = -1;
+  bool moved = false;  // some particle moved more than skin / 2 since the list was built
+  void clear() {
+    begins.clear(), events.clear(), removals.clear();
+    work = wall_work = 0.0;
+    unstable = -1, unstable_overlap = 0.0;
+    nonfinite = false, nonfinite_particle = -1;
+    moved = false;
+  }
+};
+
+struct Cache {
+  bool ready = false;  // box, list and wall slots describe the State
+  neighbor::Box box;
+  neighbor::List list;
+  std::vector<std::int32_t> wall_contact;  // particle i, wall w: [i * nw + w], the contact or -1
+  // the step's end: positions, velocities (Verlet: the half-step velocity until the last kick),
+  // forces; external forces at its start and end
+  std::vector<Vec3> x1, v1, f1, fe0, fe1;
+  std::vector<Vec3> F;  // per contact slot: P e at the step's end (the force on the partner)
+  std::vector<Block> blocks;
+  std::vector<Event> events;
+  std::vector<std::int32_t> removals, created;
+  std::vector<std::uint8_t> in_event;  // per contact slot: 1 while it is an event of this step
+  std::vector<std::uint8_t> moved;     // per particle: corrected by an event
+  std::vector<std::int32_t> moved_list;
+  std::vector<double> moved_work, moved_wall_work;  // per moved particle: what its refresh changed
+  std::vector<std::int32_t> moved_unstable;         // per moved particle: a contact beyond the bound
+  std::vector<double> moved_unstable_overlap;
+  // RK4: each contact's force at the four stages, and the stages' particle arrays
+  std::vector<std::array<Vec3, 4>> stage_force;
+  std::vector<std::array<double, 4>> stage_work, stage_wall;
+  std::vector<Vec3> X, V, A, sumV, sumA, path_x1, path_v1;
+  // re-sorting and the particle set's changes
+  neighbor::Grid grid;
+  std::vector<std::pair<std::uint64_t, std::int32_t>> keys;
+  std::vector<std::int32_t> from, where;
+  std::vector<Vec3> tmp_vec;
+  std::vector<double> tmp_double;
+  std::vector<std::int32_t> tmp_int;
+  std::vector<std::int64_t> tmp_id;
+  std::vector<std::uint8_t> flags;
+};
+
+}  // namespace fracdem::detail

@@ -1,0 +1,129 @@
+#pragma once
+// Contact events on the integrator's path (MODEL.md section 4; the paper's Definitions 1-3 and
+// Algorithm 1): each begin, end, re-touch and no-tension release is located inside the step to
+// the event tolerance, and the event contact's force is integrated over the part of the step it
+// really acts (4-point Gauss-Legendre on the path), so that the integrator's own samples of that
+// force, taken as if it acted over the whole step, can be replaced: event location matters for
+// the impulse as much as for the history's start.
+//
+// A Path gives every particle's displacement from x0 and velocity at s in [0, dt]:
+//   Vec3 displacement(i, s), Vec3 velocity(i, s), const std::vector<Vec3>& x0.
+#include <algorithm>
+#include <cmath>
+
+#include "contact/cache.hpp"
+#include "contact/geometry.hpp"
+#include "contact/law.hpp"
+#include "core/parallel.hpp"
+
+namespace fracdem::contact {
+
+/// Illinois (modified regula falsi) root of g on [a, b] with g(a) g(b) <= 0, to |g| <= tol.
+template <class G>
+double locate_root(G&& g, double a, double b, double ga, double gb, double tol) {
+  if (std::abs(ga) <= tol) return a;
+  if (std::abs(gb) <= tol) return b;
+  int side = 0;
+  for (int it = 0; it < 200 && b - a > 1e-15 * std::max(std::abs(a), std::abs(b)); ++it) {
+    const double s = (a * gb - b * ga) / (gb - ga);
+    const double gs = g(s);
+    if (std::abs(gs) <= tol) return s;
+    if ((gs > 0) == (gb > 0)) {
+      b = s, gb = gs;
+      if (side == -1) ga *= 0.5;
+      side = -1;
+    } else {
+      a = s, ga = gs;
+      if (side == 1) gb *= 0.5;
+      side = 1;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+/// Contact k's geometry at s on the path (t0 the step's start).
+template <class Path>
+Geometry path_geometry(const Model& m, const State& st, const detail::Cache& c, const Path& p, double t0, std::size_t k,
+                       double s) {
+  const Contacts& ct = st.contacts;
+  const Particles& P = st.particles;
+  const std::int32_t i = ct.i[k], j = ct.j[k];
+  const auto& x0 = p.x0();
+  if (j < 0)
+    return wall_geometry(m.walls[wall_of(j)], t0 + s, P.radius[i], x0[i] + p.displacement(i, s), p.velocity(i, s));
+  const Vec3 rel = c.box.separation(x0[i], x0[j]) + p.displacement(j, s) - p.displacement(i, s);
+  return pair_geometry(P.radius[i], P.radius[j], rel, p.velocity(j, s) - p.velocity(i, s));
+}
+
+// 4-point Gauss-Legendre on [-1, 1]: exact for polynomials of degree 7
+inline constexpr double kGaussX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+inline constexpr double kGaussW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+
+/// Event e's force integrated over [e.from, e.to]: impulse, moment, work, wall work.
+template <class L, class Path>
+void integrate_event(const Model& m, const State& st, const detail::Cache& c, const Path& p, double t0,
+                     detail::Event& e) {
+  const std::size_t k = static_cast<std::size_t>(e.k);
+  const Contacts& ct = st.contacts;
+  const double dt = m.dt;
+  e.impulse = e.moment = Vec3{};
+  e.work = e.wall_work = 0.0;
+  const double half = 0.5 * (e.to - e.from), mid = 0.5 * (e.to + e.from);
+  for (int q = 0; q < 4; ++q) {
+    const double s = mid + half * kGaussX[q], w = half * kGaussW[q];
+    const Geometry g = path_geometry(m, st, c, p, t0, k, s);
+    const double P = L::force(m, ct, k, g, s - e.h0);
+    e.impulse += g.e * (w * P);
+    e.moment += g.e * (w * (dt - s) * P);
+    e.work += w * P * g.rate;
+    if (ct.j[k] < 0) {
+      const Wall& wl = m.walls[wall_of(ct.j[k])];
+      e.wall_work += w * P * dot(wl.normal, wl.velocity(t0 + s));
+    }
+  }
+}
+
+/// Locate every event of c.events on the path and integrate its force (in parallel: each event
+/// writes its own record only).
+template <class L, class Path>
+void resolve_events(const Model& m, const State& st, const detail::Cache& c_, std::vector<detail::Event>& events,
+                    const Path& p, double t0) {
+  const detail::Cache& c = c_;
+  const Contacts& ct = st.contacts;
+  const double dt = m.dt, eps = m.eps;
+  core::parallel_for(events.size(), m.threads, [&](std::size_t q) {
+    detail::Event& e = events[q];
+    const std::size_t k = static_cast<std::size_t>(e.k);
+    const auto overlap_at = [&](double s) { return path_geometry(m, st, c, p, t0, k, s).overlap; };
+    const double d1 = overlap_at(dt);
+    switch (e.kind) {
+      case detail::Event::Begin: {  // eq. 12, 14
+        const double d0 = overlap_at(0.0);
+        // the history's first interval is [t*, t0 + dt]: keep it a positive length
+        const double s = d0 > 0.0 ? 0.0 : std::min(locate_root(overlap_at, 0.0, dt, d0, d1, eps), dt * (1.0 - 1e-9));
+        e.from = e.h0 = s;
+        e.to = dt;
+        break;
+      }
+      case detail::Event::End:  // eq. 13, 15
+        e.from = e.h0 = 0.0;
+        e.to = locate_root(overlap_at, 0.0, dt, ct.overlap(k), d1, eps);
+        break;
+      case detail::Event::Retouch:
+        e.from = locate_root(overlap_at, 0.0, dt, ct.overlap(k), d1, eps);
+        e.h0 = 0.0;
+        e.to = dt;
+        break;
+      case detail::Event::Tension: {  // where P reaches zero
+        const auto force_at = [&](double s) { return L::force(m, ct, k, path_geometry(m, st, c, p, t0, k, s), s); };
+        const double pa = ct.force(k);
+        e.from = e.h0 = 0.0;
+        e.to = pa > 0.0 ? locate_root(force_at, 0.0, dt, pa, e.p1, 1e-12 * std::abs(pa)) : dt;
+        break;
+      }
+    }
+    integrate_event<L>(m, st, c, p, t0, e);
+  });
+}
+
+}  // namespace fracdem::contact

@@ -1,0 +1,86 @@
+#pragma once
+// The normal force P of one contact from its law (include/fracdem/laws.hpp), reading the law's
+// committed per-contact state. Templated on the law's kind so that a loop over contacts that all
+// follow one law dispatches once (HOOMD's evaluator habit); AnyLaw switches per contact.
+#include <algorithm>
+
+#include "contact/geometry.hpp"
+#include "fracdem/contacts.hpp"
+#include "fracdem/model.hpp"
+#include "fractional/caputo.hpp"
+
+namespace fracdem::contact {
+
+/// P for contact k in trial geometry g, `h` after its newest committed history sample (used by
+/// the fractional law: at h = 0 the force is the committed one).
+template <laws::Kind K>
+struct Law;
+
+template <>
+struct Law<laws::Kind::SpringDashpot> {
+  static double force(const Model&, const Contacts& c, std::size_t k, const Geometry& g, double) {
+    return laws::SpringDashpot{c.coef[k][0], c.coef[k][1]}.force(g.overlap, g.rate);
+  }
+};
+
+template <>
+struct Law<laws::Kind::Hertz> {
+  static double force(const Model&, const Contacts& c, std::size_t k, const Geometry& g, double) {
+    return laws::Hertz{c.coef[k][0], c.coef[k][1]}.force(std::max(g.overlap, 0.0), g.rate);
+  }
+};
+
+template <>
+struct Law<laws::Kind::WaltonBraun> {
+  // the peak of the load cycle: the stored one (committed overlaps before the last step), the
+  // last committed overlap, and the trial one
+  static double force(const Model&, const Contacts& c, std::size_t k, const Geometry& g, double) {
+    const double peak = std::max({c.state(k)[0], c.overlap(k), g.overlap});
+    return laws::WaltonBraun{c.coef[k][0], c.coef[k][1]}.force(g.overlap, peak);
+  }
+};
+
+template <>
+struct Law<laws::Kind::Fractional> {
+  static double force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
+    if (!(h > 0.0)) return c.force(k);
+    const Interaction& in = m.interactions[c.law[k]];
+    return laws::Fractional{c.coef[k][0]}.force(in.caputo->evaluate(c.histories[c.history[k]], h, g.overlap));
+  }
+};
+
+struct AnyLaw {
+  static double force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
+    switch (m.interactions[c.law[k]].kind) {
+      case laws::Kind::Fractional:
+        return Law<laws::Kind::Fractional>::force(m, c, k, g, h);
+      case laws::Kind::SpringDashpot:
+        return Law<laws::Kind::SpringDashpot>::force(m, c, k, g, h);
+      case laws::Kind::Hertz:
+        return Law<laws::Kind::Hertz>::force(m, c, k, g, h);
+      case laws::Kind::WaltonBraun:
+        return Law<laws::Kind::WaltonBraun>::force(m, c, k, g, h);
+    }
+    return 0.0;
+  }
+};
+
+/// Call f.template operator()<L>() with L the law every interaction of the model follows, or AnyLaw.
+template <class F>
+decltype(auto) with_law(const Model& m, F&& f) {
+  bool same = !m.interactions.empty();
+  for (const auto& in : m.interactions) same = same && in.kind == m.interactions.front().kind;
+  if (same) switch (m.interactions.front().kind) {
+      case laws::Kind::Fractional:
+        return f.template operator()<Law<laws::Kind::Fractional>>();
+      case laws::Kind::SpringDashpot:
+        return f.template operator()<Law<laws::Kind::SpringDashpot>>();
+      case laws::Kind::Hertz:
+        return f.template operator()<Law<laws::Kind::Hertz>>();
+      case laws::Kind::WaltonBraun:
+        return f.template operator()<Law<laws::Kind::WaltonBraun>>();
+    }
+  return f.template operator()<AnyLaw>();
+}
+
+}  // namespace fracdem::contact

@@ -1,0 +1,262 @@
+// The non-templated passes of a step (contact/pass.hpp): the cache, new contacts, the gather of
+// forces, and the commit.
+#include "contact/pass.hpp"
+
+#include <algorithm>
+
+#include <cmath>
+#include <string>
+
+#include "fmt/core.h"
+#include "fracdem/simulation.hpp"
+#include "fractional/caputo.hpp"
+
+namespace fracdem::contact {
+namespace {
+
+double skin_of(const Model& m) { return m.skin; }
+
+// the two list slots (or the wall slot) of contact k: set to `value`
+void point_slots(const Model& m, const State& st, detail::Cache& c, std::int32_t k, std::int32_t value) {
+  const Contacts& ct = st.contacts;
+  const std::int32_t i = ct.i[k], j = ct.j[k];
+  if (j < 0) {
+    c.wall_contact[static_cast<std::size_t>(i) * m.walls.size() + wall_of(j)] = value;
+    return;
+  }
+  const std::int32_t a = c.list.slot(i, j), b = c.list.slot(j, i);
+  if (a >= 0) c.list.contact[a] = value;
+  if (b >= 0) c.list.contact[b] = value;
+}
+
+}  // namespace
+
+void rebuild(const Model& m, const State& st, detail::Cache& c, const std::vector<Vec3>& x) {
+  c.list.build(c.box, x, st.particles.radius, skin_of(m), m.threads);
+  c.list.attach(st.contacts);
+  const std::size_t nw = m.walls.size();
+  c.wall_contact.assign(st.particles.size() * nw, -1);
+  const Contacts& ct = st.contacts;
+  for (std::size_t k = 0; k < ct.capacity(); ++k)
+    if (ct.is_live(k) && ct.j[k] < 0)
+      c.wall_contact[static_cast<std::size_t>(ct.i[k]) * nw + wall_of(ct.j[k])] = static_cast<std::int32_t>(k);
+}
+
+void prepare(const Model& m, State& st, detail::Cache& c) {
+  if (c.ready) return;
+  c.box = neighbor::Box::of(m);
+  rebuild(m, st, c, st.particles.x);
+  c.in_event.assign(st.contacts.capacity(), 0);
+  c.ready = true;
+}
+
+void merge_blocks(const Model& m, State& st, detail::Cache& c, double /*t0*/) {
+  Contacts& ct = st.contacts;
+  const Particles& P = st.particles;
+  const std::size_t nb = block_count(P.size());
+  c.events.clear(), c.removals.clear(), c.created.clear();
+  for (std::size_t b = 0; b < nb; ++b) {
+    const auto& blk = c.blocks[b];
+    c.events.insert(c.events.end(), blk.events.begin(), blk.events.end());
+    c.removals.insert(c.removals.end(), blk.removals.begin(), blk.removals.end());
+  }
+  // new contacts (eq. 12, 14), in row order: each particle's pairs, then its walls
+  for (std::size_t b = 0; b < nb; ++b) {
+    for (const auto& cand : c.blocks[b].begins) {
+      const std::int32_t i = cand.i, j = cand.j;
+      const std::int32_t law =
+          j >= 0 ? m.law_between(P.material[i], P.material[j]) : m.law_with_wall(P.material[i], wall_of(j));
+      const std::int32_t k = ct.allocate(i, j, static_cast<std::int16_t>(law));
+      const Interaction& in = m.interactions[law];
+      ct.coef[k] = in.coefficients(effective_mass(P.inv_mass[i], j >= 0 ? P.inv_mass[j] : 0.0));
+      if (in.kind == laws::Kind::Fractional) in.caputo->begin(ct.attach_history(k), 0.0);  // delta(t*) = 0
+      if (c.F.size() < ct.capacity()) c.F.resize(ct.capacity());
+      point_slots(m, st, c, k, k);
+      c.created.push_back(k);
+      detail::Event e;
+      e.k = k, e.kind = detail::Event::Begin, e.active0 = false;
+      c.events.push_back(e);
+    }
+  }
+  if (c.in_event.size() < ct.capacity()) c.in_event.resize(ct.capacity(), 0);
+  for (const auto& e : c.events) c.in_event[e.k] = e.kind == detail::Event::Begin ? 2 : 1;
+}
+
+void rollback(State& st, detail::Cache& c) {
+  for (const auto& e : c.events) c.in_event[e.k] = 0;
+  for (auto k : c.created) {
+    // the slots only: the list is kept (it is valid for the State's positions, or rebuilt)
+    const Contacts& ct = st.contacts;
+    const std::int32_t i = ct.i[k], j = ct.j[k];
+    if (j < 0) {
+      const std::size_t nw = c.wall_contact.size() / std::max<std::size_t>(1, st.particles.size());
+      c.wall_contact[static_cast<std::size_t>(i) * nw + wall_of(j)] = -1;
+    } else {
+      const std::int32_t a = c.list.slot(i, j), b = c.list.slot(j, i);
+      if (a >= 0) c.list.contact[a] = -1;
+      if (b >= 0) c.list.contact[b] = -1;
+    }
+    st.contacts.release(k);
+  }
+  c.created.clear();
+  c.events.clear();
+}
+
+void external_forces(const Model& m, const State& st, double t, std::vector<Vec3>& f) {
+  const Particles& P = st.particles;
+  const std::size_t n = P.size();
+  f.resize(n);
+  core::parallel_for(n, m.threads, [&](std::size_t i) { f[i] = m.gravity * P.mass[i]; });
+  for (const auto& b : m.body_forces) {
+    const Vec3 F = b.at(t);
+    if (b.particles.empty()) {
+      core::parallel_for(n, m.threads, [&](std::size_t i) { f[i] += F; });
+    } else {
+      for (auto id : b.particles)
+        if (const std::int32_t i = st.index_of(id); i >= 0) f[i] += F;
+    }
+  }
+}
+
+void gather(const Model& m, const State& st, const detail::Cache& c, const std::vector<Vec3>& external,
+            std::vector<Vec3>& f) {
+  const std::size_t n = st.particles.size(), nw = m.walls.size();
+  const neighbor::List& list = c.list;
+  f.resize(n);
+  core::parallel_for(n, m.threads, [&](std::size_t i) {
+    Vec3 sum = external[i];
+    // partners below i: i is the contact's j (+P e); above: its i (-P e); walls: -P e
+    for (std::int32_t s = list.row_begin(i); s < list.row_upper(i); ++s)
+      if (const std::int32_t k = list.contact[s]; k >= 0) sum += c.F[k];
+    for (std::int32_t s = list.row_upper(i); s < list.row_end(i); ++s)
+      if (const std::int32_t k = list.contact[s]; k >= 0) sum -= c.F[k];
+    for (std::size_t w = 0; w < nw; ++w)
+      if (const std::int32_t k = c.wall_contact[i * nw + w]; k >= 0) sum -= c.F[k];
+    f[i] = sum;
+  });
+}
+
+void commit(const Model& m, State& st, detail::Cache& c) {
+  Contacts& ct = st.contacts;
+  const Particles& P = st.particles;
+  const double dt = m.dt, t0 = st.time;
+  const int q = next(ct);
+  const auto ids = [&](std::size_t k) {
+    const std::int64_t a = P.id[ct.i[k]];
+    if (ct.j[k] < 0) return std::pair<std::int64_t, std::int64_t>{a, ct.j[k]};
+    const std::int64_t b = P.id[ct.j[k]];
+    return std::pair<std::int64_t, std::int64_t>{std::min(a, b), std::max(a, b)};
+  };
+  // the events' new states, and the begin log
+  for (const auto& e : c.events) {
+    const std::size_t k = static_cast<std::size_t>(e.k);
+    switch (e.kind) {
+      case detail::Event::Begin: {
+        ct.t_begin[k] = t0 + e.h0;
+        const auto [a, b] = ids(k);
+        st.events.push_back({ContactEvent::Type::Begin, a, b, ct.t_begin[k], 0.0, ct.t_begin[k]});
+        ++st.contacts_begun;
+        break;
+      }
+      case detail::Event::End:
+        ct.status[k] = ContactStatus::Overlap;
+        ct.t_end[k] = t0 + e.to;
+        break;
+      case detail::Event::Retouch:
+        ct.status[k] = ContactStatus::Touching;
+        break;
+      case detail::Event::Tension:
+        ct.status[k] = ContactStatus::Tension;
+        ct.t_end[k] = t0 + e.to;
+        break;
+    }
+    if (e.cut) {  // released by the no-tension rule at the step's end
+      ct.status[k] = ContactStatus::Tension;
+      ct.t_end[k] = t0 + dt;
+    }
+  }
+  // every fractional history takes the overlap at t0 + dt (each its own)
+  core::parallel_for(ct.capacity(), m.threads, [&](std::size_t k) {
+    if (!ct.is_live(k) || ct.history[k] < 0 || c.in_event[k] == 2) return;
+    m.interactions[ct.law[k]].caputo->commit(ct.histories[ct.history[k]], dt, ct.overlap_[q][k]);
+  });
+  for (const auto& e : c.events) {
+    if (e.kind != detail::Event::Begin || ct.history[e.k] < 0) continue;
+    const double h = dt - e.h0;  // the first interval, [t*, t0 + dt]
+    if (h > 0.0) m.interactions[ct.law[e.k]].caputo->commit(ct.histories[ct.history[e.k]], h, ct.overlap_[q][e.k]);
+  }
+  for (const auto& e : c.events) c.in_event[e.k] = 0;
+  ct.parity = q;
+  // confirmed ends, in row order
+  for (const auto k : c.removals) {
+    const auto [a, b] = ids(k);
+    st.events.push_back({ContactEvent::Type::End, a, b, ct.t_end[k], ct.largest_overlap(k), ct.t_begin[k]});
+    ++st.contacts_ended;
+    point_slots(m, st, c, k, -1);
+    ct.release(k);
+  }
+  c.created.clear();
+  // the particles
+  Particles& Pm = st.particles;
+  core::parallel_for(Pm.size(), m.threads, [&](std::size_t i) { c.x1[i] = c.box.wrap(c.x1[i]); });
+  Pm.x.swap(c.x1);
+  Pm.v.swap(c.v1);
+  Pm.f.swap(c.f1);
+  ++st.step;
+  st.time = m.start_time + static_cast<double>(st.step) * dt;
+}
+
+[[noreturn]] void fail_overlap(const Model& m, State& st, detail::Cache& c, std::int32_t k, double overlap, double t1) {
+  const Contacts& ct = st.contacts;
+  const Particles& P = st.particles;
+  const std::string partner = ct.j[k] < 0 ? "wall:" + m.walls[wall_of(ct.j[k])].name : std::to_string(P.id[ct.j[k]]);
+  const std::string what = fmt::format(
+      "contact {}-{} overlaps by {} m at t = {} s, more than {} of the radius {} m "
+      "(step too large, or the law too soft for the load)",
+      P.id[ct.i[k]], partner, overlap, t1, m.max_overlap_fraction, smaller_radius(st, k));
+  rollback(st, c);
+  throw UnstableError(what);
+}
+
+[[noreturn]] void fail_nonfinite(const Model&, State& st, detail::Cache& c, std::int32_t i, double t1) {
+  const std::string what = fmt::format(
+      "particle {} has a non-finite position or velocity at t = {} s (step too large?)", st.particles.id[i], t1);
+  rollback(st, c);
+  throw UnstableError(what);
+}
+
+std::int32_t first_nonfinite(const std::vector<Vec3>& x, const std::vector<Vec3>& v) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Vec3 &a = x[i], &b = v[i];
+    if (!std::isfinite(a.x + a.y + a.z + b.x + b.y + b.z)) return static_cast<std::int32_t>(i);
+  }
+  return -1;
+}
+
+bool all_finite(const Model& m, const std::vector<Vec3>& x, const std::vector<Vec3>& v) {
+  const double s = core::parallel_sum(x.size(), m.threads, [&](std::size_t i) {
+    const Vec3 &a = x[i], &b = v[i];
+    return std::isfinite(a.x + a.y + a.z + b.x + b.y + b.z) ? 0.0 : 1.0;
+  });
+  return s == 0.0;
+}
+
+std::int32_t refreshed_unstable(const Model& m, const State& st, const detail::Cache& c, double& overlap) {
+  const Contacts& ct = st.contacts;
+  const int q = next(ct);
+  for (const auto& e : c.events) {
+    const double d = ct.overlap_[q][e.k];
+    if (d > m.max_overlap_fraction * smaller_radius(st, e.k)) {
+      overlap = d;
+      return e.k;
+    }
+  }
+  for (std::size_t p = 0; p < c.moved_unstable.size(); ++p)
+    if (c.moved_unstable[p] >= 0) {
+      overlap = c.moved_unstable_overlap[p];
+      return c.moved_unstable[p];
+    }
+  return -1;
+}
+
+}  // namespace fracdem::contact

@@ -1,0 +1,24 @@
+#pragma once
+// Spec -> Model and the initial particles, validating everything first (ARCHITECTURE.md habit 7:
+// errors are values at the boundary). Every problem is collected; nothing is built from a broken
+// Spec. simulation/ turns the result into the initial State (forces at the start).
+#include <vector>
+
+#include "fracdem/model.hpp"
+#include "fracdem/particles.hpp"
+
+namespace fracdem::model {
+
+struct Built {
+  Model model;
+  Particles particles;  // the Spec's particles, ids 0, 1, ... in order
+  std::vector<Problem> problems;
+  std::vector<Problem> warnings;
+};
+
+Built build(const Spec& spec);
+
+/// The mass of a sphere of radius r and density rho (spheres in every dimension).
+double sphere_mass(double radius, double density);
+
+}  // namespace fracdem::model

@@ -1,0 +1,78 @@
+#include "neighbor/list.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/parallel.hpp"
+
+namespace fracdem::neighbor {
+
+void List::build(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius, double skin_,
+                 int threads) {
+  const std::size_t n = x.size();
+  double rmax = 0.0;
+  for (double r : radius) rmax = std::max(rmax, r);
+  grid_.build(box, x, 2.0 * rmax + skin_);
+  const auto& order = grid_.order();
+  // each row twice: count, then fill and sort (no scratch beyond the list itself)
+  const auto scan = [&](std::size_t i, auto&& take) {
+    const int c0[3] = {grid_.coord(x[i], 0), grid_.coord(x[i], 1), grid_.coord(x[i], 2)};
+    std::int32_t cells[27];
+    const int nc = grid_.stencil(c0, cells);
+    const auto ii = static_cast<std::int32_t>(i);
+    for (int c = 0; c < nc; ++c)
+      for (std::int32_t q = grid_.start(cells[c]); q < grid_.start(cells[c] + 1); ++q) {
+        const std::int32_t j = order[q];
+        if (j == ii) continue;
+        const Vec3 d = box.separation(x[i], x[j]);
+        const double r = radius[i] + radius[j] + skin_;
+        if (dot(d, d) < r * r) take(j);
+      }
+  };
+  count_.resize(n);
+  core::parallel_for(n, threads, [&](std::size_t i) {
+    std::int32_t k = 0;
+    scan(i, [&](std::int32_t) { ++k; });
+    count_[i] = k;
+  });
+  start_.resize(n + 1);
+  start_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) start_[i + 1] = start_[i] + count_[i];
+  const std::size_t total = static_cast<std::size_t>(start_[n]);
+  if (partner.capacity() < total) partner.reserve(total + total / 5);  // headroom: rebuilds rarely allocate
+  if (contact.capacity() < total) contact.reserve(total + total / 5);
+  partner.resize(total);
+  contact.assign(total, -1);
+  upper_.resize(n);
+  core::parallel_for(n, threads, [&](std::size_t i) {
+    std::int32_t* row = partner.data() + start_[i];
+    std::int32_t k = 0;
+    scan(i, [&](std::int32_t j) { row[k++] = j; });
+    std::sort(row, row + k);
+    upper_[i] =
+        static_cast<std::int32_t>(std::upper_bound(row, row + k, static_cast<std::int32_t>(i)) - partner.data());
+  });
+  x_ref = x;
+  skin = skin_;
+  ++builds;
+  valid = true;
+}
+
+std::int32_t List::slot(std::int32_t i, std::int32_t j) const {
+  const auto* b = partner.data() + start_[i];
+  const auto* e = partner.data() + start_[i + 1];
+  const auto* p = std::lower_bound(b, e, j);
+  return p != e && *p == j ? static_cast<std::int32_t>(p - partner.data()) : -1;
+}
+
+void List::attach(const Contacts& c) {
+  std::fill(contact.begin(), contact.end(), -1);
+  for (std::size_t k = 0; k < c.capacity(); ++k) {
+    if (!c.is_live(k) || c.j[k] < 0) continue;
+    const std::int32_t a = slot(c.i[k], c.j[k]), b = slot(c.j[k], c.i[k]);
+    if (a < 0 || b < 0) throw std::logic_error("neighbour list: a contact's pair is not listed");
+    contact[a] = contact[b] = static_cast<std::int32_t>(k);
+  }
+}
+
+}  // namespace fracdem::neighbor

@@ -1,0 +1,50 @@
+#pragma once
+// The neighbour list (a Verlet list with skin, built from linked cells): row i holds every
+// particle j != i whose surface gap was below `skin` at the build, sorted by j, so that the
+// pairs of a row in increasing partner order are the same whatever the list's history. Each
+// slot also holds the contact between its two particles (-1 for none): the pair (i, j), i < j,
+// has a slot in both rows, and both name the same contact. A contact is thus found from its
+// pair in O(1) in the step, and its force gathered by both particles in a fixed order.
+//
+// The list stays valid until some particle has moved more than skin / 2 since the build: then no
+// pair can have come closer than touching unlisted.
+#include <cstdint>
+#include <vector>
+
+#include "fracdem/contacts.hpp"
+#include "neighbor/box.hpp"
+#include "neighbor/grid.hpp"
+
+namespace fracdem::neighbor {
+
+class List {
+ public:
+  /// Every pair with |x_j - x_i| < r_i + r_j + skin (minimum image). Rows are built in parallel,
+  /// each independently: the result does not depend on the thread count.
+  void build(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius, double skin, int threads);
+  /// Point every pair contact's two slots at it (the rest -1). Throws std::logic_error if a
+  /// contact's pair is not in the list (an engine invariant).
+  void attach(const Contacts& contacts);
+
+  std::size_t rows() const { return upper_.size(); }
+  std::int32_t row_begin(std::size_t i) const { return start_[i]; }
+  std::int32_t row_upper(std::size_t i) const { return upper_[i]; }  // first slot with partner > i
+  std::int32_t row_end(std::size_t i) const { return start_[i + 1]; }
+  std::size_t slots() const { return partner.size(); }
+  /// The slot of partner j in row i, or -1.
+  std::int32_t slot(std::int32_t i, std::int32_t j) const;
+
+  std::vector<std::int32_t> partner;  // per slot
+  std::vector<std::int32_t> contact;  // per slot: the pair's contact, or -1
+
+  std::vector<Vec3> x_ref;  // positions at the build
+  double skin = 0.0;
+  std::int64_t builds = 0;
+  bool valid = false;  // false: rebuild before use (new run, resume, particles added or moved in memory)
+
+ private:
+  std::vector<std::int32_t> start_, upper_, count_;
+  Grid grid_;
+};
+
+}  // namespace fracdem::neighbor

@@ -1,0 +1,244 @@
+#include "simulation/population.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "contact/pass.hpp"
+#include "fmt/core.h"
+#include "fracdem/simulation.hpp"
+#include "model/build.hpp"
+#include "neighbor/order.hpp"
+
+namespace fracdem::population {
+namespace {
+
+// A counter-based generator: the u-th uniform of draw `key` for seed `seed`, in [0, 1). Stateless,
+// so a resumed run draws exactly what an uninterrupted one would (SplitMix64's finaliser).
+double uniform(std::uint64_t seed, std::uint64_t key, std::uint64_t u) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (key * 8 + u + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+// every per-particle array of the State in the order `from` (from[k]: the old index of place k)
+void permute(State& st, detail::Cache& c, const std::vector<std::int32_t>& from) {
+  Particles& P = st.particles;
+  Particles::permute(P.x, from, c.tmp_vec);
+  Particles::permute(P.v, from, c.tmp_vec);
+  Particles::permute(P.f, from, c.tmp_vec);
+  Particles::permute(P.radius, from, c.tmp_double);
+  Particles::permute(P.mass, from, c.tmp_double);
+  Particles::permute(P.inv_mass, from, c.tmp_double);
+  Particles::permute(P.material, from, c.tmp_int);
+  Particles::permute(P.id, from, c.tmp_id);
+}
+
+// contacts follow their particles: where[old] is the new index; pairs keep i < j
+void remap_contacts(Contacts& ct, const std::vector<std::int32_t>& where) {
+  for (std::size_t k = 0; k < ct.capacity(); ++k) {
+    if (!ct.is_live(k)) continue;
+    ct.i[k] = where[ct.i[k]];
+    if (ct.j[k] >= 0) {
+      ct.j[k] = where[ct.j[k]];
+      if (ct.i[k] > ct.j[k]) std::swap(ct.i[k], ct.j[k]);  // the overlap, force and history are symmetric
+    }
+  }
+}
+
+}  // namespace
+
+bool Placement::overlaps(const Vec3& x, double r) const {
+  const Particles& P = st.particles;
+  const auto hit = [&](const Vec3& y, double ry) {
+    const Vec3 d = box.separation(x, y);
+    const double s = r + ry;
+    return dot(d, d) < s * s;
+  };
+  for (const auto& [y, ry] : extra)
+    if (hit(y, ry)) return true;
+  if (grid) {
+    const int c0[3] = {grid->coord(x, 0), grid->coord(x, 1), grid->coord(x, 2)};
+    std::int32_t cells[27];
+    const int nc = grid->stencil(c0, cells);
+    for (int q = 0; q < nc; ++q)
+      for (std::int32_t s = grid->start(cells[q]); s < grid->start(cells[q] + 1); ++s) {
+        const std::int32_t j = grid->order()[s];
+        if (hit(P.x[j], P.radius[j])) return true;
+      }
+  } else {
+    for (std::size_t j = 0; j < P.size(); ++j)
+      if (hit(P.x[j], P.radius[j])) return true;
+  }
+  for (const auto& w : m.walls)
+    if (contact::wall_overlap(w, st.time, r, x) > 0.0) return true;
+  return false;
+}
+
+std::int32_t append(const Model& m, State& st, const Vec3& x, const Vec3& v, double r, double mass,
+                    std::int32_t material) {
+  const std::int32_t i = st.particles.push_back(x, v, r, mass, material, st.next_id++);
+  st.index_of_id.push_back(i);
+  // its force now: external only (it touches nothing)
+  Vec3 f = m.gravity * mass;
+  for (const auto& b : m.body_forces)
+    if (b.particles.empty() ||
+        std::find(b.particles.begin(), b.particles.end(), st.particles.id[i]) != b.particles.end())
+      f += b.at(st.time);
+  st.particles.f[i] = f;
+  st.inserted_kinetic += 0.5 * mass * dot(v, v);
+  if (st.cache) st.cache->ready = false;
+  return i;
+}
+
+void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::uint8_t>& flag) {
+  Particles& P = st.particles;
+  Contacts& ct = st.contacts;
+  // their contacts end now (released ones at their located end), in a canonical order
+  for (const auto k : ct.ordered()) {
+    if (!flag[ct.i[k]] && (ct.j[k] < 0 || !flag[ct.j[k]])) continue;
+    std::int64_t a = P.id[ct.i[k]], b = ct.j[k] >= 0 ? P.id[ct.j[k]] : ct.j[k];
+    if (b >= 0 && b < a) std::swap(a, b);
+    const double end = ct.touching(k) ? st.time : ct.t_end[k];
+    st.events.push_back({ContactEvent::Type::End, a, b, end, ct.largest_overlap(k), ct.t_begin[k]});
+    ++st.contacts_ended;
+    ct.release(k);
+  }
+  // the rest keep their order
+  c.from.clear();
+  c.where.assign(P.size(), -1);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (flag[i]) {
+      st.removed_kinetic += 0.5 * P.mass[i] * dot(P.v[i], P.v[i]);
+      ++st.particles_removed;
+      continue;
+    }
+    c.where[i] = static_cast<std::int32_t>(c.from.size());
+    c.from.push_back(static_cast<std::int32_t>(i));
+  }
+  permute(st, c, c.from);
+  remap_contacts(ct, c.where);
+  st.reindex();
+  c.ready = false;
+  (void)m;
+}
+
+void sort(const Model& m, State& st, detail::Cache& c) {
+  Particles& P = st.particles;
+  if (P.size() < 2) return;
+  double rmax = 0.0;
+  for (double r : P.radius) rmax = std::max(rmax, r);
+  const neighbor::Box box = neighbor::Box::of(m);
+  neighbor::spatial_order(box, P.x, 2.0 * rmax + m.skin, c.grid, c.keys, c.from);
+  c.where.resize(P.size());
+  for (std::size_t k = 0; k < c.from.size(); ++k) c.where[c.from[k]] = static_cast<std::int32_t>(k);
+  permute(st, c, c.from);
+  remap_contacts(st.contacts, c.where);
+  st.reindex();
+  c.ready = false;
+}
+
+void after_step(const Model& m, State& st, detail::Cache& c) {
+  Particles& P = st.particles;
+  // removal behind planes
+  if (!m.removers.empty()) {
+    c.flags.assign(P.size(), 0);
+    bool any = false;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      for (const auto& r : m.removers)
+        if (dot(P.x[i] - r.point, r.normal) < 0.0) c.flags[i] = 1, any = true;
+    if (any) remove(m, st, c, c.flags);
+  }
+  // insertion: the k-th particle of an inserter is due at start + k / rate
+  const double tol = 1e-9 * m.dt;
+  for (std::size_t r = 0; r < m.inserters.size(); ++r) {
+    const Inserter& in = m.inserters[r];
+    std::int64_t& done = st.inserted[r];
+    if (done >= in.count || in.due(done) > st.time + tol) continue;
+    // the grid over the particles there are now, and the ones placed in this round beside it
+    double rmax = in.radius_max;
+    for (double rr : P.radius) rmax = std::max(rmax, rr);
+    const neighbor::Box box = neighbor::Box::of(m);
+    c.grid.build(box, P.x, 2.0 * rmax);
+    Placement place{m, st, box, &c.grid, {}};
+    while (done < in.count && in.due(done) <= st.time + tol) {
+      const auto key = static_cast<std::uint64_t>(done);
+      const double radius = in.radius_min + (in.radius_max - in.radius_min) * uniform(in.seed, key, 7);
+      bool placed = false;
+      for (int a = 0; a < in.attempts && !placed; ++a) {
+        Vec3 x;
+        for (int k = 0; k < m.dim; ++k) {
+          const double lo = in.lower[k] + radius, hi = in.upper[k] - radius;
+          x[k] = lo + (hi - lo) * uniform(in.seed ^ (0x51ed27ull * (static_cast<std::uint64_t>(a) + 1)), key,
+                                          static_cast<std::uint64_t>(k));
+        }
+        x = box.wrap(x);
+        if (place.overlaps(x, radius)) continue;
+        place.extra.emplace_back(x, radius);
+        placed = true;
+      }
+      if (!placed) break;  // no room now: this particle and the ones after it wait for the next step
+      ++done;
+    }
+    // append after the search: the grid refers to the particles as they were
+    for (const auto& [x, radius] : place.extra) {
+      const double mass = in.mass > 0.0 ? in.mass : model::sphere_mass(radius, in.density);
+      append(m, st, x, in.velocity, radius, mass, in.material);
+    }
+  }
+  if (m.sort_every > 0 && st.step % m.sort_every == 0) sort(m, st, c);
+}
+
+}  // namespace fracdem::population
+
+namespace fracdem {
+
+std::int64_t insert_particle(const Model& m, State& st, const NewParticle& p) {
+  const auto bad = [](const std::string& what) { throw std::invalid_argument("insert_particle: " + what); };
+  if (p.material < 0 || static_cast<std::size_t>(p.material) >= m.material_names.size())
+    bad(fmt::format("no material {} (the model has {})", p.material, m.material_names.size()));
+  if (!(p.radius > 0.0 && std::isfinite(p.radius))) bad(fmt::format("radius must be positive (m), got {}", p.radius));
+  double mass = 0.0;
+  if (p.mass) {
+    mass = *p.mass;
+  } else if (m.material_density[p.material] > 0.0) {
+    mass = model::sphere_mass(p.radius, m.material_density[p.material]);
+  } else {
+    bad(fmt::format("no mass, and material '{}' has no density", m.material_names[p.material]));
+  }
+  if (!(mass > 0.0 && std::isfinite(mass))) bad(fmt::format("mass must be positive (kg), got {}", mass));
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(p.position[k]) || !std::isfinite(p.velocity[k])) bad("position and velocity must be finite");
+    if (k >= m.dim && (p.position[k] != 0.0 || p.velocity[k] != 0.0))
+      bad(fmt::format("a component beyond dimension {} is not zero", m.dim));
+  }
+  const neighbor::Box box = neighbor::Box::of(m);
+  const Vec3 x = box.wrap(p.position);
+  for (int k = 0; k < m.dim && m.domain.bounded; ++k)
+    if (!m.domain.periodic[k] && (x[k] < m.domain.lower[k] || x[k] > m.domain.upper[k]))
+      bad(fmt::format("the position is outside the domain on axis {}", k));
+  double rmax = p.radius;
+  for (double r : st.particles.radius) rmax = std::max(rmax, r);
+  const double cutoff = 2.0 * rmax + m.skin;
+  for (int k = 0; k < m.dim; ++k)
+    if (m.domain.periodic[k] && box.len[k] < 2.0 * cutoff)
+      bad(fmt::format("periodic axis {} is too short for a particle of radius {} m", k, p.radius));
+  const population::Placement place{m, st, box, nullptr, {}};
+  if (place.overlaps(x, p.radius)) bad("the particle would overlap a particle or a wall");
+  const std::int32_t i = population::append(m, st, x, p.velocity, p.radius, mass, p.material);
+  return st.particles.id[i];
+}
+
+bool remove_particle(const Model& m, State& st, std::int64_t id) {
+  const std::int32_t i = st.index_of(id);
+  if (i < 0) return false;
+  if (!st.cache) st.cache = std::make_unique<detail::Cache>();
+  std::vector<std::uint8_t> flag(st.particles.size(), 0);
+  flag[i] = 1;
+  population::remove(m, st, *st.cache, flag);
+  return true;
+}
+
+}  // namespace fracdem

@@ -1,0 +1,40 @@
+#pragma once
+// Changes to the particle set between steps: removal behind planes, insertion (pouring), and the
+// re-sort of the particles in memory along a space-filling curve. Each keeps ids stable and
+// leaves the cache to be rebuilt from the State.
+#include <cstdint>
+#include <vector>
+
+#include "contact/cache.hpp"
+#include "fracdem/model.hpp"
+#include "fracdem/state.hpp"
+
+namespace fracdem::population {
+
+/// After a successful step: remove particles behind the model's remove planes, insert those the
+/// inserters have due, and re-sort every Model::sort_every steps.
+void after_step(const Model& m, State& st, detail::Cache& c);
+
+/// Remove the particles with flag[i] != 0; their contacts end at the State's time.
+void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::uint8_t>& flag);
+
+/// Re-sort the particles along a Morton curve through the cells of the interaction range.
+void sort(const Model& m, State& st, detail::Cache& c);
+
+/// What a sphere at x with radius r would overlap: an empty string if nothing, else what.
+/// `extra` are spheres (x, r) not yet in the State. `grid` is built over the State's particles
+/// with `width` >= the largest interaction range, or is null (then every particle is checked).
+struct Placement {
+  const Model& m;
+  const State& st;
+  const neighbor::Box& box;
+  const neighbor::Grid* grid;
+  std::vector<std::pair<Vec3, double>> extra;
+  bool overlaps(const Vec3& x, double r) const;
+};
+
+/// Add one particle to the State (the State's time; its force the external force then).
+std::int32_t append(const Model& m, State& st, const Vec3& x, const Vec3& v, double r, double mass,
+                    std::int32_t material);
+
+}  // namespace fracdem::population
