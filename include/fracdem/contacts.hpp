@@ -6,7 +6,8 @@
 //
 // The per-step values (overlap, force) are kept twice: [parity] for the last committed step and
 // [1 - parity] for the step in progress. A step writes the new values beside the old and commits
-// by flipping the parity, so a step that fails leaves the committed ones as they were.
+// by flipping the parity, so a step that fails leaves the committed ones as they were. What every
+// step touches is one 64-byte record per contact; what only events touch is kept apart.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -24,20 +25,27 @@ enum class ContactStatus : std::uint8_t {
   Free = 255,    // not a contact
 };
 
+/// What a step reads and writes of every contact, in one cache line.
+struct ContactRecord {
+  double overlap[2] = {0.0, 0.0};  // m, at [parity] the last committed step's, at [1 - parity] the next
+  double force[2] = {0.0, 0.0};    // P, N, likewise
+  double coef[2] = {0.0, 0.0};     // the law's coefficients for this pair (Interaction::coefficients)
+  double max_overlap = 0.0;        // largest committed overlap before the last step, m
+  std::int32_t history = -1;       // slot in Contacts::histories (fractional laws), else -1
+  std::int16_t law = 0;            // index into Model::interactions
+  ContactStatus status = ContactStatus::Free;
+  std::uint8_t no_tension = 0;  // the law's no-tension rule applies
+};
+static_assert(sizeof(ContactRecord) == 64, "one cache line per contact");
+
 struct Contacts {
   // per slot k < capacity()
-  std::vector<std::int32_t> i, j;           // particle indices, i < j for a pair; j < 0: wall -1 - j
-  std::vector<ContactStatus> status;        //
-  std::vector<std::int16_t> law;            // index into Model::interactions
-  std::vector<std::array<double, 2>> coef;  // the law's coefficients for this pair (Interaction::coefficients)
-  std::vector<double> overlap_[2];          // m, at the last committed step: [parity]
-  std::vector<double> force_[2];            // P, N, at the last committed step: [parity]
-  std::vector<double> t_begin;              // located begin t*, s
-  std::vector<double> t_end;                // located end while released, s
-  std::vector<double> max_overlap;          // largest committed overlap before the last step, m
-  std::vector<double> law_state;            // state_size doubles per slot, as the law declares
-  std::vector<std::int32_t> history;        // slot in `histories` (fractional laws), else -1
-  int state_size = 0;                       // doubles of law state per slot (Model::contact_state_size)
+  std::vector<ContactRecord> rec;
+  std::vector<std::int32_t> i, j;  // particle indices, i < j for a pair; j < 0: wall -1 - j
+  std::vector<double> t_begin;     // located begin t*, s
+  std::vector<double> t_end;       // located end while released, s
+  std::vector<double> law_state;   // state_size doubles per slot, as the law declares
+  int state_size = 0;              // doubles of law state per slot (Model::contact_state_size)
   int parity = 0;
   std::vector<std::int32_t> free_slots;  // a stack
   std::size_t live = 0;                  // slots in use
@@ -46,12 +54,13 @@ struct Contacts {
   std::vector<std::int32_t> free_histories;
 
   std::size_t size() const { return live; }
-  std::size_t capacity() const { return status.size(); }
-  bool is_live(std::size_t k) const { return status[k] != ContactStatus::Free; }
-  bool touching(std::size_t k) const { return status[k] == ContactStatus::Touching; }
-  double overlap(std::size_t k) const { return overlap_[parity][k]; }
-  double force(std::size_t k) const { return force_[parity][k]; }
-  double largest_overlap(std::size_t k) const { return std::max(max_overlap[k], overlap(k)); }
+  std::size_t capacity() const { return rec.size(); }
+  bool is_live(std::size_t k) const { return rec[k].status != ContactStatus::Free; }
+  bool touching(std::size_t k) const { return rec[k].status == ContactStatus::Touching; }
+  ContactStatus status(std::size_t k) const { return rec[k].status; }
+  double overlap(std::size_t k) const { return rec[k].overlap[parity]; }
+  double force(std::size_t k) const { return rec[k].force[parity]; }
+  double largest_overlap(std::size_t k) const { return std::max(rec[k].max_overlap, overlap(k)); }
   double* state(std::size_t k) { return law_state.data() + k * static_cast<std::size_t>(state_size); }
   const double* state(std::size_t k) const { return law_state.data() + k * static_cast<std::size_t>(state_size); }
 
@@ -71,6 +80,11 @@ struct Contacts {
   void clear();
   /// Capacity for n slots at least (never shrinks).
   void reserve(std::size_t n);
+  /// Renumber the live slots: order[n] (a list of every live slot) becomes slot n, the rest are
+  /// free; returns in `renamed` the new slot of each old one (-1 if free). Contacts in the order
+  /// the step visits them make its passes stream through memory. `spare` lends its arrays (and
+  /// gets these back): kept between calls, they spare the allocation.
+  void compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed, Contacts& spare);
 };
 
 }  // namespace fracdem

@@ -64,7 +64,9 @@ struct Cache {
   bool ready = false;  // box, list and wall slots describe the State
   neighbor::Box box;
   neighbor::List list;
-  std::vector<std::int32_t> wall_contact;  // particle i, wall w: [i * nw + w], the contact or -1
+  std::vector<std::int32_t> wall_contact;    // particle i, wall w: [i * nw + w], the contact or -1
+  std::vector<std::int32_t> order, renamed;  // renumbering the contacts at a rebuild
+  Contacts spare;                            // the arrays that renumbering swaps in
   // the step's end: positions, velocities (Verlet: the half-step velocity until the last kick),
   // forces; external forces at its start and end
   std::vector<Vec3> x1, v1, f1, fe0, fe1;

@@ -26,12 +26,10 @@ std::int32_t Contacts::find(std::int32_t a, std::int32_t b) const {
 void Contacts::reserve(std::size_t n) {
   const std::size_t old = capacity();
   if (n <= old) return;
-  i.resize(n, 0), j.resize(n, 0), status.resize(n, ContactStatus::Free), law.resize(n, 0);
-  coef.resize(n, {0.0, 0.0});
-  for (int p = 0; p < 2; ++p) overlap_[p].resize(n, 0.0), force_[p].resize(n, 0.0);
-  t_begin.resize(n, 0.0), t_end.resize(n, 0.0), max_overlap.resize(n, 0.0);
+  rec.resize(n);
+  i.resize(n, 0), j.resize(n, 0);
+  t_begin.resize(n, 0.0), t_end.resize(n, 0.0);
   law_state.resize(n * static_cast<std::size_t>(state_size), 0.0);
-  history.resize(n, -1);
   // new slots are taken lowest first
   free_slots.reserve(n);
   for (std::size_t k = n; k-- > old;) free_slots.push_back(static_cast<std::int32_t>(k));
@@ -41,21 +39,20 @@ std::int32_t Contacts::allocate(std::int32_t a, std::int32_t b, std::int16_t law
   if (free_slots.empty()) reserve(std::max<std::size_t>(64, capacity() + capacity() / 2));
   const std::int32_t k = free_slots.back();
   free_slots.pop_back();
-  i[k] = a, j[k] = b, law[k] = law_index;
-  status[k] = ContactStatus::Touching;
-  coef[k] = {0.0, 0.0};
-  for (int p = 0; p < 2; ++p) overlap_[p][k] = 0.0, force_[p][k] = 0.0;
-  t_begin[k] = t_end[k] = max_overlap[k] = 0.0;
+  i[k] = a, j[k] = b;
+  rec[k] = ContactRecord{};
+  rec[k].law = law_index;
+  rec[k].status = ContactStatus::Touching;
+  t_begin[k] = t_end[k] = 0.0;
   std::fill_n(state(k), state_size, 0.0);
-  history[k] = -1;
   ++live;
   return k;
 }
 
 void Contacts::release(std::int32_t k) {
-  if (history[k] >= 0) free_histories.push_back(history[k]);
-  history[k] = -1;
-  status[k] = ContactStatus::Free;
+  if (rec[k].history >= 0) free_histories.push_back(rec[k].history);
+  rec[k].history = -1;
+  rec[k].status = ContactStatus::Free;
   free_slots.push_back(k);
   --live;
 }
@@ -63,17 +60,35 @@ void Contacts::release(std::int32_t k) {
 fractional::History& Contacts::attach_history(std::int32_t k) {
   if (free_histories.empty()) {
     histories.emplace_back();
-    history[k] = static_cast<std::int32_t>(histories.size()) - 1;
+    rec[k].history = static_cast<std::int32_t>(histories.size()) - 1;
   } else {
-    history[k] = free_histories.back();  // its vectors keep their capacity: no allocation
+    rec[k].history = free_histories.back();  // its vectors keep their capacity: no allocation
     free_histories.pop_back();
   }
-  return histories[history[k]];
+  return histories[rec[k].history];
 }
 
-void Contacts::clear() {
-  for (std::size_t k = 0; k < capacity(); ++k)
-    if (is_live(k)) release(static_cast<std::int32_t>(k));
+void Contacts::compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed, Contacts& spare) {
+  const std::size_t cap = capacity(), n = order.size();
+  const auto ss = static_cast<std::size_t>(state_size);
+  renamed.assign(cap, -1);
+  // into the spare's arrays (kept between calls: no allocation once they are large enough), then swap
+  spare.rec.assign(cap, ContactRecord{});
+  spare.i.assign(cap, 0), spare.j.assign(cap, 0), spare.t_begin.assign(cap, 0.0), spare.t_end.assign(cap, 0.0);
+  spare.law_state.assign(law_state.size(), 0.0);
+  for (std::size_t q = 0; q < n; ++q) {
+    const auto k = static_cast<std::size_t>(order[q]);
+    renamed[k] = static_cast<std::int32_t>(q);
+    spare.rec[q] = rec[k], spare.i[q] = i[k], spare.j[q] = j[k];
+    spare.t_begin[q] = t_begin[k], spare.t_end[q] = t_end[k];
+    std::copy_n(law_state.begin() + static_cast<std::ptrdiff_t>(k * ss), ss,
+                spare.law_state.begin() + static_cast<std::ptrdiff_t>(q * ss));
+  }
+  rec.swap(spare.rec), i.swap(spare.i), j.swap(spare.j), t_begin.swap(spare.t_begin), t_end.swap(spare.t_end);
+  law_state.swap(spare.law_state);
+  free_slots.clear();
+  for (std::size_t k = cap; k-- > n;) free_slots.push_back(static_cast<std::int32_t>(k));
+  live = n;
 }
 
 }  // namespace fracdem

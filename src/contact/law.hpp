@@ -18,40 +18,45 @@ struct Law;
 
 template <>
 struct Law<laws::Kind::SpringDashpot> {
+  static constexpr bool kPeak = false;  // no Walton-Braun peak to keep
   static double force(const Model&, const Contacts& c, std::size_t k, const Geometry& g, double) {
-    return laws::SpringDashpot{c.coef[k][0], c.coef[k][1]}.force(g.overlap, g.rate);
+    return laws::SpringDashpot{c.rec[k].coef[0], c.rec[k].coef[1]}.force(g.overlap, g.rate);
   }
 };
 
 template <>
 struct Law<laws::Kind::Hertz> {
+  static constexpr bool kPeak = false;
   static double force(const Model&, const Contacts& c, std::size_t k, const Geometry& g, double) {
-    return laws::Hertz{c.coef[k][0], c.coef[k][1]}.force(std::max(g.overlap, 0.0), g.rate);
+    return laws::Hertz{c.rec[k].coef[0], c.rec[k].coef[1]}.force(std::max(g.overlap, 0.0), g.rate);
   }
 };
 
 template <>
 struct Law<laws::Kind::WaltonBraun> {
+  static constexpr bool kPeak = true;
   // the peak of the load cycle: the stored one (committed overlaps before the last step), the
   // last committed overlap, and the trial one
   static double force(const Model&, const Contacts& c, std::size_t k, const Geometry& g, double) {
     const double peak = std::max({c.state(k)[0], c.overlap(k), g.overlap});
-    return laws::WaltonBraun{c.coef[k][0], c.coef[k][1]}.force(g.overlap, peak);
+    return laws::WaltonBraun{c.rec[k].coef[0], c.rec[k].coef[1]}.force(g.overlap, peak);
   }
 };
 
 template <>
 struct Law<laws::Kind::Fractional> {
+  static constexpr bool kPeak = false;
   static double force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
     if (!(h > 0.0)) return c.force(k);
-    const Interaction& in = m.interactions[c.law[k]];
-    return laws::Fractional{c.coef[k][0]}.force(in.caputo->evaluate(c.histories[c.history[k]], h, g.overlap));
+    const Interaction& in = m.interactions[c.rec[k].law];
+    return laws::Fractional{c.rec[k].coef[0]}.force(in.caputo->evaluate(c.histories[c.rec[k].history], h, g.overlap));
   }
 };
 
 struct AnyLaw {
+  static constexpr bool kPeak = true;
   static double force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
-    switch (m.interactions[c.law[k]].kind) {
+    switch (m.interactions[c.rec[k].law].kind) {
       case laws::Kind::Fractional:
         return Law<laws::Kind::Fractional>::force(m, c, k, g, h);
       case laws::Kind::SpringDashpot:

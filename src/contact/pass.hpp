@@ -26,7 +26,7 @@ inline std::size_t block_count(std::size_t n) { return (n + kRowsPerBlock - 1) /
 /// The cache describes the State (list, wall slots), built at positions x if it did not.
 void prepare(const Model& m, State& st, detail::Cache& c);
 /// Rebuild the neighbour list at positions x and point its slots at the State's contacts.
-void rebuild(const Model& m, const State& st, detail::Cache& c, const std::vector<Vec3>& x);
+void rebuild(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x);
 /// Make contacts for the candidates of every block (in block order) and an event for each; all
 /// go into c.events after the blocks' own events. Returns the first unstable block or -1.
 void merge_blocks(const Model& m, State& st, detail::Cache& c, double t0);
@@ -58,47 +58,52 @@ inline int next(const Contacts& ct) { return 1 - ct.parity; }
 
 /// Lagged maxima: fold the last committed overlap into the stored maxima (max_overlap, and the
 /// Walton-Braun peak). Idempotent, so a step that fails has not changed what they mean.
+template <class L>
 inline void fold_maxima(const Model& m, Contacts& ct, std::size_t k) {
-  const double d = ct.overlap(k);
-  if (d > ct.max_overlap[k]) ct.max_overlap[k] = d;
-  if (ct.state_size > 0 && m.interactions[ct.law[k]].kind == laws::Kind::WaltonBraun && d > ct.state(k)[0])
-    ct.state(k)[0] = d;
+  ContactRecord& r = ct.rec[k];
+  const double d = r.overlap[ct.parity];
+  if (d > r.max_overlap) r.max_overlap = d;
+  if constexpr (L::kPeak) {
+    if (m.interactions[r.law].kind == laws::Kind::WaltonBraun && d > ct.state(k)[0]) ct.state(k)[0] = d;
+  }
 }
 
 /// One contact at the step's end (geometry g, smaller radius rmin, wall w or -1), in classify or
 /// refresh: its new overlap and force at [next], its force vector F, or an event, an end, or a
 /// flag. Returns the trapezoidal work and wall work it adds (its force acted over the whole step).
 template <class L>
-inline void end_state(const Model& m, State& st, detail::Cache& c, std::size_t k, const Geometry& g, double rmin,
-                      std::int32_t w, double t0, bool trapezoid, detail::Block& out) {
+[[gnu::always_inline]] inline void end_state(const Model& m, State& st, detail::Cache& c, std::size_t k,
+                                             const Geometry& g, double rmin, std::int32_t w, double t0, bool trapezoid,
+                                             detail::Block& out) {
   Contacts& ct = st.contacts;
-  const int q = next(ct);
+  ContactRecord& r = ct.rec[k];
+  const int p = ct.parity, q = 1 - p;
   const double dt = m.dt;
-  ct.overlap_[q][k] = g.overlap;
-  ct.force_[q][k] = 0.0;
+  r.overlap[q] = g.overlap;
+  r.force[q] = 0.0;
   c.F[k] = Vec3{};
   const auto event = [&](detail::Event::Kind kind, bool active0) {
     detail::Event e;
     e.k = static_cast<std::int32_t>(k), e.kind = kind, e.active0 = active0;
     out.events.push_back(e);
   };
-  switch (ct.status[k]) {
+  switch (r.status) {
     case ContactStatus::Touching: {
       if (g.overlap <= 0.0) {  // the overlap returns to zero inside the step (eq. 13, 15)
         event(detail::Event::End, true);
         return;
       }
       const double P = L::force(m, ct, k, g, dt);
-      if (P <= 0.0 && m.interactions[ct.law[k]].no_tension) {  // MODEL.md section 6: no tension
+      if (P <= 0.0 && r.no_tension) {  // MODEL.md section 6: no tension
         event(detail::Event::Tension, true);
         out.events.back().p1 = P;
         return;
       }
-      ct.force_[q][k] = P;
+      r.force[q] = P;
       c.F[k] = g.e * P;
       if (trapezoid) {
-        const double P0 = ct.force(k);
-        out.work += 0.5 * (P0 + P) * (g.overlap - ct.overlap(k));
+        const double P0 = r.force[p];
+        out.work += 0.5 * (P0 + P) * (g.overlap - r.overlap[p]);
         if (w >= 0) {
           const Wall& wl = m.walls[w];
           out.wall_work += 0.5 * dt * (P0 * dot(wl.normal, wl.velocity(t0)) + P * dot(wl.normal, wl.velocity(t0 + dt)));
@@ -153,7 +158,7 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
           if (dot(d, d) < R * R) out.begins.push_back({static_cast<std::int32_t>(i), j});
           continue;
         }
-        fold_maxima(m, st.contacts, k);
+        fold_maxima<L>(m, st.contacts, k);
         end_state<L>(m, st, c, k, pair_geometry(ri, P.radius[j], d, vr[j] - vi), std::min(ri, P.radius[j]), -1, t0,
                      trapezoid, out);
       }
@@ -164,7 +169,7 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
             out.begins.push_back({static_cast<std::int32_t>(i), wall_partner(static_cast<std::int32_t>(w))});
           continue;
         }
-        fold_maxima(m, st.contacts, k);
+        fold_maxima<L>(m, st.contacts, k);
         end_state<L>(m, st, c, k, wall_geometry(m.walls[w], t1, ri, xi, vi), ri, static_cast<std::int32_t>(w), t0,
                      trapezoid, out);
       }
@@ -202,15 +207,15 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
     detail::Event& ev = c.events[e];
     const std::size_t k = static_cast<std::size_t>(ev.k);
     const Geometry g = state_geometry(m, st, c, x1, vr, t1, k);
-    ct.overlap_[q][k] = g.overlap;
-    ct.force_[q][k] = 0.0;
+    ct.rec[k].overlap[q] = g.overlap;
+    ct.rec[k].force[q] = 0.0;
     c.F[k] = Vec3{};
     if (ev.kind == detail::Event::Begin || ev.kind == detail::Event::Retouch) {
       const double P = L::force(m, ct, k, g, dt - ev.h0);
-      if (P <= 0.0 && m.interactions[ct.law[k]].no_tension) {
+      if (P <= 0.0 && ct.rec[k].no_tension) {
         ev.cut = true;
       } else {
-        ct.force_[q][k] = P;
+        ct.rec[k].force[q] = P;
         c.F[k] = g.e * P;
       }
     }
@@ -229,14 +234,14 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
       if (k < 0 || c.in_event[k]) return;
       if (ct.i[k] != p && c.moved[ct.i[k]]) return;  // its own particle i refreshes it
       const Geometry g = state_geometry(m, st, c, x1, vr, t1, k);
-      if (ct.status[k] != ContactStatus::Touching) {  // released: its overlap only (the history's)
-        ct.overlap_[q][k] = g.overlap;
+      if (ct.rec[k].status != ContactStatus::Touching) {  // released: its overlap only (the history's)
+        ct.rec[k].overlap[q] = g.overlap;
         return;
       }
-      const double P0 = ct.force(k), P1 = ct.force_[q][k];
+      const double P0 = ct.force(k), P1 = ct.rec[k].force[q];
       double old_work = 0.0, old_wall = 0.0;
       if (trapezoid) {
-        old_work = 0.5 * (P0 + P1) * (ct.overlap_[q][k] - ct.overlap(k));
+        old_work = 0.5 * (P0 + P1) * (ct.rec[k].overlap[q] - ct.overlap(k));
         if (w >= 0) {
           const Wall& wl = m.walls[w];
           old_wall = 0.5 * dt * (P0 * dot(wl.normal, wl.velocity(t0)) + P1 * dot(wl.normal, wl.velocity(t1)));

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "fmt/core.h"
@@ -31,15 +32,30 @@ void point_slots(const Model& m, const State& st, detail::Cache& c, std::int32_t
 
 }  // namespace
 
-void rebuild(const Model& m, const State& st, detail::Cache& c, const std::vector<Vec3>& x) {
+void rebuild(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x) {
+  Contacts& ct = st.contacts;
   c.list.build(c.box, x, st.particles.radius, skin_of(m), m.threads);
-  c.list.attach(st.contacts);
-  const std::size_t nw = m.walls.size();
-  c.wall_contact.assign(st.particles.size() * nw, -1);
-  const Contacts& ct = st.contacts;
+  c.list.attach(ct);
+  const std::size_t n = st.particles.size(), nw = m.walls.size();
+  c.wall_contact.assign(n * nw, -1);
   for (std::size_t k = 0; k < ct.capacity(); ++k)
     if (ct.is_live(k) && ct.j[k] < 0)
       c.wall_contact[static_cast<std::size_t>(ct.i[k]) * nw + wall_of(ct.j[k])] = static_cast<std::int32_t>(k);
+  // renumber the contacts in the order the passes visit them (each row's pairs, then its walls),
+  // so that they stream through the contact records
+  c.order.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::int32_t s = c.list.row_upper(i); s < c.list.row_end(i); ++s)
+      if (c.list.contact[s] >= 0) c.order.push_back(c.list.contact[s]);
+    for (std::size_t w = 0; w < nw; ++w)
+      if (c.wall_contact[i * nw + w] >= 0) c.order.push_back(c.wall_contact[i * nw + w]);
+  }
+  if (c.order.size() != ct.size()) throw std::logic_error("neighbour list: a contact's pair is not listed");
+  ct.compact(c.order, c.renamed, c.spare);
+  for (auto& k : c.list.contact)
+    if (k >= 0) k = c.renamed[k];
+  for (auto& k : c.wall_contact)
+    if (k >= 0) k = c.renamed[k];
 }
 
 void prepare(const Model& m, State& st, detail::Cache& c) {
@@ -68,7 +84,9 @@ void merge_blocks(const Model& m, State& st, detail::Cache& c, double /*t0*/) {
           j >= 0 ? m.law_between(P.material[i], P.material[j]) : m.law_with_wall(P.material[i], wall_of(j));
       const std::int32_t k = ct.allocate(i, j, static_cast<std::int16_t>(law));
       const Interaction& in = m.interactions[law];
-      ct.coef[k] = in.coefficients(effective_mass(P.inv_mass[i], j >= 0 ? P.inv_mass[j] : 0.0));
+      const auto coef = in.coefficients(effective_mass(P.inv_mass[i], j >= 0 ? P.inv_mass[j] : 0.0));
+      ct.rec[k].coef[0] = coef[0], ct.rec[k].coef[1] = coef[1];
+      ct.rec[k].no_tension = in.no_tension;
       if (in.kind == laws::Kind::Fractional) in.caputo->begin(ct.attach_history(k), 0.0);  // delta(t*) = 0
       if (c.F.size() < ct.capacity()) c.F.resize(ct.capacity());
       point_slots(m, st, c, k, k);
@@ -159,31 +177,33 @@ void commit(const Model& m, State& st, detail::Cache& c) {
         break;
       }
       case detail::Event::End:
-        ct.status[k] = ContactStatus::Overlap;
+        ct.rec[k].status = ContactStatus::Overlap;
         ct.t_end[k] = t0 + e.to;
         break;
       case detail::Event::Retouch:
-        ct.status[k] = ContactStatus::Touching;
+        ct.rec[k].status = ContactStatus::Touching;
         break;
       case detail::Event::Tension:
-        ct.status[k] = ContactStatus::Tension;
+        ct.rec[k].status = ContactStatus::Tension;
         ct.t_end[k] = t0 + e.to;
         break;
     }
     if (e.cut) {  // released by the no-tension rule at the step's end
-      ct.status[k] = ContactStatus::Tension;
+      ct.rec[k].status = ContactStatus::Tension;
       ct.t_end[k] = t0 + dt;
     }
   }
   // every fractional history takes the overlap at t0 + dt (each its own)
-  core::parallel_for(ct.capacity(), m.threads, [&](std::size_t k) {
-    if (!ct.is_live(k) || ct.history[k] < 0 || c.in_event[k] == 2) return;
-    m.interactions[ct.law[k]].caputo->commit(ct.histories[ct.history[k]], dt, ct.overlap_[q][k]);
-  });
+  if (!ct.histories.empty())
+    core::parallel_for(ct.capacity(), m.threads, [&](std::size_t k) {
+      if (!ct.is_live(k) || ct.rec[k].history < 0 || c.in_event[k] == 2) return;
+      m.interactions[ct.rec[k].law].caputo->commit(ct.histories[ct.rec[k].history], dt, ct.rec[k].overlap[q]);
+    });
   for (const auto& e : c.events) {
-    if (e.kind != detail::Event::Begin || ct.history[e.k] < 0) continue;
+    if (e.kind != detail::Event::Begin || ct.rec[e.k].history < 0) continue;
     const double h = dt - e.h0;  // the first interval, [t*, t0 + dt]
-    if (h > 0.0) m.interactions[ct.law[e.k]].caputo->commit(ct.histories[ct.history[e.k]], h, ct.overlap_[q][e.k]);
+    if (h > 0.0)
+      m.interactions[ct.rec[e.k].law].caputo->commit(ct.histories[ct.rec[e.k].history], h, ct.rec[e.k].overlap[q]);
   }
   for (const auto& e : c.events) c.in_event[e.k] = 0;
   ct.parity = q;
@@ -245,7 +265,7 @@ std::int32_t refreshed_unstable(const Model& m, const State& st, const detail::C
   const Contacts& ct = st.contacts;
   const int q = next(ct);
   for (const auto& e : c.events) {
-    const double d = ct.overlap_[q][e.k];
+    const double d = ct.rec[e.k].overlap[q];
     if (d > m.max_overlap_fraction * smaller_radius(st, e.k)) {
       overlap = d;
       return e.k;

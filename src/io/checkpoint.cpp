@@ -93,12 +93,12 @@ std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
   const auto order = ct.ordered();
   w.put<std::uint64_t>(order.size());
   for (const auto k : order) {
-    w.put(ct.i[k]), w.put(ct.j[k]), w.put(ct.status[k]), w.put(ct.law[k]), w.put(ct.coef[k]);
-    w.put(ct.overlap(k)), w.put(ct.force(k)), w.put(ct.t_begin[k]), w.put(ct.t_end[k]), w.put(ct.max_overlap[k]);
+    w.put(ct.i[k]), w.put(ct.j[k]), w.put(ct.rec[k].status), w.put(ct.rec[k].law), w.put(ct.rec[k].coef[0]), w.put(ct.rec[k].coef[1]);
+    w.put(ct.overlap(k)), w.put(ct.force(k)), w.put(ct.t_begin[k]), w.put(ct.t_end[k]), w.put(ct.rec[k].max_overlap);
     for (int q = 0; q < ct.state_size; ++q) w.put(ct.state(k)[q]);
-    w.put<std::uint8_t>(ct.history[k] >= 0);
-    if (ct.history[k] >= 0) {
-      const auto& h = ct.histories[ct.history[k]];
+    w.put<std::uint8_t>(ct.rec[k].history >= 0);
+    if (ct.rec[k].history >= 0) {
+      const auto& h = ct.histories[ct.rec[k].history];
       w.put(h.f0), w.vec(h.h), w.vec(h.f), w.put<std::uint8_t>(h.compressed), w.put(h.merged), w.put(h.f_merged),
           w.vec(h.soe);
     }
@@ -189,10 +189,11 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
         static_cast<int>(status) <= static_cast<int>(ContactStatus::Tension);
     if (!ok) r.fail(fmt::format("contact {} refers to particles, walls or laws that do not exist", q));
     const std::int32_t k = ct.allocate(i, j, law);
-    ct.status[k] = status;
-    ct.coef[k] = r.get<std::array<double, 2>>();
-    ct.overlap_[ct.parity][k] = r.get<double>(), ct.force_[ct.parity][k] = r.get<double>();
-    ct.t_begin[k] = r.get<double>(), ct.t_end[k] = r.get<double>(), ct.max_overlap[k] = r.get<double>();
+    ct.rec[k].status = status;
+    ct.rec[k].coef[0] = r.get<double>(), ct.rec[k].coef[1] = r.get<double>();
+    ct.rec[k].no_tension = m.interactions[law].no_tension;
+    ct.rec[k].overlap[ct.parity] = r.get<double>(), ct.rec[k].force[ct.parity] = r.get<double>();
+    ct.t_begin[k] = r.get<double>(), ct.t_end[k] = r.get<double>(), ct.rec[k].max_overlap = r.get<double>();
     for (int s = 0; s < ct.state_size; ++s) ct.state(k)[s] = r.get<double>();
     const bool has_history = r.get<std::uint8_t>() != 0;
     const bool fractional = m.interactions[law].kind == laws::Kind::Fractional;
