@@ -10,6 +10,15 @@ option(FRACDEM_WERROR "Treat warnings as errors (CI)" OFF)
 option(FRACDEM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(FRACDEM_BUILD_TESTS "Build the test suite" ON)
 option(FRACDEM_BUILD_BENCH "Build the benchmarks" ON)
+set(FRACDEM_ARCH "native" CACHE STRING "Target CPU (-march=...): native for the machine that builds, or e.g. x86-64-v2")
+
+# Code for the CPU at hand. Floating-point contraction (fused multiply-add where the source has
+# none) is off: every copy of a loop body computes the same bits, so results do not depend on the
+# thread count or on which copy the compiler inlined.
+if(FRACDEM_ARCH)
+  add_compile_options(-march=${FRACDEM_ARCH})
+endif()
+add_compile_options(-ffp-contract=off)
 
 # Warnings for the project's own targets only.
 add_library(fracdem_warnings INTERFACE)

@@ -150,11 +150,18 @@ struct Interaction {
   std::shared_ptr<const fractional::Caputo> caputo;  // fractional only
 
   /// The law's two coefficients for a pair of effective mass m_eff (kg):
-  /// fractional {K, -}, spring-dashpot {k, c}, Hertz {k, c}, Walton-Braun {k1, k2}.
+  /// fractional {K, -}, spring-dashpot {k, c}, Hertz {k, c}, Walton-Braun {k1, k2}. Call resolve()
+  /// once the fields above are set: coefficients() is then a multiplication (it runs for every
+  /// new contact).
   std::array<double, 2> coefficients(double m_eff) const;
+  void resolve();
   /// The contact time these parameters imply for m_eff, s (the scale a step is judged by);
   /// `speed` is the impact speed, used by Hertz only.
   double implied_contact_time(double m_eff, double speed) const;
+
+ private:
+  std::array<double, 2> formula(double m_eff) const;
+  std::array<double, 2> resolved_{0.0, 0.0};  // per unit effective mass (from t_c, e), or the coefficients
 };
 
 struct Wall {

@@ -70,7 +70,10 @@ struct Cache {
   // the step's end: positions, velocities (Verlet: the half-step velocity until the last kick),
   // forces; external forces at its start and end
   std::vector<Vec3> x1, v1, f1, fe0, fe1;
-  std::vector<Vec3> F;  // per contact slot: P e at the step's end (the force on the partner)
+  std::vector<Vec3> F;    // per contact slot: P e at the step's end (the force on the partner)
+  std::vector<Vec3> own;  // per particle: the force on it of its own contacts (upper slots, walls)
+  std::vector<std::uint8_t> row_mark;  // per particle: its own sum is to be formed again
+  std::vector<std::int32_t> rows;
   std::vector<Block> blocks;
   std::vector<Event> events;
   std::vector<std::int32_t> removals, created;

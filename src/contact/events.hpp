@@ -6,8 +6,8 @@
 // force, taken as if it acted over the whole step, can be replaced: event location matters for
 // the impulse as much as for the history's start.
 //
-// A Path gives every particle's displacement from x0 and velocity at s in [0, dt]:
-//   Vec3 displacement(i, s), Vec3 velocity(i, s), const std::vector<Vec3>& x0.
+// A Path gives every particle's motion over [0, dt] as a polynomial (integrate/path.hpp):
+//   Motion single(i), Motion relative(i, j, minimum-image separation at s = 0), x0().
 #include <algorithm>
 #include <cmath>
 
@@ -41,18 +41,23 @@ double locate_root(G&& g, double a, double b, double ga, double gb, double tol) 
   return 0.5 * (a + b);
 }
 
-/// Contact k's geometry at s on the path (t0 the step's start).
+/// Contact k's motion over the step: the pair's relative motion, or the particle's (for a wall).
 template <class Path>
-Geometry path_geometry(const Model& m, const State& st, const detail::Cache& c, const Path& p, double t0, std::size_t k,
-                       double s) {
+auto motion_of(const State& st, const detail::Cache& c, const Path& p, std::size_t k) {
+  const Contacts& ct = st.contacts;
+  const std::int32_t i = ct.i[k], j = ct.j[k];
+  if (j < 0) return p.single(i);
+  return p.relative(i, j, c.box.separation(p.x0()[i], p.x0()[j]));
+}
+
+/// Contact k's geometry at s on the path (t0 the step's start), from its motion.
+template <class M>
+Geometry path_geometry(const Model& m, const State& st, double t0, std::size_t k, const M& motion, double s) {
   const Contacts& ct = st.contacts;
   const Particles& P = st.particles;
   const std::int32_t i = ct.i[k], j = ct.j[k];
-  const auto& x0 = p.x0();
-  if (j < 0)
-    return wall_geometry(m.walls[wall_of(j)], t0 + s, P.radius[i], x0[i] + p.displacement(i, s), p.velocity(i, s));
-  const Vec3 rel = c.box.separation(x0[i], x0[j]) + p.displacement(j, s) - p.displacement(i, s);
-  return pair_geometry(P.radius[i], P.radius[j], rel, p.velocity(j, s) - p.velocity(i, s));
+  if (j < 0) return wall_geometry(m.walls[wall_of(j)], t0 + s, P.radius[i], motion.position(s), motion.velocity(s));
+  return pair_geometry(P.radius[i], P.radius[j], motion.position(s), motion.velocity(s));
 }
 
 // 4-point Gauss-Legendre on [-1, 1]: exact for polynomials of degree 7
@@ -60,9 +65,8 @@ inline constexpr double kGaussX[4] = {-0.8611363115940526, -0.3399810435848563, 
 inline constexpr double kGaussW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
 
 /// Event e's force integrated over [e.from, e.to]: impulse, moment, work, wall work.
-template <class L, class Path>
-void integrate_event(const Model& m, const State& st, const detail::Cache& c, const Path& p, double t0,
-                     detail::Event& e) {
+template <class L, class M>
+void integrate_event(const Model& m, const State& st, const M& motion, double t0, detail::Event& e) {
   const std::size_t k = static_cast<std::size_t>(e.k);
   const Contacts& ct = st.contacts;
   const double dt = m.dt;
@@ -71,7 +75,7 @@ void integrate_event(const Model& m, const State& st, const detail::Cache& c, co
   const double half = 0.5 * (e.to - e.from), mid = 0.5 * (e.to + e.from);
   for (int q = 0; q < 4; ++q) {
     const double s = mid + half * kGaussX[q], w = half * kGaussW[q];
-    const Geometry g = path_geometry(m, st, c, p, t0, k, s);
+    const Geometry g = path_geometry(m, st, t0, k, motion, s);
     const double P = L::force(m, ct, k, g, s - e.h0);
     e.impulse += g.e * (w * P);
     e.moment += g.e * (w * (dt - s) * P);
@@ -94,7 +98,8 @@ void resolve_events(const Model& m, const State& st, const detail::Cache& c_, st
   core::parallel_for(events.size(), m.threads, [&](std::size_t q) {
     detail::Event& e = events[q];
     const std::size_t k = static_cast<std::size_t>(e.k);
-    const auto overlap_at = [&](double s) { return path_geometry(m, st, c, p, t0, k, s).overlap; };
+    const auto motion = motion_of(st, c, p, k);
+    const auto overlap_at = [&](double s) { return path_geometry(m, st, t0, k, motion, s).overlap; };
     const double d1 = overlap_at(dt);
     switch (e.kind) {
       case detail::Event::Begin: {  // eq. 12, 14
@@ -115,14 +120,14 @@ void resolve_events(const Model& m, const State& st, const detail::Cache& c_, st
         e.to = dt;
         break;
       case detail::Event::Tension: {  // where P reaches zero
-        const auto force_at = [&](double s) { return L::force(m, ct, k, path_geometry(m, st, c, p, t0, k, s), s); };
+        const auto force_at = [&](double s) { return L::force(m, ct, k, path_geometry(m, st, t0, k, motion, s), s); };
         const double pa = ct.force(k);
         e.from = e.h0 = 0.0;
         e.to = pa > 0.0 ? locate_root(force_at, 0.0, dt, pa, e.p1, 1e-12 * std::abs(pa)) : dt;
         break;
       }
     }
-    integrate_event<L>(m, st, c, p, t0, e);
+    integrate_event<L>(m, st, motion, t0, e);
   });
 }
 

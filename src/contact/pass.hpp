@@ -27,17 +27,44 @@ inline std::size_t block_count(std::size_t n) { return (n + kRowsPerBlock - 1) /
 void prepare(const Model& m, State& st, detail::Cache& c);
 /// Rebuild the neighbour list at positions x and point its slots at the State's contacts.
 void rebuild(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x);
+/// Renumber the contacts in the order the passes visit them (each row's pairs, then its walls),
+/// so that the passes stream through the contact records.
+void renumber(const Model& m, State& st, detail::Cache& c);
 /// Make contacts for the candidates of every block (in block order) and an event for each; all
 /// go into c.events after the blocks' own events. Returns the first unstable block or -1.
 void merge_blocks(const Model& m, State& st, detail::Cache& c, double t0);
 /// Undo merge_blocks' new contacts (the step failed).
 void rollback(State& st, detail::Cache& c);
+/// The own sums of the rows whose contacts' forces refresh changed (c.own = what classify
+/// summed, again): the rows of the event contacts and of the moved particles' contacts.
+void resum_own(const Model& m, State& st, detail::Cache& c);
 /// f = external + every contact's force, particle by particle in a fixed order (lower slots,
 /// upper slots, walls).
 void gather(const Model& m, const State& st, const detail::Cache& c, const std::vector<Vec3>& external,
             std::vector<Vec3>& f);
 /// External forces at time t (gravity and body forces), assigned.
 void external_forces(const Model& m, const State& st, double t, std::vector<Vec3>& f);
+
+/// The external force on particle i at a time, formed where it is needed (no pass of its own)
+/// unless a body force acts on listed particles only: then from `listed`, filled by
+/// external_forces. Either way the same sum in the same order as external_forces.
+class External {
+ public:
+  External(const Model& m, const State& st, double t, std::vector<Vec3>& listed);
+  Vec3 at(std::size_t i, double mass) const {
+    if (listed_) return (*listed_)[i];
+    Vec3 f = gravity_ * mass;
+    for (int b = 0; b < count_; ++b) f += all_[b];
+    return f;
+  }
+
+ private:
+  static constexpr int kInline = 8;
+  Vec3 gravity_;
+  Vec3 all_[kInline];
+  int count_ = 0;
+  const std::vector<Vec3>* listed_ = nullptr;
+};
 /// Commit the step: event state changes, histories, confirmed ends, the parity, positions
 /// (wrapped), velocities, forces, time.
 void commit(const Model& m, State& st, detail::Cache& c);
@@ -68,111 +95,125 @@ inline void fold_maxima(const Model& m, Contacts& ct, std::size_t k) {
   }
 }
 
+/// What end_state reads of the model and the step, held by value: the stores to contact records
+/// cannot then make the compiler read them again.
+struct Params {
+  double dt, eps, frac, t0;
+  int p;           // the committed parity
+  bool trapezoid;  // the integrator's force acts over the whole step (Verlet): trapezoidal work
+  static Params of(const Model& m, const Contacts& ct, double t0, bool trapezoid) {
+    return {m.dt, m.eps, m.max_overlap_fraction, t0, ct.parity, trapezoid};
+  }
+};
+
 /// One contact at the step's end (geometry g, smaller radius rmin, wall w or -1), in classify or
-/// refresh: its new overlap and force at [next], its force vector F, or an event, an end, or a
-/// flag. Returns the trapezoidal work and wall work it adds (its force acted over the whole step).
+/// refresh: its new overlap and force at [1 - parity] and its force vector F, or an event, an end,
+/// or a flag; the trapezoidal work of a contact that goes on goes to out. Returns F.
 template <class L>
-[[gnu::always_inline]] inline void end_state(const Model& m, State& st, detail::Cache& c, std::size_t k,
-                                             const Geometry& g, double rmin, std::int32_t w, double t0, bool trapezoid,
-                                             detail::Block& out) {
-  Contacts& ct = st.contacts;
+[[gnu::always_inline]] inline Vec3 end_state(const Model& m, Contacts& ct, Vec3* F, std::size_t k, const Geometry& g,
+                                             double rmin, std::int32_t w, const Params& pr, detail::Block& out) {
   ContactRecord& r = ct.rec[k];
-  const int p = ct.parity, q = 1 - p;
-  const double dt = m.dt;
+  const int p = pr.p, q = 1 - p;
   r.overlap[q] = g.overlap;
-  r.force[q] = 0.0;
-  c.F[k] = Vec3{};
-  const auto event = [&](detail::Event::Kind kind, bool active0) {
-    detail::Event e;
-    e.k = static_cast<std::int32_t>(k), e.kind = kind, e.active0 = active0;
-    out.events.push_back(e);
-  };
-  switch (r.status) {
-    case ContactStatus::Touching: {
-      if (g.overlap <= 0.0) {  // the overlap returns to zero inside the step (eq. 13, 15)
-        event(detail::Event::End, true);
-        return;
-      }
-      const double P = L::force(m, ct, k, g, dt);
-      if (P <= 0.0 && r.no_tension) {  // MODEL.md section 6: no tension
-        event(detail::Event::Tension, true);
-        out.events.back().p1 = P;
-        return;
-      }
+  if (r.status == ContactStatus::Touching && g.overlap > 0.0) [[likely]] {
+    const double P = L::force(m, ct, k, g, pr.dt);
+    if (!(P <= 0.0 && r.no_tension)) [[likely]] {
+      const double P0 = r.force[p], d0 = r.overlap[p];
       r.force[q] = P;
-      c.F[k] = g.e * P;
-      if (trapezoid) {
-        const double P0 = r.force[p];
-        out.work += 0.5 * (P0 + P) * (g.overlap - r.overlap[p]);
-        if (w >= 0) {
+      const Vec3 f = g.e * P;
+      F[k] = f;
+      if (pr.trapezoid) {
+        out.work += 0.5 * (P0 + P) * (g.overlap - d0);
+        if (w >= 0) [[unlikely]] {
           const Wall& wl = m.walls[w];
-          out.wall_work += 0.5 * dt * (P0 * dot(wl.normal, wl.velocity(t0)) + P * dot(wl.normal, wl.velocity(t0 + dt)));
+          out.wall_work +=
+              0.5 * pr.dt * (P0 * dot(wl.normal, wl.velocity(pr.t0)) + P * dot(wl.normal, wl.velocity(pr.t0 + pr.dt)));
         }
       }
-      if (g.overlap > m.max_overlap_fraction * rmin && out.unstable < 0) {
+      if (g.overlap > pr.frac * rmin && out.unstable < 0) [[unlikely]] {
         out.unstable = static_cast<std::int32_t>(k);
         out.unstable_overlap = g.overlap;
       }
-      return;
+      return f;
     }
-    case ContactStatus::Overlap:
-      if (g.overlap > 0.0)  // touching again before the pair separated by eps: the same contact
-        event(detail::Event::Retouch, false);
-      else if (g.overlap < -m.eps)
-        out.removals.push_back(static_cast<std::int32_t>(k));  // the end at t_end stands
-      return;
-    case ContactStatus::Tension:
-      if (g.overlap < -m.eps) out.removals.push_back(static_cast<std::int32_t>(k));
-      return;
-    case ContactStatus::Free:
-      return;
+    // MODEL.md section 6: no tension, the contact ends where P reaches zero
+    detail::Event e;
+    e.k = static_cast<std::int32_t>(k), e.kind = detail::Event::Tension, e.active0 = true, e.p1 = P;
+    out.events.push_back(e);
+  } else if (r.status == ContactStatus::Touching) {  // the overlap returns to zero inside the step (eq. 13, 15)
+    detail::Event e;
+    e.k = static_cast<std::int32_t>(k), e.kind = detail::Event::End, e.active0 = true;
+    out.events.push_back(e);
+  } else if (r.status == ContactStatus::Overlap && g.overlap > 0.0) {
+    // touching again before the pair separated by eps: the same contact goes on
+    detail::Event e;
+    e.k = static_cast<std::int32_t>(k), e.kind = detail::Event::Retouch, e.active0 = false;
+    out.events.push_back(e);
+  } else if (g.overlap < -pr.eps) {
+    out.removals.push_back(static_cast<std::int32_t>(k));  // released and apart by eps: the end stands
   }
+  r.force[q] = 0.0;
+  F[k] = Vec3{};
+  return Vec3{};
 }
 
 /// The fused pass at the step's end: positions x1, rate velocities vr (Verlet: the half-step
-/// velocity, as in LAMMPS), time t0 + dt. Each particle's row of upper slots and its walls.
+/// velocity, as in LAMMPS), time t0 + dt. Each particle's row of upper slots and its walls; its
+/// own contacts' force on it goes to c.own.
 template <class L>
 void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x1, const std::vector<Vec3>& vr,
               double t0, bool trapezoid) {
   const Particles& P = st.particles;
+  Contacts& ct = st.contacts;
   const std::size_t n = P.size(), nw = m.walls.size();
   const double t1 = t0 + m.dt;
-  const neighbor::Box& box = c.box;
-  const neighbor::List& list = c.list;
   const std::size_t nb = block_count(n);
   if (c.blocks.size() < nb) c.blocks.resize(nb);
-  if (c.F.size() < st.contacts.capacity()) c.F.resize(st.contacts.capacity());
+  if (c.F.size() < ct.capacity()) c.F.resize(ct.capacity());
+  c.own.resize(n);
+  const Params pr = Params::of(m, ct, t0, trapezoid);
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     detail::Block& out = c.blocks[b];
     out.clear();
+    const neighbor::Box box = c.box;  // a local copy: no reloads after the stores below
+    const std::int32_t* partner = c.list.partner.data();
+    const std::int32_t* slot_contact = c.list.contact.data();
+    const std::int32_t* wall_contact = c.wall_contact.data();
+    const Vec3* x = x1.data();
+    const Vec3* v = vr.data();
+    const double* radius = P.radius.data();
+    Vec3* F = c.F.data();
     const std::size_t end = std::min(n, (b + 1) * kRowsPerBlock);
     for (std::size_t i = b * kRowsPerBlock; i < end; ++i) {
-      const Vec3 xi = x1[i], vi = vr[i];
-      const double ri = P.radius[i];
-      for (std::int32_t s = list.row_upper(i); s < list.row_end(i); ++s) {
-        const std::int32_t j = list.partner[s];
-        const Vec3 d = box.separation(xi, x1[j]);
-        const double R = ri + P.radius[j];
-        const std::int32_t k = list.contact[s];
+      const Vec3 xi = x[i], vi = v[i];
+      const double ri = radius[i];
+      Vec3 own;  // the force of i's own contacts on it (-P e), in row order
+      for (std::int32_t s = c.list.row_upper(i), e = c.list.row_end(i); s < e; ++s) {
+        const std::int32_t j = partner[s];
+        const Vec3 d = box.separation(xi, x[j]);
+        const double R = ri + radius[j];
+        const std::int32_t k = slot_contact[s];
         if (k < 0) {
-          if (dot(d, d) < R * R) out.begins.push_back({static_cast<std::int32_t>(i), j});
+          if (dot(d, d) < R * R) [[unlikely]]
+            out.begins.push_back({static_cast<std::int32_t>(i), j});
           continue;
         }
-        fold_maxima<L>(m, st.contacts, k);
-        end_state<L>(m, st, c, k, pair_geometry(ri, P.radius[j], d, vr[j] - vi), std::min(ri, P.radius[j]), -1, t0,
-                     trapezoid, out);
+        fold_maxima<L>(m, ct, k);
+        own -= end_state<L>(m, ct, F, k, pair_geometry(ri, radius[j], d, v[j] - vi), std::min(ri, radius[j]), -1, pr,
+                            out);
       }
       for (std::size_t w = 0; w < nw; ++w) {
-        const std::int32_t k = c.wall_contact[i * nw + w];
+        const std::int32_t k = wall_contact[i * nw + w];
         if (k < 0) {
           if (wall_overlap(m.walls[w], t1, ri, xi) > 0.0)
             out.begins.push_back({static_cast<std::int32_t>(i), wall_partner(static_cast<std::int32_t>(w))});
           continue;
         }
-        fold_maxima<L>(m, st.contacts, k);
-        end_state<L>(m, st, c, k, wall_geometry(m.walls[w], t1, ri, xi, vi), ri, static_cast<std::int32_t>(w), t0,
-                     trapezoid, out);
+        fold_maxima<L>(m, ct, k);
+        own -= end_state<L>(m, ct, F, k, wall_geometry(m.walls[w], t1, ri, xi, vi), ri, static_cast<std::int32_t>(w),
+                            pr, out);
       }
+      c.own[i] = own;
     }
   });
 }
@@ -248,7 +289,7 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
         }
       }
       scratch.clear();
-      end_state<L>(m, st, c, k, g, smaller_radius(st, k), w, t0, trapezoid, scratch);
+      end_state<L>(m, ct, c.F.data(), k, g, smaller_radius(st, k), w, Params::of(m, ct, t0, trapezoid), scratch);
       if (!scratch.events.empty()) {
         // the corrected positions would make it an event: no force at the step's end; the next
         // step sees it as it is

@@ -41,8 +41,13 @@ void rebuild(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
   for (std::size_t k = 0; k < ct.capacity(); ++k)
     if (ct.is_live(k) && ct.j[k] < 0)
       c.wall_contact[static_cast<std::size_t>(ct.i[k]) * nw + wall_of(ct.j[k])] = static_cast<std::int32_t>(k);
-  // renumber the contacts in the order the passes visit them (each row's pairs, then its walls),
-  // so that they stream through the contact records
+  renumber(m, st, c);
+}
+
+void renumber(const Model& m, State& st, detail::Cache& c) {
+  Contacts& ct = st.contacts;
+  const std::size_t n = st.particles.size(), nw = m.walls.size();
+  // the order the passes visit the contacts in: each row's pairs, then its walls
   c.order.clear();
   for (std::size_t i = 0; i < n; ++i) {
     for (std::int32_t s = c.list.row_upper(i); s < c.list.row_end(i); ++s)
@@ -136,6 +141,17 @@ void external_forces(const Model& m, const State& st, double t, std::vector<Vec3
   }
 }
 
+External::External(const Model& m, const State& st, double t, std::vector<Vec3>& listed) : gravity_(m.gravity) {
+  bool inline_ok = m.body_forces.size() <= static_cast<std::size_t>(kInline);
+  for (const auto& b : m.body_forces) inline_ok = inline_ok && b.particles.empty();
+  if (!inline_ok) {
+    external_forces(m, st, t, listed);
+    listed_ = &listed;
+    return;
+  }
+  for (const auto& b : m.body_forces) all_[count_++] = b.at(t);
+}
+
 void gather(const Model& m, const State& st, const detail::Cache& c, const std::vector<Vec3>& external,
             std::vector<Vec3>& f) {
   const std::size_t n = st.particles.size(), nw = m.walls.size();
@@ -152,6 +168,33 @@ void gather(const Model& m, const State& st, const detail::Cache& c, const std::
       if (const std::int32_t k = c.wall_contact[i * nw + w]; k >= 0) sum -= c.F[k];
     f[i] = sum;
   });
+}
+
+void resum_own(const Model& m, State& st, detail::Cache& c) {
+  const Contacts& ct = st.contacts;
+  const neighbor::List& list = c.list;
+  const std::size_t n = st.particles.size(), nw = m.walls.size();
+  c.row_mark.resize(n, 0);
+  c.rows.clear();
+  const auto mark = [&](std::int32_t i) {
+    if (!c.row_mark[i]) c.row_mark[i] = 1, c.rows.push_back(i);
+  };
+  for (const auto& e : c.events) mark(ct.i[e.k]);
+  for (const auto p : c.moved_list) {
+    mark(p);
+    for (std::int32_t s = list.row_begin(p); s < list.row_upper(p); ++s)
+      if (list.contact[s] >= 0) mark(list.partner[s]);
+  }
+  core::parallel_for(c.rows.size(), m.threads, [&](std::size_t q) {
+    const std::int32_t i = c.rows[q];
+    Vec3 own;
+    for (std::int32_t s = list.row_upper(i); s < list.row_end(i); ++s)
+      if (const std::int32_t k = list.contact[s]; k >= 0) own -= c.F[k];
+    for (std::size_t w = 0; w < nw; ++w)
+      if (const std::int32_t k = c.wall_contact[static_cast<std::size_t>(i) * nw + w]; k >= 0) own -= c.F[k];
+    c.own[i] = own;
+  });
+  for (const auto i : c.rows) c.row_mark[i] = 0;
 }
 
 void commit(const Model& m, State& st, detail::Cache& c) {
@@ -216,9 +259,8 @@ void commit(const Model& m, State& st, detail::Cache& c) {
     ct.release(k);
   }
   c.created.clear();
-  // the particles
+  // the particles (c.x1 wrapped into the box already)
   Particles& Pm = st.particles;
-  core::parallel_for(Pm.size(), m.threads, [&](std::size_t i) { c.x1[i] = c.box.wrap(c.x1[i]); });
   Pm.x.swap(c.x1);
   Pm.v.swap(c.v1);
   Pm.f.swap(c.f1);

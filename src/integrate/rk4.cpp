@@ -156,6 +156,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   for (const auto i : c.moved_list) c.moved[i] = 0;
   st.contact_work += work;
   st.external_work += ext * dt / 6.0 + wall_work;
+  core::parallel_for(n, m.threads, [&](std::size_t i) { c.x1[i] = c.box.wrap(c.x1[i]); });
   contact::commit(m, st, c);
 }
 

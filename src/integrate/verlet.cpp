@@ -39,7 +39,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
   const double t_next = m.start_time + static_cast<double>(st.step + 1) * dt;  // the State's next time
   contact::prepare(m, st, c);
-  c.x1.resize(n), c.v1.resize(n), c.moved.resize(n, 0);
+  c.x1.resize(n), c.v1.resize(n), c.f1.resize(n), c.moved.resize(n, 0);
   c.moved_list.clear();
 
   // kick and drift (c.v1 holds the half-step velocity until the closing kick); has any particle
@@ -63,6 +63,8 @@ void step(const Model& m, State& st, detail::Cache& c) {
   if (moved) {
     if (const auto i = contact::first_nonfinite(c.x1, c.v1); i >= 0) contact::fail_nonfinite(m, st, c, i, t1);
     contact::rebuild(m, st, c, c.x1);
+  } else if (st.step % 32 == 0) {
+    contact::renumber(m, st, c);
   }
 
   // the fused pass, then the new contacts
@@ -85,11 +87,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
 
-  // forces at the step's end, the closing kick; velocities: Verlet gave dt/2 (P0 e0 + P1 e1) to an
-  // event contact, the event gives its impulse instead
-  contact::external_forces(m, st, t_next, c.fe1);
-  contact::gather(m, st, c, c.fe1, c.f1);
-  core::parallel_for(n, m.threads, [&](std::size_t i) { c.v1[i] += c.f1[i] * (0.5 * dt * P.inv_mass[i]); });
+  // velocities: Verlet gives dt/2 (P0 e0 + P1 e1) to an event contact, the event its impulse instead
   double work = 0.0, wall_work = 0.0;
   for (std::size_t b = 0; b < nb; ++b) work += c.blocks[b].work, wall_work += c.blocks[b].wall_work;
   for (std::size_t q = 0; q < c.moved_work.size(); ++q) work += c.moved_work[q], wall_work += c.moved_wall_work[q];
@@ -97,11 +95,41 @@ void step(const Model& m, State& st, detail::Cache& c) {
     push(st, c, c.v1, e.k, e.impulse - (start_force(m, st, c, e, t0) + c.F[e.k]) * (0.5 * dt));
     work += e.work, wall_work += e.wall_work;
   }
-  contact::external_forces(m, st, t0, c.fe0);
-  const double ext =
-      core::parallel_sum(n, m.threads, [&](std::size_t i) { return dot(c.fe0[i], P.v[i]) + dot(c.fe1[i], c.v1[i]); });
-  if (!contact::all_finite(m, c.x1, c.v1) || !std::isfinite(ext))
-    contact::fail_nonfinite(m, st, c, std::max(contact::first_nonfinite(c.x1, c.v1), 0), t1);
+  contact::resum_own(m, st, c);
+
+  // one pass: forces at the step's end (external, own contacts, the partners' contacts below),
+  // the closing kick, the external forces' power, finiteness, the wrap into the box
+  const contact::External ext0(m, st, t0, c.fe0), ext1(m, st, t_next, c.fe1);
+  const auto& list = c.list;
+  core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
+    detail::Block& out = c.blocks[b];
+    double power = 0.0;
+    bool finite = true;
+    for (std::size_t i = b * contact::kRowsPerBlock; i < std::min(n, (b + 1) * contact::kRowsPerBlock); ++i) {
+      const Vec3 fe = ext1.at(i, P.mass[i]);
+      Vec3 f = fe + c.own[i];
+      for (std::int32_t s = list.row_begin(i); s < list.row_upper(i); ++s)
+        if (const std::int32_t k = list.contact[s]; k >= 0) f += c.F[k];
+      c.f1[i] = f;
+      const Vec3 v = c.v1[i] + f * (0.5 * dt * P.inv_mass[i]);
+      c.v1[i] = v;
+      power += dot(ext0.at(i, P.mass[i]), P.v[i]) + dot(fe, v);
+      const Vec3& x = c.x1[i];
+      finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+      c.x1[i] = c.box.wrap(x);
+    }
+    out.work = power;  // the classify sums are taken: reuse the field for the power
+    out.nonfinite = !finite;
+  });
+  double ext = 0.0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (c.blocks[b].nonfinite) {
+      std::int32_t i = static_cast<std::int32_t>(b * contact::kRowsPerBlock);
+      while (std::isfinite(c.v1[i].x + c.v1[i].y + c.v1[i].z) && std::isfinite(c.x1[i].x + c.x1[i].y + c.x1[i].z)) ++i;
+      contact::fail_nonfinite(m, st, c, i, t1);
+    }
+    ext += c.blocks[b].work;
+  }
 
   // nothing can fail any more
   for (const auto i : c.moved_list) c.moved[i] = 0;

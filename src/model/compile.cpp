@@ -494,8 +494,10 @@ Built build(const Spec& spec) {
     const fractional::FastOptions fo{.step = m.dt, .tolerance = ls.history_tolerance.value_or(1e-9)};
     in.caputo = std::make_shared<const fractional::Caputo>(in.alpha, ls.history.value_or(fractional::Scheme::Fast), fo);
   }
-  for (const auto& in : m.interactions)
+  for (auto& in : m.interactions) {
+    in.resolve();
     m.contact_state_size = std::max(m.contact_state_size, laws::state_size(in.kind));
+  }
 
   // a checkpoint resumes only with the particles it started from
   core::ByteWriter w;

@@ -51,7 +51,15 @@ LawSpec LawSpec::merged_over(const LawSpec& base) const {
   return r;
 }
 
+void Interaction::resolve() { resolved_ = formula(by_contact_time ? 1.0 : 0.0); }
+
 std::array<double, 2> Interaction::coefficients(double m_eff) const {
+  // from (t_c, e) every coefficient is proportional to m_eff: formula(1) scaled
+  if (by_contact_time) return {m_eff * resolved_[0], m_eff * resolved_[1]};
+  return resolved_;
+}
+
+std::array<double, 2> Interaction::formula(double m_eff) const {
   double k = stiffness, c = damping;
   if (by_contact_time) {
     k = stiffness_from(m_eff, contact_time, restitution);
@@ -76,7 +84,7 @@ std::array<double, 2> Interaction::coefficients(double m_eff) const {
 }
 
 double Interaction::implied_contact_time(double m_eff, double speed) const {
-  const auto co = coefficients(m_eff);
+  const auto co = formula(m_eff);
   switch (kind) {
     case laws::Kind::Fractional: {
       // pi (m/K)^(1/(2-a)) is the exact duration at a = 0; for a > 0 contacts last longer

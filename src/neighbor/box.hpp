@@ -27,35 +27,36 @@ struct Box {
 
   /// xb - xa on the periodic axes' minimum image. Positions are kept in the box (or one step
   /// outside it), so one image shift is all it takes; the general formula is for anything farther.
+  /// Written per component: this is in every pair loop.
   Vec3 separation(const Vec3& xa, const Vec3& xb) const {
     Vec3 d = xb - xa;
     if (!any_periodic) return d;
-    for (int k = 0; k < dim; ++k) {
-      if (!periodic[k]) continue;
-      const double l = len[k];
-      if (d[k] > 0.5 * l)
-        d[k] -= l;
-      else if (d[k] < -0.5 * l)
-        d[k] += l;
-      if (!(std::abs(d[k]) <= 0.5 * l)) d[k] -= l * std::round(d[k] / l);
-    }
+    if (periodic[0]) d.x = image(d.x, len[0]);
+    if (periodic[1]) d.y = image(d.y, len[1]);
+    if (periodic[2]) d.z = image(d.z, len[2]);
     return d;
   }
+  // d - l rint(d / l): for |d| < 3l/2 the same bits as the one shift (d -= l or d += l) it stands
+  // for, since rint gives -1, 0 or 1 exactly; three instructions where rounding is one (SSE4.1)
+  static double image(double d, double l) { return d - l * std::nearbyint(d / l); }
 
   /// x with its periodic coordinates in [lower, lower + len).
   Vec3 wrap(Vec3 x) const {
-    for (int k = 0; k < dim && any_periodic; ++k) {
-      if (!periodic[k]) continue;
-      const double lo = lower[k], l = len[k];
-      if (x[k] >= lo && x[k] < lo + l) continue;
-      if (x[k] < lo && x[k] >= lo - l)
-        x[k] += l;
-      else if (x[k] >= lo + l && x[k] < lo + 2.0 * l)
-        x[k] -= l;
-      else
-        x[k] -= l * std::floor((x[k] - lo) / l);
-      if (x[k] >= lo + l || x[k] < lo) x[k] = lo;  // rounding of the shift
-    }
+    if (!any_periodic) return x;
+    if (periodic[0]) x.x = into(x.x, lower[0], len[0]);
+    if (periodic[1]) x.y = into(x.y, lower[1], len[1]);
+    if (periodic[2]) x.z = into(x.z, lower[2], len[2]);
+    return x;
+  }
+  static double into(double x, double lo, double l) {
+    if (x >= lo && x < lo + l) return x;
+    if (x < lo && x >= lo - l)
+      x += l;
+    else if (x >= lo + l && x < lo + 2.0 * l)
+      x -= l;
+    else
+      x -= l * std::floor((x - lo) / l);
+    if (x >= lo + l || x < lo) x = lo;  // rounding of the shift
     return x;
   }
 };
