@@ -70,19 +70,14 @@ struct Cache {
   // the step's end: positions, velocities (Verlet: the half-step velocity until the last kick),
   // forces; external forces at its start and end
   std::vector<Vec3> x1, v1, f1, fe0, fe1;
-  std::vector<Vec3> F;    // per contact slot: P e at the step's end (the force on the partner)
-  std::vector<Vec3> own;  // per particle: the force on it of its own contacts (upper slots, walls)
+  std::vector<Vec3> F;                 // per contact slot: P e at the step's end (the force on the partner)
+  std::vector<Vec3> own;               // per particle: the force on it of its own contacts (upper slots, walls)
   std::vector<std::uint8_t> row_mark;  // per particle: its own sum is to be formed again
   std::vector<std::int32_t> rows;
   std::vector<Block> blocks;
   std::vector<Event> events;
   std::vector<std::int32_t> removals, created;
   std::vector<std::uint8_t> in_event;  // per contact slot: 1 while it is an event of this step
-  std::vector<std::uint8_t> moved;     // per particle: corrected by an event
-  std::vector<std::int32_t> moved_list;
-  std::vector<double> moved_work, moved_wall_work;  // per moved particle: what its refresh changed
-  std::vector<std::int32_t> moved_unstable;         // per moved particle: a contact beyond the bound
-  std::vector<double> moved_unstable_overlap;
   // RK4: each contact's force at the four stages, and the stages' particle arrays
   std::vector<std::array<Vec3, 4>> stage_force;
   std::vector<std::array<double, 4>> stage_work, stage_wall;

@@ -36,7 +36,7 @@ void merge_blocks(const Model& m, State& st, detail::Cache& c, double t0);
 /// Undo merge_blocks' new contacts (the step failed).
 void rollback(State& st, detail::Cache& c);
 /// The own sums of the rows whose contacts' forces refresh changed (c.own = what classify
-/// summed, again): the rows of the event contacts and of the moved particles' contacts.
+/// summed, again): the rows of the event contacts.
 void resum_own(const Model& m, State& st, detail::Cache& c);
 /// f = external + every contact's force, particle by particle in a fixed order (lower slots,
 /// upper slots, walls).
@@ -76,8 +76,7 @@ void commit(const Model& m, State& st, detail::Cache& c);
 std::int32_t first_nonfinite(const std::vector<Vec3>& x, const std::vector<Vec3>& v);
 /// Whether every component of x and v is finite (a fixed-block sum: cheap and thread-independent).
 bool all_finite(const Model& m, const std::vector<Vec3>& x, const std::vector<Vec3>& v);
-/// After refresh: the first contact beyond the overlap bound among the events and the moved
-/// particles' contacts, or -1 (with its overlap).
+/// After refresh: the first event contact beyond the overlap bound, or -1 (with its overlap).
 std::int32_t refreshed_unstable(const Model& m, const State& st, const detail::Cache& c, double& overlap);
 
 /// The parity the step in progress writes to.
@@ -199,8 +198,8 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
           continue;
         }
         fold_maxima<L>(m, ct, k);
-        own -= end_state<L>(m, ct, F, k, pair_geometry(ri, radius[j], d, v[j] - vi), std::min(ri, radius[j]), -1, pr,
-                            out);
+        own -=
+            end_state<L>(m, ct, F, k, pair_geometry(ri, radius[j], d, v[j] - vi), std::min(ri, radius[j]), -1, pr, out);
       }
       for (std::size_t w = 0; w < nw; ++w) {
         const std::int32_t k = wall_contact[i * nw + w];
@@ -234,16 +233,17 @@ inline double smaller_radius(const State& st, std::size_t k) {
   return ct.j[k] >= 0 ? std::min(r[ct.i[k]], r[ct.j[k]]) : r[ct.i[k]];
 }
 
-/// The end state at the corrected positions x1 (rate velocities vr) of every event contact and of
-/// every other contact of a particle an event moved (c.moved_list); the work those changes add
-/// goes to the blocks' sums through c.moved_work. Flags instability in c.blocks[0].
+/// The end state of the event contacts at the corrected positions x1 (rate velocities vr): their
+/// overlap, and their force (zero once released; a begin or re-touch whose force is not positive
+/// under the no-tension rule is released at the step's end). The other contacts of the particles
+/// an event moved keep the state classify gave them: the correction is O(dt^2 P/m), and what it
+/// would change of their force O(dt^3) per event (docs/model.md measures it).
 template <class L>
 void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x1, const std::vector<Vec3>& vr,
-             double t0, bool trapezoid) {
+             double t0) {
   Contacts& ct = st.contacts;
   const double dt = m.dt, t1 = t0 + dt;
   const int q = next(ct);
-  // event contacts: their force at the end (zero once released)
   core::parallel_for(c.events.size(), m.threads, [&](std::size_t e) {
     detail::Event& ev = c.events[e];
     const std::size_t k = static_cast<std::size_t>(ev.k);
@@ -260,51 +260,6 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
         c.F[k] = g.e * P;
       }
     }
-  });
-  // the other contacts of moved particles, each once: by its particle i unless only j moved
-  const neighbor::List& list = c.list;
-  const std::size_t nw = m.walls.size(), nm = c.moved_list.size();
-  c.moved_work.assign(nm, 0.0);
-  c.moved_wall_work.assign(nm, 0.0);
-  c.moved_unstable.assign(nm, -1);
-  c.moved_unstable_overlap.assign(nm, 0.0);
-  core::parallel_for(nm, m.threads, [&](std::size_t q_) {
-    const std::int32_t p = c.moved_list[q_];
-    detail::Block scratch;  // no begins or removals come out of a refresh
-    const auto redo = [&](std::int32_t k, std::int32_t w) {
-      if (k < 0 || c.in_event[k]) return;
-      if (ct.i[k] != p && c.moved[ct.i[k]]) return;  // its own particle i refreshes it
-      const Geometry g = state_geometry(m, st, c, x1, vr, t1, k);
-      if (ct.rec[k].status != ContactStatus::Touching) {  // released: its overlap only (the history's)
-        ct.rec[k].overlap[q] = g.overlap;
-        return;
-      }
-      const double P0 = ct.force(k), P1 = ct.rec[k].force[q];
-      double old_work = 0.0, old_wall = 0.0;
-      if (trapezoid) {
-        old_work = 0.5 * (P0 + P1) * (ct.rec[k].overlap[q] - ct.overlap(k));
-        if (w >= 0) {
-          const Wall& wl = m.walls[w];
-          old_wall = 0.5 * dt * (P0 * dot(wl.normal, wl.velocity(t0)) + P1 * dot(wl.normal, wl.velocity(t1)));
-        }
-      }
-      scratch.clear();
-      end_state<L>(m, ct, c.F.data(), k, g, smaller_radius(st, k), w, Params::of(m, ct, t0, trapezoid), scratch);
-      if (!scratch.events.empty()) {
-        // the corrected positions would make it an event: no force at the step's end; the next
-        // step sees it as it is
-        scratch.work = trapezoid ? 0.5 * P0 * (g.overlap - ct.overlap(k)) : 0.0;
-        scratch.wall_work = 0.0;
-        if (trapezoid && w >= 0) scratch.wall_work = 0.5 * dt * P0 * dot(m.walls[w].normal, m.walls[w].velocity(t0));
-      }
-      c.moved_work[q_] += scratch.work - old_work;
-      c.moved_wall_work[q_] += scratch.wall_work - old_wall;
-      if (scratch.unstable >= 0 && c.moved_unstable[q_] < 0)
-        c.moved_unstable[q_] = scratch.unstable, c.moved_unstable_overlap[q_] = scratch.unstable_overlap;
-    };
-    for (std::int32_t s = list.row_begin(p); s < list.row_end(p); ++s) redo(list.contact[s], -1);
-    for (std::size_t w = 0; w < nw; ++w)
-      redo(c.wall_contact[static_cast<std::size_t>(p) * nw + w], static_cast<std::int32_t>(w));
   });
 }
 

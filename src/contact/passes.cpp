@@ -180,11 +180,6 @@ void resum_own(const Model& m, State& st, detail::Cache& c) {
     if (!c.row_mark[i]) c.row_mark[i] = 1, c.rows.push_back(i);
   };
   for (const auto& e : c.events) mark(ct.i[e.k]);
-  for (const auto p : c.moved_list) {
-    mark(p);
-    for (std::int32_t s = list.row_begin(p); s < list.row_upper(p); ++s)
-      if (list.contact[s] >= 0) mark(list.partner[s]);
-  }
   core::parallel_for(c.rows.size(), m.threads, [&](std::size_t q) {
     const std::int32_t i = c.rows[q];
     Vec3 own;
@@ -313,11 +308,6 @@ std::int32_t refreshed_unstable(const Model& m, const State& st, const detail::C
       return e.k;
     }
   }
-  for (std::size_t p = 0; p < c.moved_unstable.size(); ++p)
-    if (c.moved_unstable[p] >= 0) {
-      overlap = c.moved_unstable_overlap[p];
-      return c.moved_unstable[p];
-    }
   return -1;
 }
 

@@ -54,15 +54,11 @@ void own(const detail::Cache& c, const detail::Event& e, double dt, Vec3& moment
   impulse = (F[0] + F[1] * 2.0 + F[2] * 2.0 + F[3]) * (dt / 6.0);
 }
 
-void push(State& st, detail::Cache& c, std::vector<Vec3>& y, std::int32_t k, const Vec3& d) {
+void push(const State& st, std::vector<Vec3>& y, std::int32_t k, const Vec3& d) {
   const auto& P = st.particles;
   const std::int32_t i = st.contacts.i[k], j = st.contacts.j[k];
   y[i] -= d * P.inv_mass[i];
-  if (!c.moved[i]) c.moved[i] = 1, c.moved_list.push_back(i);
-  if (j >= 0) {
-    y[j] += d * P.inv_mass[j];
-    if (!c.moved[j]) c.moved[j] = 1, c.moved_list.push_back(j);
-  }
+  if (j >= 0) y[j] += d * P.inv_mass[j];
 }
 
 template <class L>
@@ -77,8 +73,6 @@ void step(const Model& m, State& st, detail::Cache& c) {
   c.stage_force.resize(std::max(c.stage_force.size(), cap));
   c.stage_work.resize(std::max(c.stage_work.size(), cap));
   c.stage_wall.resize(std::max(c.stage_wall.size(), cap));
-  c.moved.resize(n, 0);
-  c.moved_list.clear();
   c.X = P.x, c.V = P.v;
   c.A.resize(n);
   c.sumV.assign(n, Vec3{}), c.sumA.assign(n, Vec3{});
@@ -126,10 +120,10 @@ void step(const Model& m, State& st, detail::Cache& c) {
   for (const auto& e : c.events) {
     Vec3 om, oi;
     own(c, e, dt, om, oi);
-    if (e.kind != detail::Event::Tension) push(st, c, c.x1, e.k, e.moment - om);  // a release: velocities only
-    push(st, c, c.v1, e.k, e.impulse - oi);
+    if (e.kind != detail::Event::Tension) push(st, c.x1, e.k, e.moment - om);  // a release: velocities only
+    push(st, c.v1, e.k, e.impulse - oi);
   }
-  contact::refresh<L>(m, st, c, c.x1, c.v1, t0, false);
+  contact::refresh<L>(m, st, c, c.x1, c.v1, t0);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
   contact::external_forces(m, st, t_next, c.fe1);
@@ -153,7 +147,6 @@ void step(const Model& m, State& st, detail::Cache& c) {
   for (const auto& e : c.events) work += e.work, wall_work += e.wall_work;
   if (!contact::all_finite(m, c.x1, c.v1)) contact::fail_nonfinite(m, st, c, contact::first_nonfinite(c.x1, c.v1), t1);
 
-  for (const auto i : c.moved_list) c.moved[i] = 0;
   st.contact_work += work;
   st.external_work += ext * dt / 6.0 + wall_work;
   core::parallel_for(n, m.threads, [&](std::size_t i) { c.x1[i] = c.box.wrap(c.x1[i]); });

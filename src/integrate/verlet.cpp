@@ -20,16 +20,12 @@ Vec3 start_force(const Model& m, const State& st, const detail::Cache& c, const 
   return contact::state_geometry(m, st, c, P.x, P.v, t0, e.k).e * st.contacts.force(e.k);
 }
 
-// apply d to the contact's partners: -d / m_i on i, +d / m_j on j; mark them moved
-void push(State& st, detail::Cache& c, std::vector<Vec3>& y, std::int32_t k, const Vec3& d) {
+// apply d to the contact's partners: -d / m_i on i, +d / m_j on j
+void push(const State& st, std::vector<Vec3>& y, std::int32_t k, const Vec3& d) {
   const auto& P = st.particles;
   const std::int32_t i = st.contacts.i[k], j = st.contacts.j[k];
   y[i] -= d * P.inv_mass[i];
-  if (!c.moved[i]) c.moved[i] = 1, c.moved_list.push_back(i);
-  if (j >= 0) {
-    y[j] += d * P.inv_mass[j];
-    if (!c.moved[j]) c.moved[j] = 1, c.moved_list.push_back(j);
-  }
+  if (j >= 0) y[j] += d * P.inv_mass[j];
 }
 
 template <class L>
@@ -39,8 +35,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
   const double t_next = m.start_time + static_cast<double>(st.step + 1) * dt;  // the State's next time
   contact::prepare(m, st, c);
-  c.x1.resize(n), c.v1.resize(n), c.f1.resize(n), c.moved.resize(n, 0);
-  c.moved_list.clear();
+  c.x1.resize(n), c.v1.resize(n), c.f1.resize(n);
 
   // kick and drift (c.v1 holds the half-step velocity until the closing kick); has any particle
   // moved more than skin / 2 since the list was built?
@@ -81,18 +76,17 @@ void step(const Model& m, State& st, detail::Cache& c) {
   // moment instead (a no-tension release changes velocities only: positions stand)
   for (const auto& e : c.events) {
     if (e.kind == detail::Event::Tension) continue;
-    push(st, c, c.x1, e.k, e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt));
+    push(st, c.x1, e.k, e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt));
   }
-  contact::refresh<L>(m, st, c, c.x1, c.v1, t0, true);
+  contact::refresh<L>(m, st, c, c.x1, c.v1, t0);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
 
   // velocities: Verlet gives dt/2 (P0 e0 + P1 e1) to an event contact, the event its impulse instead
   double work = 0.0, wall_work = 0.0;
   for (std::size_t b = 0; b < nb; ++b) work += c.blocks[b].work, wall_work += c.blocks[b].wall_work;
-  for (std::size_t q = 0; q < c.moved_work.size(); ++q) work += c.moved_work[q], wall_work += c.moved_wall_work[q];
   for (const auto& e : c.events) {
-    push(st, c, c.v1, e.k, e.impulse - (start_force(m, st, c, e, t0) + c.F[e.k]) * (0.5 * dt));
+    push(st, c.v1, e.k, e.impulse - (start_force(m, st, c, e, t0) + c.F[e.k]) * (0.5 * dt));
     work += e.work, wall_work += e.wall_work;
   }
   contact::resum_own(m, st, c);
@@ -100,20 +94,21 @@ void step(const Model& m, State& st, detail::Cache& c) {
   // one pass: forces at the step's end (external, own contacts, the partners' contacts below),
   // the closing kick, the external forces' power, finiteness, the wrap into the box
   const contact::External ext0(m, st, t0, c.fe0), ext1(m, st, t_next, c.fe1);
+  const bool external = !(m.gravity == Vec3{}) || !m.body_forces.empty();
   const auto& list = c.list;
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     detail::Block& out = c.blocks[b];
     double power = 0.0;
     bool finite = true;
     for (std::size_t i = b * contact::kRowsPerBlock; i < std::min(n, (b + 1) * contact::kRowsPerBlock); ++i) {
-      const Vec3 fe = ext1.at(i, P.mass[i]);
+      const Vec3 fe = external ? ext1.at(i, P.mass[i]) : Vec3{};
       Vec3 f = fe + c.own[i];
       for (std::int32_t s = list.row_begin(i); s < list.row_upper(i); ++s)
         if (const std::int32_t k = list.contact[s]; k >= 0) f += c.F[k];
       c.f1[i] = f;
       const Vec3 v = c.v1[i] + f * (0.5 * dt * P.inv_mass[i]);
       c.v1[i] = v;
-      power += dot(ext0.at(i, P.mass[i]), P.v[i]) + dot(fe, v);
+      if (external) power += dot(ext0.at(i, P.mass[i]), P.v[i]) + dot(fe, v);
       const Vec3& x = c.x1[i];
       finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
       c.x1[i] = c.box.wrap(x);
@@ -132,7 +127,6 @@ void step(const Model& m, State& st, detail::Cache& c) {
   }
 
   // nothing can fail any more
-  for (const auto i : c.moved_list) c.moved[i] = 0;
   st.contact_work += work;
   st.external_work += 0.5 * dt * ext + wall_work;
   contact::commit(m, st, c);

@@ -93,7 +93,8 @@ std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
   const auto order = ct.ordered();
   w.put<std::uint64_t>(order.size());
   for (const auto k : order) {
-    w.put(ct.i[k]), w.put(ct.j[k]), w.put(ct.rec[k].status), w.put(ct.rec[k].law), w.put(ct.rec[k].coef[0]), w.put(ct.rec[k].coef[1]);
+    w.put(ct.i[k]), w.put(ct.j[k]), w.put(ct.rec[k].status), w.put(ct.rec[k].law), w.put(ct.rec[k].coef[0]),
+        w.put(ct.rec[k].coef[1]);
     w.put(ct.overlap(k)), w.put(ct.force(k)), w.put(ct.t_begin[k]), w.put(ct.t_end[k]), w.put(ct.rec[k].max_overlap);
     for (int q = 0; q < ct.state_size; ++q) w.put(ct.state(k)[q]);
     w.put<std::uint8_t>(ct.rec[k].history >= 0);
