@@ -72,6 +72,11 @@ struct Contacts {
 
   /// A free slot (reused, or the slab grows with headroom) holding a fresh Touching contact.
   std::int32_t allocate(std::int32_t a, std::int32_t b, std::int16_t law_index);
+  /// n free slots at once (the order allocate would give them), for contacts to be set up with
+  /// init(): several threads can then set up one each.
+  void take(std::size_t n, std::vector<std::int32_t>& slots);
+  /// Make slot k (taken) a fresh Touching contact between a and b.
+  void init(std::int32_t k, std::int32_t a, std::int32_t b, std::int16_t law_index);
   /// Free slot k (and its history).
   void release(std::int32_t k);
   /// Give contact k a history slot, reused when one is free (with its vectors' capacity).
@@ -84,7 +89,8 @@ struct Contacts {
   /// free; returns in `renamed` the new slot of each old one (-1 if free). Contacts in the order
   /// the step visits them make its passes stream through memory. `spare` lends its arrays (and
   /// gets these back): kept between calls, they spare the allocation.
-  void compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed, Contacts& spare);
+  void compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed, Contacts& spare,
+               int threads = 1);
 };
 
 }  // namespace fracdem

@@ -77,6 +77,7 @@ struct Cache {
   std::vector<Block> blocks;
   std::vector<Event> events;
   std::vector<std::int32_t> removals, created;
+  std::vector<std::size_t> offsets;    // per block: where its new contacts start
   std::vector<std::uint8_t> in_event;  // per contact slot: 1 while it is an event of this step
   // RK4: each contact's force at the four stages, and the stages' particle arrays
   std::vector<std::array<Vec3, 4>> stage_force;

@@ -39,14 +39,26 @@ std::int32_t Contacts::allocate(std::int32_t a, std::int32_t b, std::int16_t law
   if (free_slots.empty()) reserve(std::max<std::size_t>(64, capacity() + capacity() / 2));
   const std::int32_t k = free_slots.back();
   free_slots.pop_back();
+  init(k, a, b, law_index);
+  ++live;
+  return k;
+}
+
+void Contacts::take(std::size_t n, std::vector<std::int32_t>& slots) {
+  if (free_slots.size() < n) reserve(std::max<std::size_t>(64, capacity() + std::max(n, capacity() / 2)));
+  slots.resize(n);
+  for (std::size_t q = 0; q < n; ++q) slots[q] = free_slots[free_slots.size() - 1 - q];
+  free_slots.resize(free_slots.size() - n);
+  live += n;
+}
+
+void Contacts::init(std::int32_t k, std::int32_t a, std::int32_t b, std::int16_t law_index) {
   i[k] = a, j[k] = b;
   rec[k] = ContactRecord{};
   rec[k].law = law_index;
   rec[k].status = ContactStatus::Touching;
   t_begin[k] = t_end[k] = 0.0;
   std::fill_n(state(k), state_size, 0.0);
-  ++live;
-  return k;
 }
 
 void Contacts::release(std::int32_t k) {
@@ -68,7 +80,8 @@ fractional::History& Contacts::attach_history(std::int32_t k) {
   return histories[rec[k].history];
 }
 
-void Contacts::compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed, Contacts& spare) {
+void Contacts::compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed, Contacts& spare,
+                       int threads) {
   const std::size_t cap = capacity(), n = order.size();
   const auto ss = static_cast<std::size_t>(state_size);
   renamed.assign(cap, -1);
@@ -76,6 +89,7 @@ void Contacts::compact(const std::vector<std::int32_t>& order, std::vector<std::
   spare.rec.assign(cap, ContactRecord{});
   spare.i.assign(cap, 0), spare.j.assign(cap, 0), spare.t_begin.assign(cap, 0.0), spare.t_end.assign(cap, 0.0);
   spare.law_state.assign(law_state.size(), 0.0);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && n > 4096)
   for (std::size_t q = 0; q < n; ++q) {
     const auto k = static_cast<std::size_t>(order[q]);
     renamed[k] = static_cast<std::int32_t>(q);

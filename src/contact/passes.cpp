@@ -56,9 +56,10 @@ void renumber(const Model& m, State& st, detail::Cache& c) {
       if (c.wall_contact[i * nw + w] >= 0) c.order.push_back(c.wall_contact[i * nw + w]);
   }
   if (c.order.size() != ct.size()) throw std::logic_error("neighbour list: a contact's pair is not listed");
-  ct.compact(c.order, c.renamed, c.spare);
-  for (auto& k : c.list.contact)
-    if (k >= 0) k = c.renamed[k];
+  ct.compact(c.order, c.renamed, c.spare, m.threads);
+  core::parallel_for(c.list.contact.size(), m.threads, [&](std::size_t s) {
+    if (const auto k = c.list.contact[s]; k >= 0) c.list.contact[s] = c.renamed[k];
+  });
   for (auto& k : c.wall_contact)
     if (k >= 0) k = c.renamed[k];
 }
@@ -81,25 +82,36 @@ void merge_blocks(const Model& m, State& st, detail::Cache& c, double /*t0*/) {
     c.events.insert(c.events.end(), blk.events.begin(), blk.events.end());
     c.removals.insert(c.removals.end(), blk.removals.begin(), blk.removals.end());
   }
-  // new contacts (eq. 12, 14), in row order: each particle's pairs, then its walls
-  for (std::size_t b = 0; b < nb; ++b) {
-    for (const auto& cand : c.blocks[b].begins) {
-      const std::int32_t i = cand.i, j = cand.j;
+  // new contacts (eq. 12, 14), in row order: each particle's pairs, then its walls. Their slots are
+  // taken at once, block by block (slot numbers never change results), then each is set up on its own
+  c.offsets.resize(nb + 1);
+  c.offsets[0] = 0;
+  for (std::size_t b = 0; b < nb; ++b) c.offsets[b + 1] = c.offsets[b] + c.blocks[b].begins.size();
+  const std::size_t fresh = c.offsets[nb], first = c.events.size();
+  ct.take(fresh, c.created);
+  if (c.F.size() < ct.capacity()) c.F.resize(ct.capacity());
+  c.events.resize(first + fresh);
+  core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
+    const auto& begins = c.blocks[b].begins;
+    for (std::size_t q = 0; q < begins.size(); ++q) {
+      const std::int32_t i = begins[q].i, j = begins[q].j, k = c.created[c.offsets[b] + q];
       const std::int32_t law =
           j >= 0 ? m.law_between(P.material[i], P.material[j]) : m.law_with_wall(P.material[i], wall_of(j));
-      const std::int32_t k = ct.allocate(i, j, static_cast<std::int16_t>(law));
+      ct.init(k, i, j, static_cast<std::int16_t>(law));
       const Interaction& in = m.interactions[law];
       const auto coef = in.coefficients(effective_mass(P.inv_mass[i], j >= 0 ? P.inv_mass[j] : 0.0));
       ct.rec[k].coef[0] = coef[0], ct.rec[k].coef[1] = coef[1];
       ct.rec[k].no_tension = in.no_tension;
-      if (in.kind == laws::Kind::Fractional) in.caputo->begin(ct.attach_history(k), 0.0);  // delta(t*) = 0
-      if (c.F.size() < ct.capacity()) c.F.resize(ct.capacity());
       point_slots(m, st, c, k, k);
-      c.created.push_back(k);
-      detail::Event e;
+      detail::Event& e = c.events[first + c.offsets[b] + q];
+      e = detail::Event{};
       e.k = k, e.kind = detail::Event::Begin, e.active0 = false;
-      c.events.push_back(e);
     }
+  });
+  // the fractional ones' histories (a pool shared by all: in order)
+  for (const auto k : c.created) {
+    const Interaction& in = m.interactions[ct.rec[k].law];
+    if (in.kind == laws::Kind::Fractional) in.caputo->begin(ct.attach_history(k), 0.0);  // delta(t*) = 0
   }
   if (c.in_event.size() < ct.capacity()) c.in_event.resize(ct.capacity(), 0);
   for (const auto& e : c.events) c.in_event[e.k] = e.kind == detail::Event::Begin ? 2 : 1;
@@ -245,12 +257,12 @@ void commit(const Model& m, State& st, detail::Cache& c) {
   }
   for (const auto& e : c.events) c.in_event[e.k] = 0;
   ct.parity = q;
-  // confirmed ends, in row order
+  // confirmed ends, in row order (their list slots cleared in parallel: each has its own)
+  core::parallel_for(c.removals.size(), m.threads, [&](std::size_t q) { point_slots(m, st, c, c.removals[q], -1); });
   for (const auto k : c.removals) {
     const auto [a, b] = ids(k);
     st.events.push_back({ContactEvent::Type::End, a, b, ct.t_end[k], ct.largest_overlap(k), ct.t_begin[k]});
     ++st.contacts_ended;
-    point_slots(m, st, c, k, -1);
     ct.release(k);
   }
   c.created.clear();
