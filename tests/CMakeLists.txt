@@ -24,7 +24,12 @@ fracdem_test(test_simulation
   simulation/test_events.cpp
   simulation/test_external.cpp
   simulation/test_threads.cpp
+  simulation/test_population.cpp
+  simulation/test_step.cpp
 )
+
+# heap allocations are counted by replacing operator new: its own executable
+fracdem_test(test_alloc simulation/test_alloc.cpp)
 
 fracdem_test(test_engine
   model/test_compile.cpp

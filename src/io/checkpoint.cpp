@@ -1,5 +1,6 @@
 #include "io/checkpoint.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -95,8 +96,12 @@ std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
   for (const auto k : order) {
     w.put(ct.i[k]), w.put(ct.j[k]), w.put(ct.rec[k].status), w.put(ct.rec[k].law), w.put(ct.rec[k].coef[0]),
         w.put(ct.rec[k].coef[1]);
-    w.put(ct.overlap(k)), w.put(ct.force(k)), w.put(ct.t_begin[k]), w.put(ct.t_end[k]), w.put(ct.rec[k].max_overlap);
-    for (int q = 0; q < ct.state_size; ++q) w.put(ct.state(k)[q]);
+    // the lagged maxima as they mean (the largest committed overlap), whether or not a step folded
+    // the last one in already
+    w.put(ct.overlap(k)), w.put(ct.force(k)), w.put(ct.t_begin[k]), w.put(ct.t_end[k]), w.put(ct.largest_overlap(k));
+    const bool peak = m.interactions[ct.rec[k].law].kind == laws::Kind::WaltonBraun;
+    for (int q = 0; q < ct.state_size; ++q)
+      w.put(peak && q == 0 ? std::max(ct.state(k)[0], ct.overlap(k)) : ct.state(k)[q]);
     w.put<std::uint8_t>(ct.rec[k].history >= 0);
     if (ct.rec[k].history >= 0) {
       const auto& h = ct.histories[ct.rec[k].history];

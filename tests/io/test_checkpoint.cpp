@@ -43,12 +43,12 @@ TEST(Checkpoint, RoundTripIsExactAndResumesBitForBit) {
   ck.output.frames = 3, ck.output.frame_times = {0.0, 1e-3, 2e-3}, ck.output.contacts = 123;
   const std::string bytes = encode_checkpoint(c.model, ck);
   Checkpoint back = decode_checkpoint(bytes, "ck.fdc", c.model);
-  EXPECT_EQ(encode_checkpoint(c.model, back), bytes);
+  EXPECT_TRUE(encode_checkpoint(c.model, back) == bytes);
   EXPECT_EQ(back.output.frame_times, ck.output.frame_times);
   // both continue identically
   State b = back.state;
   for (int n = 0; n < 3000; ++n) step(c.model, a), step(c.model, b);
-  EXPECT_EQ(encode_checkpoint(c.model, {a, {}, 0.0}), encode_checkpoint(c.model, {b, {}, 0.0}));
+  EXPECT_TRUE(encode_checkpoint(c.model, {a, {}, 0.0}) == encode_checkpoint(c.model, {b, {}, 0.0}));
 }
 
 TEST(Checkpoint, RefusesDamage) {

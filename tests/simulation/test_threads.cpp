@@ -47,7 +47,7 @@ TEST(Threads, SameBitsForEveryThreadCount) {
       if (threads == 1)
         reference = bytes;
       else
-        EXPECT_EQ(bytes, reference) << threads << " threads differ from one";
+        EXPECT_TRUE(bytes == reference) << threads << " threads differ from one";
     }
   }
 }

@@ -1,0 +1,94 @@
+// A step in steady state does not touch the heap: every array it works in grows to what the run
+// needs and then stays (the cache is an arena). Global operator new is counted here (this test
+// has its own executable for that).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include "fracdem/simulation.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  ++g_allocations;
+  if (void* p = std::aligned_alloc(static_cast<std::size_t>(a),
+                                   (n + static_cast<std::size_t>(a) - 1) & ~(static_cast<std::size_t>(a) - 1)))
+    return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace fracdem {
+namespace {
+
+// A periodic gas of 1000 spheres in steady state: contacts begin and end every step, the list is
+// rebuilt now and then, the particles are re-sorted every 500 steps.
+Spec gas(laws::Kind law) {
+  Spec s;
+  s.dimension = 3;
+  s.step = 2e-6;
+  s.contact.kind = law;
+  if (law == laws::Kind::Fractional) s.contact.alpha = 0.05;
+  s.contact.stiffness = 6669.0;
+  s.contact.damping = 0.01422;
+  s.sort_every = 500;
+  const int n = 10;
+  const double d = 0.0028, L = 1.2 * n * d;
+  s.domain = DomainSpec{{0, 0, 0}, {L, L, L}, {true, true, true}};
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c)
+        s.particles.push_back({0.5 * d,
+                               1.35e-5,
+                               "grain",
+                               {(a + 0.5) * 1.2 * d, (b + 0.5) * 1.2 * d, (c + 0.5) * 1.2 * d},
+                               {u(rng), u(rng), u(rng)}});
+  return s;
+}
+
+TEST(Alloc, NoHeapAllocationInASteadyStep) {
+  for (auto law : {laws::Kind::SpringDashpot, laws::Kind::Fractional}) {
+    for (int threads : {1, 2}) {
+      Compiled c = compile(gas(law));
+      ASSERT_TRUE(c.ok()) << c.problems[0].what;
+      c.model.threads = threads;
+      State st = c.state;
+      for (int n = 0; n < 6000; ++n) {  // warm-up: the arrays reach their sizes
+        step(c.model, st);
+        st.events.clear();
+      }
+      const std::int64_t begun = st.contacts_begun, builds_before = st.step;
+      const long before = g_allocations.load();
+      for (int n = 0; n < 3000; ++n) {
+        step(c.model, st);
+        st.events.clear();  // what an output sink does
+      }
+      const long allocations = g_allocations.load() - before;
+      EXPECT_EQ(allocations, 0) << (law == laws::Kind::Fractional ? "fractional" : "spring-dashpot") << ", " << threads
+                                << " threads";
+      EXPECT_GT(st.contacts_begun - begun, 1000);  // contacts came and went meanwhile
+      (void)builds_before;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fracdem

@@ -1,0 +1,97 @@
+// A step is a transaction: one that throws UnstableError leaves the State as it was at its start
+// (the same checkpoint bytes), whether it fails on an overlap beyond the bound or on a non-finite
+// value, and with contacts beginning and ending in it.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "fracdem/simulation.hpp"
+#include "io/checkpoint.hpp"
+
+namespace fracdem {
+namespace {
+
+// A dense periodic gas of 216 spheres far too fast for its soft law: overlaps pass half a radius
+// within the first collisions, while new contacts begin in every step.
+Spec runaway(laws::Kind law, IntegratorKind integ) {
+  Spec s;
+  s.dimension = 3;
+  s.step = 2e-6;
+  s.integrator = integ;
+  s.contact.kind = law;
+  if (law == laws::Kind::Fractional) s.contact.alpha = 0.2;
+  s.contact.stiffness = 6669.0;
+  s.contact.damping = 0.01422;
+  const int n = 6;
+  const double d = 0.0028;
+  s.domain = DomainSpec{{0, 0, 0}, {n * d, n * d, n * d}, {true, true, true}};
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-30.0, 30.0);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c)
+        s.particles.push_back(
+            {0.5 * d, 1.35e-5, "grain", {(a + 0.5) * d, (b + 0.5) * d, (c + 0.5) * d}, {u(rng), u(rng), u(rng)}});
+  return s;
+}
+
+TEST(Step, AFailedStepLeavesTheStateAsItWas) {
+  for (auto law : {laws::Kind::SpringDashpot, laws::Kind::Fractional}) {
+    for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+      const Compiled c = compile(runaway(law, integ));
+      ASSERT_TRUE(c.ok()) << c.problems[0].what;
+      State st = c.state;
+      bool failed = false;
+      std::int64_t begun_before = 0;
+      for (int n = 0; n < 2000 && !failed; ++n) {
+        const std::string before = io::encode_checkpoint(c.model, {st, {}, 0.0});
+        begun_before = st.contacts_begun;
+        try {
+          step(c.model, st);
+        } catch (const UnstableError& e) {
+          failed = true;
+          EXPECT_NE(std::string(e.what()).find("overlaps by"), std::string::npos) << e.what();
+          EXPECT_TRUE(io::encode_checkpoint(c.model, {st, {}, 0.0}) == before) << "the failed step changed the State";
+          // and the State goes on from there as if the step had never been tried: the same failure
+          State again = st;
+          EXPECT_THROW(step(c.model, again), UnstableError);
+          EXPECT_TRUE(io::encode_checkpoint(c.model, {again, {}, 0.0}) == before);
+        }
+        st.events.clear();
+      }
+      EXPECT_TRUE(failed) << "the run never became unstable";
+      EXPECT_GT(begun_before, 100);  // contacts were beginning all along
+    }
+  }
+}
+
+TEST(Step, ANonFiniteStepLeavesTheStateAsItWas) {
+  Spec s;
+  s.dimension = 2;
+  s.step = 1e-5;
+  s.contact.kind = laws::Kind::SpringDashpot;
+  s.contact.contact_time = 1e-3;
+  s.contact.restitution = 0.9;
+  // a body force that overflows the velocity within a few steps
+  s.body_forces.push_back({{1e306, 0, 0}, {0, 0, 0}, 0.0, 0.0, {}});
+  s.particles.push_back({1e-3, 1e-5, "g", {0, 0, 0}, {0, 0, 0}});
+  s.particles.push_back({1e-3, 1e-5, "g", {0, 0.01, 0}, {0, 0, 0}});
+  const Compiled c = compile(s);
+  ASSERT_TRUE(c.ok()) << c.problems[0].what;
+  State st = c.state;
+  bool failed = false;
+  for (int n = 0; n < 100 && !failed; ++n) {
+    const std::string before = io::encode_checkpoint(c.model, {st, {}, 0.0});
+    try {
+      step(c.model, st);
+    } catch (const UnstableError& e) {
+      failed = true;
+      EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+      EXPECT_TRUE(io::encode_checkpoint(c.model, {st, {}, 0.0}) == before);
+    }
+  }
+  EXPECT_TRUE(failed);
+}
+
+}  // namespace
+}  // namespace fracdem
