@@ -62,7 +62,7 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       json_string(sc.name), kVersion, status, json_string(r.message), st.particles.size(), inserted,
       st.particles_removed, m.dim, st.time, st.step, r.steps, r.loop_seconds, psps, st.contacts_begun,
       st.contacts_ended, st.contacts.size(), d.kinetic, d.energy_error,
-      st.initial_kinetic > 0 ? d.energy_error / st.initial_kinetic : 0.0);
+      st.initial_kinetic + st.inserted_kinetic > 0 ? d.energy_error / (st.initial_kinetic + st.inserted_kinetic) : 0.0);
   replace_file(path, json);
 }
 

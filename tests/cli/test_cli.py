@@ -203,6 +203,61 @@ def case_interrupt():
     fail("the run always finished before Ctrl-C reached it")
 
 
+def case_pour():
+    """Pouring and draining at once: every frame lists the particles alive then, by id; an id
+    appears over one stretch of frames (inserted, then removed, never reused); the VTK frames hold
+    the same particles; and a run resumed from a checkpoint taken mid-pour gives the same bytes."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    tmp = tempfile.mkdtemp()
+    full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
+    src = scenario_path("pour.yaml")
+    r = run(["run", src, "-o", full, "--quiet"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    summary = json.load(open(os.path.join(full, "summary.json")))
+    if summary["particles_inserted"] != 150 or summary["particles_removed"] < 20 or summary["particles"] < 20:
+        fail(f"unexpected run: {summary}")
+    if summary["particles"] + summary["particles_removed"] != 151:
+        fail(f"particles lost or doubled: {summary}")
+    frames = {}
+    for row in read_csv(os.path.join(full, "trajectory.csv"))[1:]:
+        frames.setdefault(row[0], []).append(int(row[1]))
+    times = list(frames)
+    seen_in = {}
+    for k, t in enumerate(times):
+        ids = frames[t]
+        if ids != sorted(set(ids)):
+            fail(f"frame {t}: ids not unique and ascending")
+        for i in ids:
+            if i < 0 or i > 150:
+                fail(f"frame {t}: id {i}")
+            seen_in.setdefault(i, []).append(k)
+    for i, ks in seen_in.items():
+        if ks != list(range(ks[0], ks[-1] + 1)):
+            fail(f"particle {i} leaves and comes back (frames {ks})")
+    sets = ET.parse(os.path.join(full, "frames.pvd")).getroot().find("Collection").findall("DataSet")
+    for k, ds in enumerate(sets):
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(full, ds.get("file")))
+        reader.Update()
+        ids = list(vtk_to_numpy(reader.GetOutput().GetPointData().GetArray("id")))
+        if ids != frames[times[k]]:
+            fail(f"VTK frame {k} holds other particles than trajectory.csv")
+    short = os.path.join(tmp, "short.yaml")
+    with_end(src, short, 0.011)
+    if run(["run", short, "-o", part, "--quiet"]).returncode != 0:
+        fail("the short run failed")
+    ck = os.path.join(tmp, "mid.fdc")
+    shutil.copy(os.path.join(part, "checkpoint.fdc"), ck)
+    r = run(["run", src, "-o", part, "--resume", ck, "--quiet"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    n = outputs_identical(full, part)
+    print(f"poured 150, {summary['particles_removed']} drained, ids stable over {len(times)} frames; "
+          f"resumed mid-pour identical ({n} outputs)")
+
+
 def case_checkpoint_errors():
     tmp = tempfile.mkdtemp()
     src = scenario_path("cohesive2d.yaml")
@@ -419,10 +474,19 @@ particles:
     r = run(["run", path, "-o", tmp, "--quiet"])
     if r.returncode != 3 or "unstable" not in r.stderr or "overlaps by" not in r.stderr:
         fail(f"exit {r.returncode}: {r.stderr!r}")
-    if json.load(open(os.path.join(tmp, "summary.json")))["status"] != "unstable":
+    summary = json.load(open(os.path.join(tmp, "summary.json")))
+    if summary["status"] != "unstable":
         fail("the summary does not say unstable")
     check_intact(tmp, particles=1)
-    print("an unstable run stops with exit 3, its outputs intact")
+    # the checkpoint holds the last good state: resumed, the run fails again at the same step
+    ck = os.path.join(tmp, "last-good.fdc")
+    shutil.copy(os.path.join(tmp, "checkpoint.fdc"), ck)
+    r2 = run(["run", path, "-o", tmp, "--quiet", "--resume", ck])
+    if r2.returncode != 3 or r2.stderr != r.stderr:
+        fail(f"resumed from the last good state: exit {r2.returncode}, {r2.stderr!r} (first: {r.stderr!r})")
+    if json.load(open(os.path.join(tmp, "summary.json")))["time"] != summary["time"]:
+        fail("the resumed run failed at another time")
+    print("an unstable run stops with exit 3, its outputs intact, its last good state checkpointed")
 
 
 def main():
