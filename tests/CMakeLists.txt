@@ -49,3 +49,19 @@ foreach(case version broken golden resume interrupt checkpoint_errors vtk kill p
                    --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${case} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The public API stands alone: every header of include/fracdem/ compiles by itself with include/ as
+# the only project path, the example program built on it runs, and src/'s folders keep their layers.
+file(GLOB public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/fracdem/*.hpp)
+set(header_units)
+foreach(h ${public_headers})
+  string(MAKE_C_IDENTIFIER ${h} unit)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/headers/${unit}.cpp "#include \"${h}\"\n")
+  list(APPEND header_units ${CMAKE_CURRENT_BINARY_DIR}/headers/${unit}.cpp)
+endforeach()
+add_library(public_headers_alone OBJECT ${header_units})
+target_include_directories(public_headers_alone PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(public_headers_alone PRIVATE fracdem_warnings)
+add_test(NAME example.api COMMAND api-example)
+add_test(NAME architecture.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/test_layers.py
+                                          ${PROJECT_SOURCE_DIR})
