@@ -7,6 +7,7 @@ add_library(fracdem STATIC
   fractional/caputo.cpp
   fractional/caputo_direct.cpp
   fractional/caputo_fast.cpp
+  fractional/uniform_weights.cpp
   core/nearest.cpp
   model/interaction.cpp
   model/compile.cpp

@@ -31,7 +31,8 @@ struct ContactRecord {
   double force[2] = {0.0, 0.0};    // P, N, likewise
   double coef[2] = {0.0, 0.0};     // the law's coefficients for this pair (Interaction::coefficients)
   double max_overlap = 0.0;        // largest committed overlap before the last step, m
-  std::int32_t history = -1;       // slot in Contacts::histories (fractional laws), else -1
+  std::int32_t history = -1;       // fractional laws: >= 0 a slot in Contacts::histories, <= -2 the
+                                   // young slot -2 - history; else -1
   std::int16_t law = 0;            // index into Model::interactions
   ContactStatus status = ContactStatus::Free;
   std::uint8_t no_tension = 0;  // the law's no-tension rule applies
@@ -52,6 +53,10 @@ struct Contacts {
   // the memory of each fractional contact
   std::vector<fractional::History> histories;
   std::vector<std::int32_t> free_histories;
+  // young fast histories (fractional::Caputo's young slots): young_stride doubles each
+  std::vector<double> young;
+  std::size_t young_stride = 0;
+  std::vector<std::int32_t> free_young;
 
   std::size_t size() const { return live; }
   std::size_t capacity() const { return rec.size(); }
@@ -81,6 +86,15 @@ struct Contacts {
   void release(std::int32_t k);
   /// Give contact k a history slot, reused when one is free (with its vectors' capacity).
   fractional::History& attach_history(std::int32_t k);
+  /// Give contact k a young slot (the pool grows when none is free); its address.
+  double* attach_young(std::int32_t k);
+  bool has_young(std::size_t k) const { return rec[k].history <= -2; }
+  double* young_of(std::size_t k) {
+    return young.data() + static_cast<std::size_t>(-2 - rec[k].history) * young_stride;
+  }
+  const double* young_of(std::size_t k) const {
+    return young.data() + static_cast<std::size_t>(-2 - rec[k].history) * young_stride;
+  }
   /// Drop every contact.
   void clear();
   /// Capacity for n slots at least (never shrinks).

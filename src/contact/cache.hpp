@@ -77,8 +77,10 @@ struct Cache {
   std::vector<Block> blocks;
   std::vector<Event> events;
   std::vector<std::int32_t> removals, created;
-  std::vector<std::size_t> offsets;    // per block: where its new contacts start
-  std::vector<std::uint8_t> in_event;  // per contact slot: 1 while it is an event of this step
+  std::vector<std::size_t> offsets;                // per block: where its new contacts start
+  std::vector<std::uint8_t> in_event;              // per contact slot: 1 while it is an event of this step (2: a begin)
+  std::vector<std::int32_t> event_of;              // per contact slot: its event's index in `events` while in_event
+  std::vector<std::vector<std::int32_t>> promote;  // per block of slots: young histories that outgrew theirs
   // RK4: each contact's force at the four stages, and the stages' particle arrays
   std::vector<std::array<Vec3, 4>> stage_force;
   std::vector<std::array<double, 4>> stage_work, stage_wall;

@@ -63,6 +63,7 @@ void Contacts::init(std::int32_t k, std::int32_t a, std::int32_t b, std::int16_t
 
 void Contacts::release(std::int32_t k) {
   if (rec[k].history >= 0) free_histories.push_back(rec[k].history);
+  if (rec[k].history <= -2) free_young.push_back(-2 - rec[k].history);
   rec[k].history = -1;
   rec[k].status = ContactStatus::Free;
   free_slots.push_back(k);
@@ -78,6 +79,19 @@ fractional::History& Contacts::attach_history(std::int32_t k) {
     free_histories.pop_back();
   }
   return histories[rec[k].history];
+}
+
+double* Contacts::attach_young(std::int32_t k) {
+  std::int32_t q;
+  if (free_young.empty()) {
+    q = static_cast<std::int32_t>(young.size() / young_stride);
+    young.resize(young.size() + young_stride);  // grows with headroom (a vector): rare in steady state
+  } else {
+    q = free_young.back();
+    free_young.pop_back();
+  }
+  rec[k].history = -2 - q;
+  return young_of(static_cast<std::size_t>(k));
 }
 
 void Contacts::compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed, Contacts& spare,

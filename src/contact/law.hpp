@@ -49,7 +49,9 @@ struct Law<laws::Kind::Fractional> {
   static double force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
     if (!(h > 0.0)) return c.force(k);
     const Interaction& in = m.interactions[c.rec[k].law];
-    return laws::Fractional{c.rec[k].coef[0]}.force(in.caputo->evaluate(c.histories[c.rec[k].history], h, g.overlap));
+    const double d = c.has_young(k) ? in.caputo->young_evaluate(c.young_of(k), h, g.overlap)
+                                    : in.caputo->evaluate(c.histories[c.rec[k].history], h, g.overlap);
+    return laws::Fractional{c.rec[k].coef[0]}.force(d);
   }
 };
 

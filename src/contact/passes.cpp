@@ -111,10 +111,19 @@ void merge_blocks(const Model& m, State& st, detail::Cache& c, double /*t0*/) {
   // the fractional ones' histories (a pool shared by all: in order)
   for (const auto k : c.created) {
     const Interaction& in = m.interactions[ct.rec[k].law];
-    if (in.kind == laws::Kind::Fractional) in.caputo->begin(ct.attach_history(k), 0.0);  // delta(t*) = 0
+    if (in.kind != laws::Kind::Fractional) continue;
+    if (in.caputo->young_stride() > 0)
+      in.caputo->young_begin(ct.attach_young(k), 0.0);  // delta(t*) = 0
+    else
+      in.caputo->begin(ct.attach_history(k), 0.0);
   }
   if (c.in_event.size() < ct.capacity()) c.in_event.resize(ct.capacity(), 0);
-  for (const auto& e : c.events) c.in_event[e.k] = e.kind == detail::Event::Begin ? 2 : 1;
+  if (c.event_of.size() < ct.capacity()) c.event_of.resize(ct.capacity(), 0);
+  for (std::size_t q = 0; q < c.events.size(); ++q) {
+    const auto& e = c.events[q];
+    c.in_event[e.k] = e.kind == detail::Event::Begin ? 2 : 1;
+    c.event_of[e.k] = static_cast<std::int32_t>(q);
+  }
 }
 
 void rollback(State& st, detail::Cache& c) {
@@ -243,17 +252,38 @@ void commit(const Model& m, State& st, detail::Cache& c) {
       ct.t_end[k] = t0 + dt;
     }
   }
-  // every fractional history takes the overlap at t0 + dt (each its own)
-  if (!ct.histories.empty())
-    core::parallel_for(ct.capacity(), m.threads, [&](std::size_t k) {
-      if (!ct.is_live(k) || ct.rec[k].history < 0 || c.in_event[k] == 2) return;
-      m.interactions[ct.rec[k].law].caputo->commit(ct.histories[ct.rec[k].history], dt, ct.rec[k].overlap[q]);
+  // every fractional history takes the overlap at t0 + dt (each its own; a fresh contact's first
+  // interval is [t*, t0 + dt]); a young one that outgrows its slot becomes a compressed History, in
+  // a serial pass after (the History pool is shared), in slot order
+  if (!ct.histories.empty() || !ct.young.empty()) {
+    constexpr std::size_t kSlots = 4096;
+    const std::size_t nb = (ct.capacity() + kSlots - 1) / kSlots;
+    if (c.promote.size() < nb) c.promote.resize(nb);
+    core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
+      c.promote[b].clear();
+      for (std::size_t k = b * kSlots; k < std::min(ct.capacity(), (b + 1) * kSlots); ++k) {
+        if (!ct.is_live(k) || ct.rec[k].history == -1) continue;
+        const double h = c.in_event[k] == 2 ? dt - c.events[c.event_of[k]].h0 : dt;
+        if (!(h > 0.0)) continue;
+        const fractional::Caputo& op = *m.interactions[ct.rec[k].law].caputo;
+        if (ct.has_young(k)) {
+          if (!op.young_commit(ct.young_of(k), h, ct.rec[k].overlap[q]))
+            c.promote[b].push_back(static_cast<std::int32_t>(k));
+        } else {
+          op.commit(ct.histories[ct.rec[k].history], h, ct.rec[k].overlap[q]);
+        }
+      }
     });
-  for (const auto& e : c.events) {
-    if (e.kind != detail::Event::Begin || ct.rec[e.k].history < 0) continue;
-    const double h = dt - e.h0;  // the first interval, [t*, t0 + dt]
-    if (h > 0.0)
-      m.interactions[ct.rec[e.k].law].caputo->commit(ct.histories[ct.rec[e.k].history], h, ct.rec[e.k].overlap[q]);
+    for (std::size_t b = 0; b < nb; ++b)
+      for (const auto k : c.promote[b]) {
+        const double h = c.in_event[k] == 2 ? dt - c.events[c.event_of[k]].h0 : dt;
+        const fractional::Caputo& op = *m.interactions[ct.rec[k].law].caputo;
+        const std::int32_t slot = -2 - ct.rec[k].history;
+        fractional::History& hist = ct.attach_history(k);
+        op.young_promote(ct.young.data() + static_cast<std::size_t>(slot) * ct.young_stride, h, ct.rec[k].overlap[q],
+                         hist);
+        ct.free_young.push_back(slot);
+      }
   }
   for (const auto& e : c.events) c.in_event[e.k] = 0;
   ct.parity = q;

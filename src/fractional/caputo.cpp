@@ -5,7 +5,14 @@
 
 #include "fractional/mittag_leffler.hpp"
 
+#include <algorithm>
+
 namespace fracdem::fractional {
+namespace {
+// intervals up to which the direct phase's weights are tabulated (a longer direct phase, asked for
+// by switch_after, sums with computed weights beyond)
+constexpr std::int64_t kMaxTabulated = 4096;
+}  // namespace
 
 std::string_view to_string(Scheme s) {
   switch (s) {
@@ -31,6 +38,7 @@ Caputo::Caputo(double alpha, Scheme scheme, const FastOptions& fast)
   if (scheme == Scheme::Fast) {
     kernel_ = std::make_shared<const SoeKernel>(alpha, fast.step, fast.tolerance, fast.horizon_steps);
     switch_after_ = fast.switch_after >= 0 ? fast.switch_after : detail::default_switch_after(kernel_->size());
+    young_ = UniformWeights(alpha, fast.step, std::min<std::int64_t>(switch_after_, kMaxTabulated));
   }
 }
 
@@ -38,7 +46,13 @@ void Caputo::begin(History& hist, double f0) const {
   hist.f0 = f0;
   hist.h.clear();
   hist.f.clear();
+  // the direct phase's room at once: a recycled history never grows again
+  if (scheme_ == Scheme::Fast && switch_after_ < 4096) {
+    hist.h.reserve(static_cast<std::size_t>(switch_after_) + 2);
+    hist.f.reserve(static_cast<std::size_t>(switch_after_) + 2);
+  }
   hist.compressed = false;
+  hist.irregular = false;
   hist.merged = 0;
   hist.f_merged = f0;
   hist.soe.clear();

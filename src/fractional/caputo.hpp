@@ -14,6 +14,7 @@
 
 #include "fracdem/history.hpp"
 #include "fractional/soe_kernel.hpp"
+#include "fractional/uniform_weights.hpp"
 
 namespace fracdem::fractional {
 
@@ -50,6 +51,21 @@ class Caputo {
   /// Bytes the history holds (its vectors' sizes), for memory accounting.
   static std::size_t bytes(const History& hist);
 
+  // The fast scheme's young histories, kept in contiguous slots of young_stride() doubles (a pool
+  // the contact table owns) while a contact is at most switch_after() intervals old:
+  //   [0] intervals committed, [1] the first's length h0, [2] f(t*), [3 + l] f at the end of interval l.
+  // The same sums as evaluate() and commit() on a History, without its scattered vectors.
+  std::size_t young_stride() const {
+    return scheme_ == Scheme::Fast ? static_cast<std::size_t>(young_.intervals()) + 3 : 0;
+  }
+  void young_begin(double* y, double f0) const;
+  double young_evaluate(const double* y, double h, double f) const;
+  /// Append the sample f at t_m + h; false (nothing appended) when the slot is full or h is not a
+  /// whole step after the first interval: then young_promote().
+  bool young_commit(double* y, double h, double f) const;
+  /// `out` = the History of young slot y with the sample (h, f) appended (compressed if it is long).
+  void young_promote(const double* y, double h, double f, History& out) const;
+
  private:
   double alpha_;
   Scheme scheme_;
@@ -57,6 +73,7 @@ class Caputo {
   double rg1_;  // 1/Gamma(1-a) = (1-a)/Gamma(2-a), 0 at a = 1
   std::shared_ptr<const SoeKernel> kernel_;
   std::int64_t switch_after_ = 0;
+  UniformWeights young_;  // the direct phase's weights on the uniform grid (fast scheme)
 
   double evaluate_fast(const History& hist, double h, double f) const;
   void commit_fast(History& hist, double h, double f) const;

@@ -36,16 +36,20 @@ double dot(const double* a, const double* b, std::size_t n) {
 
 namespace detail {
 std::int64_t default_switch_after(std::size_t /*kernel_nodes*/) {
-  // measured (bench/bench_fractional.cpp, docs/performance.md): the compressed step costs the same
-  // at every length (~75 ns for ~90 nodes), the direct sum ~180 ns + 20 ns per interval, so the
-  // direct sum never pays beyond the first interval; keeping that one direct spares the state's
-  // allocation to contacts that end within their first step
-  return 1;
+  // measured (bench/bench_fractional.cpp, docs/performance.md): with tabulated weights the direct
+  // sum costs about a multiply-add per interval, the compressed step two per exponential (~90), so
+  // the direct phase would pay up to ~150 intervals; 64 keeps a young contact's slot (67 doubles)
+  // below the compressed form's size, and binary contacts at a fiftieth of their duration end within it
+  return 64;
 }
 }  // namespace detail
 
 double Caputo::evaluate_fast(const History& hist, double h, double f) const {
-  if (!hist.compressed) return rg2_ * detail::l1_sum(1.0 - alpha_, hist.f0, hist.h, hist.f, h, f);
+  if (!hist.compressed) {
+    if (!hist.irregular && static_cast<std::int64_t>(hist.h.size()) <= young_.intervals() && h <= young_.step_size())
+      return rg2_ * young_.scale() * young_.sum(hist, h, f);
+    return rg2_ * detail::l1_sum(1.0 - alpha_, hist.f0, hist.h, hist.f, h, f);
+  }
   const SoeKernel& k = *kernel_;
   const std::size_t n = k.size();
   const double window = hist.h.size() == 1 ? hist.h[0] : -1.0;
@@ -67,7 +71,30 @@ double Caputo::evaluate_fast(const History& hist, double h, double f) const {
   return rg2_ * near + rg1_ * tail;
 }
 
+void Caputo::young_begin(double* y, double f0) const { y[0] = 0.0, y[1] = 0.0, y[2] = f0; }
+
+double Caputo::young_evaluate(const double* y, double h, double f) const {
+  return rg2_ * young_.scale() * young_.sum(static_cast<std::int64_t>(y[0]), y[1], y[2], y + 3, h, f);
+}
+
+bool Caputo::young_commit(double* y, double h, double f) const {
+  const auto m = static_cast<std::int64_t>(y[0]);
+  if (m >= young_.intervals() || (m > 0 && h != kernel_->step())) return false;
+  if (m == 0) y[1] = h;
+  y[3 + m] = f;
+  y[0] = static_cast<double>(m + 1);
+  return true;
+}
+
+void Caputo::young_promote(const double* y, double h, double f, History& out) const {
+  const auto m = static_cast<std::int64_t>(y[0]);
+  begin(out, y[2]);
+  for (std::int64_t l = 0; l < m; ++l) commit(out, l == 0 ? y[1] : kernel_->step(), y[3 + l]);
+  commit(out, h, f);
+}
+
 void Caputo::commit_fast(History& hist, double h, double f) const {
+  if (!hist.h.empty() || hist.merged > 0) hist.irregular = hist.irregular || h != kernel_->step();
   hist.h.push_back(h);
   hist.f.push_back(f);
   if (!hist.compressed) {

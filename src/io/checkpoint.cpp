@@ -1,6 +1,7 @@
 #include "io/checkpoint.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -102,11 +103,16 @@ std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
     const bool peak = m.interactions[ct.rec[k].law].kind == laws::Kind::WaltonBraun;
     for (int q = 0; q < ct.state_size; ++q)
       w.put(peak && q == 0 ? std::max(ct.state(k)[0], ct.overlap(k)) : ct.state(k)[q]);
-    w.put<std::uint8_t>(ct.rec[k].history >= 0);
-    if (ct.rec[k].history >= 0) {
+    // the history: 0 none, 1 a History, 2 a young slot (its intervals, first length, f0 and values)
+    w.put<std::uint8_t>(ct.has_young(k) ? 2 : ct.rec[k].history >= 0 ? 1 : 0);
+    if (ct.has_young(k)) {
+      const double* y = ct.young_of(k);
+      const auto mi = static_cast<std::size_t>(y[0]);
+      for (std::size_t q = 0; q < 3 + mi; ++q) w.put(y[q]);
+    } else if (ct.rec[k].history >= 0) {
       const auto& h = ct.histories[ct.rec[k].history];
-      w.put(h.f0), w.vec(h.h), w.vec(h.f), w.put<std::uint8_t>(h.compressed), w.put(h.merged), w.put(h.f_merged),
-          w.vec(h.soe);
+      w.put(h.f0), w.vec(h.h), w.vec(h.f), w.put<std::uint8_t>(h.compressed), w.put<std::uint8_t>(h.irregular),
+          w.put(h.merged), w.put(h.f_merged), w.vec(h.soe);
     }
   }
   w.put<std::uint64_t>(st.events.size());
@@ -181,6 +187,8 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
   // contacts, into fresh slots in the order written
   Contacts& ct = st.contacts;
   ct.state_size = m.contact_state_size;
+  for (const auto& in : m.interactions)
+    if (in.caputo) ct.young_stride = std::max(ct.young_stride, in.caputo->young_stride());
   const auto nc = r.get<std::uint64_t>();
   if (nc > (r.end - r.pos) / 16) r.fail("contact count");
   ct.reserve(nc);
@@ -201,12 +209,21 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
     ct.rec[k].overlap[ct.parity] = r.get<double>(), ct.rec[k].force[ct.parity] = r.get<double>();
     ct.t_begin[k] = r.get<double>(), ct.t_end[k] = r.get<double>(), ct.rec[k].max_overlap = r.get<double>();
     for (int s = 0; s < ct.state_size; ++s) ct.state(k)[s] = r.get<double>();
-    const bool has_history = r.get<std::uint8_t>() != 0;
+    const auto history_kind = r.get<std::uint8_t>();
     const bool fractional = m.interactions[law].kind == laws::Kind::Fractional;
-    if (has_history != fractional) r.fail("a contact's history is missing or out of place");
-    if (has_history) {
+    const std::size_t stride = fractional ? m.interactions[law].caputo->young_stride() : 0;
+    if ((history_kind != 0) != fractional || history_kind > 2 || (history_kind == 2 && stride == 0))
+      r.fail("a contact's history is missing or out of place");
+    if (history_kind == 2) {
+      double* y = ct.attach_young(k);
+      y[0] = r.get<double>(), y[1] = r.get<double>(), y[2] = r.get<double>();
+      if (!(y[0] >= 0.0 && y[0] + 3.0 <= static_cast<double>(stride) && y[0] == std::floor(y[0])))
+        r.fail("a young history's length is out of range");
+      for (std::size_t s = 0; s < static_cast<std::size_t>(y[0]); ++s) y[3 + s] = r.get<double>();
+    } else if (history_kind == 1) {
       fractional::History& h = ct.attach_history(k);
       h.f0 = r.get<double>(), h.h = r.vec<double>(), h.f = r.vec<double>(), h.compressed = r.get<std::uint8_t>() != 0;
+      h.irregular = r.get<std::uint8_t>() != 0;
       h.merged = r.get<std::int64_t>(), h.f_merged = r.get<double>(), h.soe = r.vec<double>();
       if (h.h.size() != h.f.size()) r.fail("a history's intervals and values differ in number");
       const auto* kernel = m.interactions[law].caputo->kernel();

@@ -4,6 +4,7 @@
 #include "contact/cache.hpp"
 #include "contact/pass.hpp"
 #include "fracdem/simulation.hpp"
+#include "fractional/caputo.hpp"
 #include "model/build.hpp"
 
 namespace fracdem {
@@ -55,6 +56,8 @@ Compiled compile(const Spec& spec) {
   s.next_id = static_cast<std::int64_t>(s.particles.size());
   s.time = m.start_time;
   s.contacts.state_size = m.contact_state_size;
+  for (const auto& in : m.interactions)
+    if (in.caputo) s.contacts.young_stride = std::max(s.contacts.young_stride, in.caputo->young_stride());
   s.inserted.assign(m.inserters.size(), 0);
   s.reindex();
   contact::external_forces(m, s, s.time, s.particles.f);

@@ -20,7 +20,7 @@ allowed = {
     "model": {"core", "fractional", "neighbor"},
     "contact": {"core", "fractional", "neighbor"},
     "integrate": {"core", "contact", "neighbor"},
-    "simulation": {"core", "contact", "integrate", "model", "neighbor"},
+    "simulation": {"core", "contact", "fractional", "integrate", "model", "neighbor"},
     "io": {"core", "fractional"},
 }
 include = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)

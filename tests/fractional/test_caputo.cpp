@@ -120,20 +120,39 @@ TEST(Caputo, EvaluateDoesNotCommitAndBeginResets) {
   }
 }
 
-TEST(Caputo, FastIsDirectL1BitForBitBeforeItSwitches) {
-  const Caputo fast(0.35, Scheme::Fast, FastOptions{.step = 1e-3, .switch_after = 50}), l1(0.35, Scheme::DirectL1);
-  History hf, hl;
-  fast.begin(hf, 0.0);
-  l1.begin(hl, 0.0);
-  for (std::int64_t i = 0; i < fast.switch_after(); ++i) {
-    const double t = 1e-3 * static_cast<double>(i + 1);
-    EXPECT_EQ(fast.evaluate(hf, 1e-3, t * t), l1.evaluate(hl, 1e-3, t * t));
-    fast.commit(hf, 1e-3, t * t);
-    l1.commit(hl, 1e-3, t * t);
-    EXPECT_FALSE(hf.compressed);
+// Before it compresses, the fast scheme is eq. 8 with weights tabulated once per law on the
+// engine's grid (a partial first interval, then whole steps): direct L1 to round-off, for the
+// integrators' increments (one step, half a step) and any other (event location), at every length.
+TEST(Caputo, FastIsDirectL1BeforeItSwitches) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double dt = 1e-3;
+  double worst = 0.0;
+  for (double a : {0.0, 0.05, 0.3, 0.7, 0.95, 1.0}) {
+    const Caputo fast(a, Scheme::Fast, FastOptions{.step = dt, .switch_after = 200}), l1(a, Scheme::DirectL1);
+    for (double theta : {1.0, 0.37, 1e-6}) {
+      History hf, hl, hg;  // hg: the same grid with |increments|, for the scale of the sum
+      fast.begin(hf, 0.0), l1.begin(hl, 0.0), l1.begin(hg, 0.0);
+      double f = 0.0, g = 0.0;
+      for (std::int64_t m = 0; m < fast.switch_after(); ++m) {
+        for (double trial : {dt, 0.5 * dt, 0.9137 * dt, 0.31 * dt, 1e-5 * dt}) {
+          const double ft = f + u(rng) * trial, gt = g + std::abs(ft - f);
+          const double df = fast.evaluate(hf, trial, ft), dl = l1.evaluate(hl, trial, ft),
+                       dg = l1.evaluate(hg, trial, gt);
+          EXPECT_LE(std::abs(df - dl), 2e-13 * dg)
+              << "a = " << a << " theta = " << theta << " m = " << m << " trial " << trial / dt << " dt";
+          if (dg > 0) worst = std::max(worst, std::abs(df - dl) / dg);
+        }
+        const double h = m == 0 ? theta * dt : dt, fn = f + u(rng) * h;
+        fast.commit(hf, h, fn), l1.commit(hl, h, fn), l1.commit(hg, h, g + std::abs(fn - f));
+        g += std::abs(fn - f), f = fn;
+        EXPECT_FALSE(hf.compressed);
+      }
+      fast.commit(hf, dt, f);
+      EXPECT_TRUE(hf.compressed);
+    }
   }
-  fast.commit(hf, 1e-3, 1.0);
-  EXPECT_TRUE(hf.compressed);
+  std::printf("fast scheme before compressing: max |D - D_L1| / L1[|df|] = %.1e\n", worst);
 }
 
 TEST(Caputo, SchemeNamesRoundTrip) {
