@@ -46,7 +46,7 @@ struct Contacts {
   std::vector<double> t_begin;     // located begin t*, s
   std::vector<double> t_end;       // located end while released, s
   std::vector<double> law_state;   // state_size doubles per slot, as the law declares
-  int state_size = 0;              // doubles of law state per slot (Model::contact_state_size)
+  int state_size = 0;              // doubles of law state per slot (Model::contact_state_size), <= laws::kMaxStateSize
   int parity = 0;
   std::vector<std::int32_t> free_slots;  // a stack
   std::size_t live = 0;                  // slots in use
@@ -101,10 +101,10 @@ struct Contacts {
   void reserve(std::size_t n);
   /// Renumber the live slots: order[n] (a list of every live slot) becomes slot n, the rest are
   /// free; returns in `renamed` the new slot of each old one (-1 if free). Contacts in the order
-  /// the step visits them make its passes stream through memory. `spare` lends its arrays (and
-  /// gets these back): kept between calls, they spare the allocation.
-  void compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed, Contacts& spare,
-               int threads = 1);
+  /// the step visits them make its passes stream through memory. In place (cycle by cycle);
+  /// `from` and `done` are scratch, kept by the caller so that repeated calls do not allocate.
+  void compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed,
+               std::vector<std::int32_t>& from, std::vector<std::uint8_t>& done);
 };
 
 }  // namespace fracdem

@@ -53,6 +53,10 @@ struct WaltonBraun {
   // the peak itself is max(peak, delta): reloading follows the unloading line back up to it
 };
 
+/// The most per-contact state any law may declare, in doubles (the contact table moves states of
+/// this size without allocating).
+constexpr int kMaxStateSize = 8;
+
 /// The per-contact state a law of kind k needs, in doubles.
 constexpr int state_size(Kind k) {
   switch (k) {

@@ -27,11 +27,11 @@ struct Event {
   bool cut = false;             // Begin or Retouch whose force at the step's end is not positive under
                                 // the no-tension rule: released at the step's end
   double from = 0.0, to = 0.0;  // s: where its force acts in the step
-  double h0 = 0.0;              // s of its newest committed history sample (a fresh contact: its begin)
-  double p1 = 0.0;              // Tension: the trial force at the step's end
   Vec3 impulse, moment;         // int P e ds and int (dt - s) P e ds over [from, to]
-  double work = 0.0;            // int P d(overlap)
+  double work = 0.0;            // int P d(overlap); before the quadrature (Tension): the trial force at dt
   double wall_work = 0.0;       // int P n.u ds for a moving wall (external work)
+  /// s of its newest committed history sample: a fresh contact's begin, else the step's start
+  double h0() const { return kind == Begin ? from : 0.0; }
 };
 
 /// A particle pair (or particle-wall pair, j < 0) that touches at the step's end without a contact.
@@ -64,9 +64,9 @@ struct Cache {
   bool ready = false;  // box, list and wall slots describe the State
   neighbor::Box box;
   neighbor::List list;
-  std::vector<std::int32_t> wall_contact;    // particle i, wall w: [i * nw + w], the contact or -1
-  std::vector<std::int32_t> order, renamed;  // renumbering the contacts at a rebuild
-  Contacts spare;                            // the arrays that renumbering swaps in
+  std::vector<std::int32_t> wall_contact;                  // particle i, wall w: [i * nw + w], the contact or -1
+  std::vector<std::int32_t> order, renamed, compact_from;  // renumbering the contacts at a rebuild
+  std::vector<std::uint8_t> compact_done;
   // the step's end: positions, velocities (Verlet: the half-step velocity until the last kick),
   // forces; external forces at its start and end
   std::vector<Vec3> x1, v1, f1, fe0, fe1;

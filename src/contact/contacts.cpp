@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "fracdem/contacts.hpp"
+#include "fracdem/laws.hpp"
 
 namespace fracdem {
 
@@ -94,26 +95,49 @@ double* Contacts::attach_young(std::int32_t k) {
   return young_of(static_cast<std::size_t>(k));
 }
 
-void Contacts::compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed, Contacts& spare,
-                       int threads) {
+void Contacts::compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed,
+                       std::vector<std::int32_t>& from, std::vector<std::uint8_t>& done) {
   const std::size_t cap = capacity(), n = order.size();
-  const auto ss = static_cast<std::size_t>(state_size);
+  // the whole permutation: the live slots in `order`, then the free ones as they were
   renamed.assign(cap, -1);
-  // into the spare's arrays (kept between calls: no allocation once they are large enough), then swap
-  spare.rec.assign(cap, ContactRecord{});
-  spare.i.assign(cap, 0), spare.j.assign(cap, 0), spare.t_begin.assign(cap, 0.0), spare.t_end.assign(cap, 0.0);
-  spare.law_state.assign(law_state.size(), 0.0);
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && n > 4096)
-  for (std::size_t q = 0; q < n; ++q) {
-    const auto k = static_cast<std::size_t>(order[q]);
-    renamed[k] = static_cast<std::int32_t>(q);
-    spare.rec[q] = rec[k], spare.i[q] = i[k], spare.j[q] = j[k];
-    spare.t_begin[q] = t_begin[k], spare.t_end[q] = t_end[k];
-    std::copy_n(law_state.begin() + static_cast<std::ptrdiff_t>(k * ss), ss,
-                spare.law_state.begin() + static_cast<std::ptrdiff_t>(q * ss));
-  }
-  rec.swap(spare.rec), i.swap(spare.i), j.swap(spare.j), t_begin.swap(spare.t_begin), t_end.swap(spare.t_end);
-  law_state.swap(spare.law_state);
+  from.resize(cap);
+  for (std::size_t q = 0; q < n; ++q) from[q] = order[q], renamed[order[q]] = static_cast<std::int32_t>(q);
+  std::size_t q = n;
+  for (std::size_t k = 0; k < cap; ++k)
+    if (renamed[k] < 0) from[q++] = static_cast<std::int32_t>(k);
+  // every array in place, cycle by cycle: slot q takes what was at from[q]
+  const auto permute = [&](auto&& move) {
+    done.assign(cap, 0);
+    for (std::size_t s0 = 0; s0 < cap; ++s0) {
+      if (done[s0] || static_cast<std::size_t>(from[s0]) == s0) continue;
+      move(cap, s0);  // s0's value aside
+      std::size_t at = s0;
+      for (;;) {
+        done[at] = 1;
+        const auto src = static_cast<std::size_t>(from[at]);
+        if (src == s0) {
+          move(at, cap);  // the value set aside
+          break;
+        }
+        move(at, src);
+        at = src;
+      }
+    }
+  };
+  const auto ss = static_cast<std::size_t>(state_size);
+  ContactRecord r_aside;
+  std::int32_t i_aside = 0, j_aside = 0;
+  double tb_aside = 0.0, te_aside = 0.0;
+  double ls_aside[laws::kMaxStateSize];
+  permute([&](std::size_t to, std::size_t src) {  // index cap: the value set aside
+    (to == cap ? r_aside : rec[to]) = src == cap ? r_aside : rec[src];
+    (to == cap ? i_aside : i[to]) = src == cap ? i_aside : i[src];
+    (to == cap ? j_aside : j[to]) = src == cap ? j_aside : j[src];
+    (to == cap ? tb_aside : t_begin[to]) = src == cap ? tb_aside : t_begin[src];
+    (to == cap ? te_aside : t_end[to]) = src == cap ? te_aside : t_end[src];
+    for (std::size_t c = 0; c < ss; ++c)
+      (to == cap ? ls_aside[c] : law_state[to * ss + c]) = src == cap ? ls_aside[c] : law_state[src * ss + c];
+  });
   free_slots.clear();
   for (std::size_t k = cap; k-- > n;) free_slots.push_back(static_cast<std::int32_t>(k));
   live = n;

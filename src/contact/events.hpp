@@ -76,7 +76,7 @@ void integrate_event(const Model& m, const State& st, const M& motion, double t0
   for (int q = 0; q < 4; ++q) {
     const double s = mid + half * kGaussX[q], w = half * kGaussW[q];
     const Geometry g = path_geometry(m, st, t0, k, motion, s);
-    const double P = L::force(m, ct, k, g, s - e.h0);
+    const double P = L::force(m, ct, k, g, s - e.h0());
     e.impulse += g.e * (w * P);
     e.moment += g.e * (w * (dt - s) * P);
     e.work += w * P * g.rate;
@@ -106,24 +106,23 @@ void resolve_events(const Model& m, const State& st, const detail::Cache& c_, st
         const double d0 = overlap_at(0.0);
         // the history's first interval is [t*, t0 + dt]: keep it a positive length
         const double s = d0 > 0.0 ? 0.0 : std::min(locate_root(overlap_at, 0.0, dt, d0, d1, eps), dt * (1.0 - 1e-9));
-        e.from = e.h0 = s;
+        e.from = s;
         e.to = dt;
         break;
       }
       case detail::Event::End:  // eq. 13, 15
-        e.from = e.h0 = 0.0;
+        e.from = 0.0;
         e.to = locate_root(overlap_at, 0.0, dt, ct.overlap(k), d1, eps);
         break;
       case detail::Event::Retouch:
         e.from = locate_root(overlap_at, 0.0, dt, ct.overlap(k), d1, eps);
-        e.h0 = 0.0;
         e.to = dt;
         break;
       case detail::Event::Tension: {  // where P reaches zero
         const auto force_at = [&](double s) { return L::force(m, ct, k, path_geometry(m, st, t0, k, motion, s), s); };
         const double pa = ct.force(k);
-        e.from = e.h0 = 0.0;
-        e.to = pa > 0.0 ? locate_root(force_at, 0.0, dt, pa, e.p1, 1e-12 * std::abs(pa)) : dt;
+        e.from = 0.0;
+        e.to = pa > 0.0 ? locate_root(force_at, 0.0, dt, pa, e.work, 1e-12 * std::abs(pa)) : dt;
         break;
       }
     }

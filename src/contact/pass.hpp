@@ -137,7 +137,7 @@ template <class L>
     }
     // MODEL.md section 6: no tension, the contact ends where P reaches zero
     detail::Event e;
-    e.k = static_cast<std::int32_t>(k), e.kind = detail::Event::Tension, e.active0 = true, e.p1 = P;
+    e.k = static_cast<std::int32_t>(k), e.kind = detail::Event::Tension, e.active0 = true, e.work = P;
     out.events.push_back(e);
   } else if (r.status == ContactStatus::Touching) {  // the overlap returns to zero inside the step (eq. 13, 15)
     detail::Event e;
@@ -252,7 +252,7 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
     ct.rec[k].force[q] = 0.0;
     c.F[k] = Vec3{};
     if (ev.kind == detail::Event::Begin || ev.kind == detail::Event::Retouch) {
-      const double P = L::force(m, ct, k, g, dt - ev.h0);
+      const double P = L::force(m, ct, k, g, dt - ev.h0());
       if (P <= 0.0 && ct.rec[k].no_tension) {
         ev.cut = true;
       } else {

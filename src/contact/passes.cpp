@@ -56,7 +56,7 @@ void renumber(const Model& m, State& st, detail::Cache& c) {
       if (c.wall_contact[i * nw + w] >= 0) c.order.push_back(c.wall_contact[i * nw + w]);
   }
   if (c.order.size() != ct.size()) throw std::logic_error("neighbour list: a contact's pair is not listed");
-  ct.compact(c.order, c.renamed, c.spare, m.threads);
+  ct.compact(c.order, c.renamed, c.compact_from, c.compact_done);
   core::parallel_for(c.list.contact.size(), m.threads, [&](std::size_t s) {
     if (const auto k = c.list.contact[s]; k >= 0) c.list.contact[s] = c.renamed[k];
   });
@@ -229,7 +229,7 @@ void commit(const Model& m, State& st, detail::Cache& c) {
     const std::size_t k = static_cast<std::size_t>(e.k);
     switch (e.kind) {
       case detail::Event::Begin: {
-        ct.t_begin[k] = t0 + e.h0;
+        ct.t_begin[k] = t0 + e.h0();
         const auto [a, b] = ids(k);
         st.events.push_back({ContactEvent::Type::Begin, a, b, ct.t_begin[k], 0.0, ct.t_begin[k]});
         ++st.contacts_begun;
@@ -263,7 +263,7 @@ void commit(const Model& m, State& st, detail::Cache& c) {
       c.promote[b].clear();
       for (std::size_t k = b * kSlots; k < std::min(ct.capacity(), (b + 1) * kSlots); ++k) {
         if (!ct.is_live(k) || ct.rec[k].history == -1) continue;
-        const double h = c.in_event[k] == 2 ? dt - c.events[c.event_of[k]].h0 : dt;
+        const double h = c.in_event[k] == 2 ? dt - c.events[c.event_of[k]].h0() : dt;
         if (!(h > 0.0)) continue;
         const fractional::Caputo& op = *m.interactions[ct.rec[k].law].caputo;
         if (ct.has_young(k)) {
@@ -276,7 +276,7 @@ void commit(const Model& m, State& st, detail::Cache& c) {
     });
     for (std::size_t b = 0; b < nb; ++b)
       for (const auto k : c.promote[b]) {
-        const double h = c.in_event[k] == 2 ? dt - c.events[c.event_of[k]].h0 : dt;
+        const double h = c.in_event[k] == 2 ? dt - c.events[c.event_of[k]].h0() : dt;
         const fractional::Caputo& op = *m.interactions[ct.rec[k].law].caputo;
         const std::int32_t slot = -2 - ct.rec[k].history;
         fractional::History& hist = ct.attach_history(k);

@@ -35,7 +35,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
   const double t_next = m.start_time + static_cast<double>(st.step + 1) * dt;  // the State's next time
   contact::prepare(m, st, c);
-  c.x1.resize(n), c.v1.resize(n), c.f1.resize(n);
+  c.x1.resize(n), c.v1.resize(n);
 
   // kick and drift (c.v1 holds the half-step velocity until the closing kick); has any particle
   // moved more than skin / 2 since the list was built?
@@ -105,7 +105,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
       Vec3 f = fe + c.own[i];
       for (std::int32_t s = list.row_begin(i); s < list.row_upper(i); ++s)
         if (const std::int32_t k = list.contact[s]; k >= 0) f += c.F[k];
-      c.f1[i] = f;
+      c.own[i] = f;  // the pass's own sums become the forces at the step's end
       const Vec3 v = c.v1[i] + f * (0.5 * dt * P.inv_mass[i]);
       c.v1[i] = v;
       if (external) power += dot(ext0.at(i, P.mass[i]), P.v[i]) + dot(fe, v);
@@ -129,7 +129,9 @@ void step(const Model& m, State& st, detail::Cache& c) {
   // nothing can fail any more
   st.contact_work += work;
   st.external_work += 0.5 * dt * ext + wall_work;
+  c.f1.swap(c.own);  // commit takes the forces from c.f1 and gives it the old ones: own's storage next step
   contact::commit(m, st, c);
+  c.own.swap(c.f1);
 }
 
 }  // namespace

@@ -79,11 +79,45 @@ std::uint64_t model_fingerprint(const Model& m) {
   return w.digest();
 }
 
-std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
-  const State& st = ck.state;
+namespace {
+
+// The checkpoint's body straight into its file through a small buffer, checksummed on the way (a
+// large State is never held twice).
+struct FileWriter {
+  std::FILE* file;
+  std::string buffer;
+  std::uint64_t hash = 1469598103934665603ull, size = 0;
+  bool ok = true;
+  void raw(const char* data, std::size_t n) {
+    hash = core::fnv1a(data, n, hash);
+    size += n;
+    if (buffer.size() + n > (1u << 20)) flush();
+    if (n > (1u << 19)) {
+      ok = ok && std::fwrite(data, 1, n, file) == n;
+      return;
+    }
+    buffer.append(data, n);
+  }
+  void flush() {
+    ok = ok && std::fwrite(buffer.data(), 1, buffer.size(), file) == buffer.size();
+    buffer.clear();
+  }
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    raw(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    put<std::uint64_t>(v.size());
+    raw(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+};
+
+template <class W>
+void encode_body(const Model& m, const State& st, const OutputRecord& o, double next_checkpoint, W& w) {
   const Particles& P = st.particles;
   const Contacts& ct = st.contacts;
-  core::ByteWriter w;
   w.put(model_fingerprint(m));
   w.put(st.step), w.put(st.time), w.put(st.next_id);
   w.vec(P.x), w.vec(P.v), w.vec(P.f), w.vec(P.radius), w.vec(P.mass), w.vec(P.inv_mass), w.vec(P.material), w.vec(P.id);
@@ -93,7 +127,7 @@ std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
   w.vec(st.inserted);
   // contacts by particle pair: a canonical order, whatever their slots
   const auto order = ct.ordered();
-  w.put<std::uint64_t>(order.size());
+  w.template put<std::uint64_t>(order.size());
   for (const auto k : order) {
     w.put(ct.i[k]), w.put(ct.j[k]), w.put(ct.rec[k].status), w.put(ct.rec[k].law), w.put(ct.rec[k].coef[0]),
         w.put(ct.rec[k].coef[1]);
@@ -104,24 +138,29 @@ std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
     for (int q = 0; q < ct.state_size; ++q)
       w.put(peak && q == 0 ? std::max(ct.state(k)[0], ct.overlap(k)) : ct.state(k)[q]);
     // the history: 0 none, 1 a History, 2 a young slot (its intervals, first length, f0 and values)
-    w.put<std::uint8_t>(ct.has_young(k) ? 2 : ct.rec[k].history >= 0 ? 1 : 0);
+    w.template put<std::uint8_t>(ct.has_young(k) ? 2 : ct.rec[k].history >= 0 ? 1 : 0);
     if (ct.has_young(k)) {
       const double* y = ct.young_of(k);
       const auto mi = static_cast<std::size_t>(y[0]);
       for (std::size_t q = 0; q < 3 + mi; ++q) w.put(y[q]);
     } else if (ct.rec[k].history >= 0) {
       const auto& h = ct.histories[ct.rec[k].history];
-      w.put(h.f0), w.vec(h.h), w.vec(h.f), w.put<std::uint8_t>(h.compressed), w.put<std::uint8_t>(h.irregular),
-          w.put(h.merged), w.put(h.f_merged), w.vec(h.soe);
+      w.put(h.f0), w.vec(h.h), w.vec(h.f), w.template put<std::uint8_t>(h.compressed),
+          w.template put<std::uint8_t>(h.irregular), w.put(h.merged), w.put(h.f_merged), w.vec(h.soe);
     }
   }
-  w.put<std::uint64_t>(st.events.size());
+  w.template put<std::uint64_t>(st.events.size());
   for (const auto& e : st.events)
     w.put(e.type), w.put(e.i), w.put(e.j), w.put(e.time), w.put(e.max_overlap), w.put(e.begin);
-  const auto& o = ck.output;
   w.put(o.frames), w.vec(o.frame_times), w.put(o.trajectory), w.put(o.energy), w.put(o.clusters), w.put(o.contacts);
-  w.put(ck.next_checkpoint);
+  w.put(next_checkpoint);
+}
 
+}  // namespace
+
+std::string encode_checkpoint(const Model& m, const State& st, const OutputRecord& output, double next_checkpoint) {
+  core::ByteWriter w;
+  encode_body(m, st, output, next_checkpoint, w);
   core::ByteWriter file;
   file.out.append(kMagic, 8);
   file.put(kCheckpointVersion);
@@ -132,8 +171,24 @@ std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
   return file.out;
 }
 
-void write_checkpoint(const std::string& path, const Model& m, const Checkpoint& ck) {
-  replace_file(path, encode_checkpoint(m, ck));
+std::string encode_checkpoint(const Model& m, const Checkpoint& ck) {
+  return encode_checkpoint(m, ck.state, ck.output, ck.next_checkpoint);
+}
+
+void write_checkpoint(const std::string& path, const Model& m, const State& st, const OutputRecord& output,
+                      double next_checkpoint) {
+  replace_file_with(path, [&](std::FILE* f) {
+    // the header with the body's length to come, the body, its checksum, then the length
+    std::uint64_t zero = 0;
+    bool ok = std::fwrite(kMagic, 1, 8, f) == 8 && std::fwrite(&kCheckpointVersion, 4, 1, f) == 1 &&
+              std::fwrite(&zero, 4, 1, f) == 1 && std::fwrite(&zero, 8, 1, f) == 1;
+    FileWriter w{f, {}};
+    encode_body(m, st, output, next_checkpoint, w);
+    w.flush();
+    ok = ok && w.ok && std::fwrite(&w.hash, 8, 1, f) == 1 && std::fseek(f, 16, SEEK_SET) == 0 &&
+         std::fwrite(&w.size, 8, 1, f) == 1;
+    return ok;
+  });
 }
 
 Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, const Model& m) {

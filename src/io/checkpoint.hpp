@@ -23,9 +23,13 @@ struct Checkpoint {
   double next_checkpoint = 0.0;  // s
 };
 
-/// Serialise to bytes / write atomically (replace_file).
+/// Serialise to bytes, or write atomically (through a temporary file renamed over `path`, the body
+/// streamed: a large State is not held twice).
+std::string encode_checkpoint(const Model& m, const State& st, const OutputRecord& output = {},
+                              double next_checkpoint = 0.0);
 std::string encode_checkpoint(const Model& m, const Checkpoint& ck);
-void write_checkpoint(const std::string& path, const Model& m, const Checkpoint& ck);
+void write_checkpoint(const std::string& path, const Model& m, const State& st, const OutputRecord& output,
+                      double next_checkpoint);
 /// Throws InputError (one diagnostic naming the file and what is wrong).
 Checkpoint read_checkpoint(const std::string& path, const Model& m);
 Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, const Model& m);

@@ -9,10 +9,14 @@
 namespace fracdem::io {
 
 void replace_file(const std::string& path, const std::string& data) {
+  replace_file_with(path, [&](std::FILE* f) { return std::fwrite(data.data(), 1, data.size(), f) == data.size(); });
+}
+
+void replace_file_with(const std::string& path, const std::function<bool(std::FILE*)>& write) {
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error(fmt::format("cannot write {}", tmp));
-  const bool ok = std::fwrite(data.data(), 1, data.size(), f) == data.size();
+  const bool ok = write(f);
   if (std::fclose(f) != 0 || !ok) throw std::runtime_error(fmt::format("cannot write {} (disk full?)", tmp));
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

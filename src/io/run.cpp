@@ -130,7 +130,7 @@ RunResult run(const RunOptions& opt) {
 
   const auto checkpoint = [&]() {
     out.write_collection(true);
-    write_checkpoint(ck_path, m, Checkpoint{st, out.record(), next_checkpoint});
+    write_checkpoint(ck_path, m, st, out.record(), next_checkpoint);
   };
   const double end = sc.end_time;
   const auto t_begin = std::chrono::steady_clock::now();

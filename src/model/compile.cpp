@@ -182,6 +182,9 @@ Built build(const Spec& spec) {
 
   // particles
   const std::size_t np = spec.particles.size();
+  for (auto* v : {&ps.x, &ps.v, &ps.f}) v->reserve(np);
+  for (auto* v : {&ps.radius, &ps.mass, &ps.inv_mass}) v->reserve(np);
+  ps.material.reserve(np), ps.id.reserve(np);
   for (std::size_t i = 0; i < np; ++i) {
     const auto& p = spec.particles[i];
     const std::string where = fmt::format("particles[{}]", i);
