@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <vector>
 
 #include "fractional/caputo.hpp"
 
@@ -42,6 +43,29 @@ void BM_DirectL1(benchmark::State& state) { run(state, Caputo(0.5, Scheme::Direc
 void BM_DirectLinear(benchmark::State& state) { run(state, Caputo(0.5, Scheme::DirectLinear)); }
 void BM_Fast(benchmark::State& state) { run(state, Caputo(0.5, Scheme::Fast, FastOptions{.step = kStep})); }
 
+// The engine's young contacts: eq. 8 with tabulated weights in a contiguous slot (what a contact
+// costs while it is at most switch_after() = 64 intervals old), against the same lengths summed
+// with computed weights (BM_DirectL1) and compressed (BM_FastCompressed).
+void BM_FastYoung(benchmark::State& state) {
+  const std::int64_t m = state.range(0);
+  const Caputo op(0.5, Scheme::Fast, FastOptions{.step = kStep});
+  std::vector<double> prefilled(op.young_stride());
+  op.young_begin(prefilled.data(), 0.0);
+  op.young_commit(prefilled.data(), 0.37 * kStep, sample(0));
+  for (std::int64_t i = 1; i < m; ++i) op.young_commit(prefilled.data(), kStep, sample(i));
+  std::vector<double> y = prefilled;
+  std::int64_t i = m;
+  for (auto _ : state) {
+    const double f = sample(i++);
+    benchmark::DoNotOptimize(op.young_evaluate(y.data(), kStep, f));
+    if (!op.young_commit(y.data(), kStep, f) || i >= m + 8) {
+      y = prefilled;
+      i = m;
+    }
+  }
+  state.counters["bytes"] = static_cast<double>(sizeof(double) * op.young_stride());
+}
+
 // The switch point: the fast scheme held in its direct phase, or compressed from the start.
 void BM_FastDirectPhase(benchmark::State& state) {
   run(state, Caputo(0.5, Scheme::Fast, FastOptions{.step = kStep, .switch_after = std::int64_t{1} << 40}));
@@ -59,6 +83,7 @@ void BM_KernelBuild(benchmark::State& state) {
 BENCHMARK(BM_DirectL1)->RangeMultiplier(10)->Range(10, 1'000'000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DirectLinear)->RangeMultiplier(10)->Range(10, 1'000'000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Fast)->RangeMultiplier(10)->Range(10, 1'000'000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FastYoung)->RangeMultiplier(2)->Range(4, 56)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_FastDirectPhase)->RangeMultiplier(2)->Range(4, 128)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_FastCompressed)->RangeMultiplier(2)->Range(4, 128)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_KernelBuild)->Unit(benchmark::kMillisecond);

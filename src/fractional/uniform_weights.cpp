@@ -40,22 +40,33 @@ UniformWeights::UniformWeights(double alpha, double step, std::int64_t intervals
     wh_[j] = power_difference(jd - 0.5, 1.0, p_);
   }
   // g_A(theta) for the first interval: Chebyshev coefficients from values at the first-kind nodes
-  const auto expand = [&](double A, double* c) {
-    double v[kFirstTerms];
+  // (in extended precision, so that the coefficients' own round-off lies below the truncation)
+  using ld = long double;
+  const ld pi = 3.14159265358979323846264338327950288L, pl = static_cast<ld>(1.0 - alpha);
+  ld cosines[kFirstTerms][kFirstTerms];  // cos(pi q (k + 1/2) / N)
+  for (int q = 0; q < kFirstTerms; ++q)
+    for (int k = 0; k < kFirstTerms; ++k) cosines[q][k] = std::cos(pi * q * (k + 0.5L) / kFirstTerms);
+  const auto expand = [&](double A, double* c, int& terms) {
+    ld v[kFirstTerms];
     for (int k = 0; k < kFirstTerms; ++k) {
-      const double x = std::cos(std::numbers::pi * (k + 0.5) / kFirstTerms);
-      v[k] = exact_first(A, 0.5 * (x + 1.0));
+      const ld theta = 0.5L * (cosines[1][k] + 1.0L);
+      v[k] = std::pow(static_cast<ld>(A), pl) * std::expm1(pl * std::log1p(theta / A)) / theta;
     }
     for (int q = 0; q < kFirstTerms; ++q) {
-      double s = 0.0;
-      for (int k = 0; k < kFirstTerms; ++k) s += v[k] * std::cos(std::numbers::pi * q * (k + 0.5) / kFirstTerms);
-      c[q] = s * (q == 0 ? 1.0 : 2.0) / kFirstTerms;
+      ld s = 0.0L;
+      for (int k = 0; k < kFirstTerms; ++k) s += v[k] * cosines[q][k];
+      c[q] = static_cast<double>(s * (q == 0 ? 1.0L : 2.0L) / kFirstTerms);
     }
+    // the series converges like (2A + 1 + sqrt((2A+1)^2 - 1))^-q: drop the terms at the level of
+    // the values' own round-off
+    terms = kFirstTerms;
+    while (terms > 1 && std::abs(c[terms - 1]) < 1e-17 * std::abs(c[0])) --terms;
   };
   g1_.assign((n + 1) * kFirstTerms, 0.0), gh_.assign((n + 1) * kFirstTerms, 0.0);
+  g1_terms_.assign(n + 1, kFirstTerms), gh_terms_.assign(n + 1, kFirstTerms);
   for (std::size_t m = 1; m <= n; ++m) {
-    expand(static_cast<double>(m), g1_.data() + m * kFirstTerms);
-    if (m >= 2) expand(static_cast<double>(m) - 0.5, gh_.data() + m * kFirstTerms);
+    expand(static_cast<double>(m), g1_.data() + m * kFirstTerms, g1_terms_[m]);
+    if (m >= 2) expand(static_cast<double>(m) - 0.5, gh_.data() + m * kFirstTerms, gh_terms_[m]);
   }
   // w_j(tau), j >= 3, at the Chebyshev nodes of [0, 1] (first kind), with barycentric weights
   nodes_.resize(kTailNodes), bary_.resize(kTailNodes);
@@ -70,8 +81,9 @@ UniformWeights::UniformWeights(double alpha, double step, std::int64_t intervals
       tail_[j * kTailNodes + q] = power_difference(static_cast<double>(j) - 1.0 + nodes_[q], 1.0, p_);
 }
 
-double UniformWeights::first(const std::vector<double>& table, std::int64_t m, double theta) const {
-  return clenshaw(table.data() + static_cast<std::size_t>(m) * kFirstTerms, kFirstTerms, 2.0 * theta - 1.0);
+double UniformWeights::first(const std::vector<double>& table, const std::vector<int>& terms, std::int64_t m,
+                             double theta) const {
+  return clenshaw(table.data() + static_cast<std::size_t>(m) * kFirstTerms, terms[m], 2.0 * theta - 1.0);
 }
 
 double UniformWeights::sum(std::int64_t m, double h0, double f0, const double* fs, double trial, double f) const {
@@ -89,7 +101,8 @@ double UniformWeights::sum(std::int64_t m, double h0, double f0, const double* f
 #pragma omp simd reduction(+ : acc)
     for (std::int64_t l = 1; l < m; ++l) acc += (fs[l] - fs[l - 1]) * w[-l];
     s = (f - fm) * (whole ? 1.0 : half_pow_) + acc;
-    const double g = whole ? first(g1_, m, theta) : (m >= 2 ? first(gh_, m, theta) : exact_first(m - 0.5, theta));
+    const double g = whole ? first(g1_, g1_terms_, m, theta)
+                           : (m >= 2 ? first(gh_, gh_terms_, m, theta) : exact_first(m - 0.5, theta));
     return s + df(0) * g;
   }
   // any other increment: the newest two intervals and the first exactly, the rest interpolated

@@ -46,10 +46,11 @@ class UniformWeights {
   // Chebyshev coefficients of g_A(theta) on theta in [0, 1] for A = m (tau = 1) and A = m - 1/2
   // (tau = 1/2), m = 1 .. intervals: kFirstTerms per m
   std::vector<double> g1_, gh_;
+  std::vector<int> g1_terms_, gh_terms_;  // per m: the terms above round-off (fewer as A grows)
   // w_j at the kTailNodes Chebyshev nodes in tau, j = 3 .. intervals, and the nodes' barycentric weights
   std::vector<double> tail_, nodes_, bary_;
 
-  double first(const std::vector<double>& table, std::int64_t m, double theta) const;
+  double first(const std::vector<double>& table, const std::vector<int>& terms, std::int64_t m, double theta) const;
   double exact_first(double A, double theta) const;
 };
 
