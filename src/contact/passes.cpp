@@ -67,6 +67,8 @@ void renumber(const Model& m, State& st, detail::Cache& c) {
 void prepare(const Model& m, State& st, detail::Cache& c) {
   if (c.ready) return;
   c.box = neighbor::Box::of(m);
+  // positions in the box (the minimum image assumes it): a no-op for a State the engine wrote
+  for (auto& x : st.particles.x) x = c.box.wrap(x);
   rebuild(m, st, c, st.particles.x);
   c.in_event.assign(st.contacts.capacity(), 0);
   c.ready = true;

@@ -12,7 +12,6 @@ struct Box {
   bool periodic[3] = {false, false, false};
   bool any_periodic = false;
   double lower[3] = {0, 0, 0}, len[3] = {0, 0, 0};
-  double inv_len[3] = {0, 0, 0};  // 1 / len: the pair loops multiply instead of dividing
 
   static Box of(const Model& m) {
     Box b;
@@ -21,27 +20,33 @@ struct Box {
       b.periodic[k] = m.domain.periodic[k];
       b.lower[k] = m.domain.lower[k];
       b.len[k] = m.domain.upper[k] - m.domain.lower[k];
-      b.inv_len[k] = b.periodic[k] ? 1.0 / b.len[k] : 0.0;
       b.any_periodic = b.any_periodic || b.periodic[k];
     }
     return b;
   }
 
-  /// xb - xa on the periodic axes' minimum image. Positions are kept in the box (or one step
-  /// outside it), so one image shift is all it takes; the general formula is for anything farther.
-  /// Written per component: this is in every pair loop.
+  /// xb - xa on the periodic axes' minimum image, for positions within half a box length of the box
+  /// (the engine keeps them in it, wrapping every step). Written per component: this is in every
+  /// pair loop.
   Vec3 separation(const Vec3& xa, const Vec3& xb) const {
     Vec3 d = xb - xa;
     if (!any_periodic) return d;
-    if (periodic[0]) d.x = image(d.x, len[0], inv_len[0]);
-    if (periodic[1]) d.y = image(d.y, len[1], inv_len[1]);
-    if (periodic[2]) d.z = image(d.z, len[2], inv_len[2]);
+    if (periodic[0]) d.x = image(d.x, len[0]);
+    if (periodic[1]) d.y = image(d.y, len[1]);
+    if (periodic[2]) d.z = image(d.z, len[2]);
     return d;
   }
-  // d - l rint(d / l): for |d| < 3l/2 the same bits as the one shift (d -= l or d += l) it stands
-  // for, since rint gives -1, 0 or 1 exactly (d / l as d (1 / l) can differ only at |d| = l/2, where
-  // either image is as near); three instructions where rounding is one (SSE4.1)
-  static double image(double d, double l, double inv_l) { return d - l * std::nearbyint(d * inv_l); }
+  // Positions stay within one step of the box (they are wrapped every step), so |d| < 3l/2 and one
+  // shift by l is all it takes: two compares that almost always agree with the last pair's, no
+  // long-latency rounding on the pair loop's critical path.
+  static double image(double d, double l) {
+    const double h = 0.5 * l;
+    if (d > h) [[unlikely]]
+      return d - l;
+    if (d < -h) [[unlikely]]
+      return d + l;
+    return d;
+  }
 
   /// x with its periodic coordinates in [lower, lower + len).
   Vec3 wrap(Vec3 x) const {
