@@ -66,6 +66,33 @@ void BM_FastYoung(benchmark::State& state) {
   state.counters["bytes"] = static_cast<double>(sizeof(double) * op.young_stride());
 }
 
+// The engine's old contacts: compressed histories in contiguous slots of the pool, visited in
+// order as the engine's passes visit them; range = slots in the pool (1: the slot stays in cache;
+// 10^4 and more: the pool streams from memory). Per slot: one evaluate at a whole step (the
+// tail the last commit formed) and one commit (fold, next tail).
+void BM_FastOld(benchmark::State& state) {
+  const auto slots = static_cast<std::size_t>(state.range(0));
+  const Caputo op(0.5, Scheme::Fast, FastOptions{.step = kStep});
+  History hist;
+  op.begin(hist, 0.0);
+  op.commit(hist, 0.37 * kStep, sample(0));
+  std::int64_t i = 1;
+  while (!op.packable(hist)) op.commit(hist, kStep, sample(i++));
+  const std::size_t stride = op.old_stride();
+  std::vector<double> pool(slots * stride);
+  for (std::size_t q = 0; q < slots; ++q) op.old_pack(hist, pool.data() + q * stride);
+  std::size_t q = 0;
+  for (auto _ : state) {
+    double* y = pool.data() + q * stride;
+    const double f = sample(i++);
+    benchmark::DoNotOptimize(op.old_evaluate(y, kStep, f));
+    op.old_commit(y, kStep, f);
+    if (++q == slots) q = 0;
+  }
+  state.counters["bytes"] = static_cast<double>(sizeof(double) * stride);
+  state.counters["nodes"] = static_cast<double>(op.kernel()->size());
+}
+
 // The switch point: the fast scheme held in its direct phase, or compressed from the start.
 void BM_FastDirectPhase(benchmark::State& state) {
   run(state, Caputo(0.5, Scheme::Fast, FastOptions{.step = kStep, .switch_after = std::int64_t{1} << 40}));
@@ -84,6 +111,7 @@ BENCHMARK(BM_DirectL1)->RangeMultiplier(10)->Range(10, 1'000'000)->Unit(benchmar
 BENCHMARK(BM_DirectLinear)->RangeMultiplier(10)->Range(10, 1'000'000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Fast)->RangeMultiplier(10)->Range(10, 1'000'000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FastYoung)->RangeMultiplier(2)->Range(4, 56)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_FastOld)->RangeMultiplier(100)->Range(1, 100'000)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_FastDirectPhase)->RangeMultiplier(2)->Range(4, 128)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_FastCompressed)->RangeMultiplier(2)->Range(4, 128)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_KernelBuild)->Unit(benchmark::kMillisecond);

@@ -26,13 +26,17 @@ enum class ContactStatus : std::uint8_t {
 };
 
 /// What a step reads and writes of every contact, in one cache line.
+/// Where a fractional contact's history lives: nowhere (another law), a History, or a slot of
+/// the young or the old pool (fractional::Caputo's young and old slots, contiguous doubles).
+enum class Memory : std::uint8_t { None = 0, General = 1, Young = 2, Old = 3 };
+
 struct ContactRecord {
   double overlap[2] = {0.0, 0.0};  // m, at [parity] the last committed step's, at [1 - parity] the next
   double force[2] = {0.0, 0.0};    // P, N, likewise
   double coef[2] = {0.0, 0.0};     // the law's coefficients for this pair (Interaction::coefficients)
   double max_overlap = 0.0;        // largest committed overlap before the last step, m
-  std::int32_t history = -1;       // fractional laws: >= 0 a slot in Contacts::histories, <= -2 the
-                                   // young slot -2 - history; else -1
+  std::int32_t memory = 0;         // fractional laws: where the history lives, Memory in the low two
+                                   // bits, the slot in its pool above (Contacts::memory_kind/slot)
   std::int16_t law = 0;            // index into Model::interactions
   ContactStatus status = ContactStatus::Free;
   std::uint8_t no_tension = 0;  // the law's no-tension rule applies
@@ -50,13 +54,15 @@ struct Contacts {
   int parity = 0;
   std::vector<std::int32_t> free_slots;  // a stack
   std::size_t live = 0;                  // slots in use
-  // the memory of each fractional contact
+  // the memory of each fractional contact: Histories, and two pools of slots for the fast scheme
   std::vector<fractional::History> histories;
   std::vector<std::int32_t> free_histories;
-  // young fast histories (fractional::Caputo's young slots): young_stride doubles each
-  std::vector<double> young;
+  std::vector<double> young;  // young slots, young_stride doubles each (Caputo::young_stride)
   std::size_t young_stride = 0;
   std::vector<std::int32_t> free_young;
+  std::vector<double> old;  // old slots, old_stride doubles each (Caputo::old_stride)
+  std::size_t old_stride = 0;
+  std::vector<std::int32_t> free_old;
 
   std::size_t size() const { return live; }
   std::size_t capacity() const { return rec.size(); }
@@ -84,27 +90,37 @@ struct Contacts {
   void init(std::int32_t k, std::int32_t a, std::int32_t b, std::int16_t law_index);
   /// Free slot k (and its history).
   void release(std::int32_t k);
-  /// Give contact k a history slot, reused when one is free (with its vectors' capacity).
+  Memory memory_kind(std::size_t k) const { return static_cast<Memory>(rec[k].memory & 3); }
+  std::size_t memory_slot(std::size_t k) const { return static_cast<std::size_t>(rec[k].memory >> 2); }
+  /// Give contact k a History, reused when one is free (with its vectors' capacity).
   fractional::History& attach_history(std::int32_t k);
-  /// Give contact k a young slot (the pool grows when none is free); its address.
+  /// Give contact k a young or an old slot (the pool grows when none is free); its address.
   double* attach_young(std::int32_t k);
-  bool has_young(std::size_t k) const { return rec[k].history <= -2; }
-  double* young_of(std::size_t k) {
-    return young.data() + static_cast<std::size_t>(-2 - rec[k].history) * young_stride;
-  }
-  const double* young_of(std::size_t k) const {
-    return young.data() + static_cast<std::size_t>(-2 - rec[k].history) * young_stride;
-  }
-  /// Drop every contact.
-  void clear();
+  double* attach_old(std::int32_t k);
+  /// Free contact k's history, slot or History (the contact stays).
+  void detach_memory(std::int32_t k);
+  bool has_history(std::size_t k) const { return memory_kind(k) == Memory::General; }
+  bool has_young(std::size_t k) const { return memory_kind(k) == Memory::Young; }
+  bool has_old(std::size_t k) const { return memory_kind(k) == Memory::Old; }
+  fractional::History& history_of(std::size_t k) { return histories[memory_slot(k)]; }
+  const fractional::History& history_of(std::size_t k) const { return histories[memory_slot(k)]; }
+  double* young_of(std::size_t k) { return young.data() + memory_slot(k) * young_stride; }
+  const double* young_of(std::size_t k) const { return young.data() + memory_slot(k) * young_stride; }
+  double* old_of(std::size_t k) { return old.data() + memory_slot(k) * old_stride; }
+  const double* old_of(std::size_t k) const { return old.data() + memory_slot(k) * old_stride; }
   /// Capacity for n slots at least (never shrinks).
   void reserve(std::size_t n);
   /// Renumber the live slots: order[n] (a list of every live slot) becomes slot n, the rest are
   /// free; returns in `renamed` the new slot of each old one (-1 if free). Contacts in the order
-  /// the step visits them make its passes stream through memory. In place (cycle by cycle);
-  /// `from` and `done` are scratch, kept by the caller so that repeated calls do not allocate.
+  /// the step visits them make its passes stream through memory; the young and old slots follow
+  /// (in contact order). In place (cycle by cycle); `from`, `done` and `aside` are scratch, kept
+  /// by the caller so that repeated calls do not allocate.
   void compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed,
-               std::vector<std::int32_t>& from, std::vector<std::uint8_t>& done);
+               std::vector<std::int32_t>& from, std::vector<std::uint8_t>& done, std::vector<double>& aside);
+
+ private:
+  void compact_pool(Memory kind, std::vector<double>& pool, std::size_t stride, std::vector<std::int32_t>& free,
+                    std::vector<std::int32_t>& from, std::vector<std::uint8_t>& done, std::vector<double>& aside);
 };
 
 }  // namespace fracdem

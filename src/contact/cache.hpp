@@ -67,6 +67,7 @@ struct Cache {
   std::vector<std::int32_t> wall_contact;                  // particle i, wall w: [i * nw + w], the contact or -1
   std::vector<std::int32_t> order, renamed, compact_from;  // renumbering the contacts at a rebuild
   std::vector<std::uint8_t> compact_done;
+  std::vector<double> compact_aside;
   // the step's end: positions, velocities (Verlet: the half-step velocity until the last kick),
   // forces; external forces at its start and end
   std::vector<Vec3> x1, v1, f1, fe0, fe1;
@@ -80,7 +81,8 @@ struct Cache {
   std::vector<std::size_t> offsets;                // per block: where its new contacts start
   std::vector<std::uint8_t> in_event;              // per contact slot: 1 while it is an event of this step (2: a begin)
   std::vector<std::int32_t> event_of;              // per contact slot: its event's index in `events` while in_event
-  std::vector<std::vector<std::int32_t>> promote;  // per block of slots: young histories that outgrew theirs
+  std::vector<std::vector<std::int32_t>> promote;  // per block of slots: histories to move to another pool
+  fractional::History promoted;                    // scratch for one of them
   // RK4: each contact's force at the four stages, and the stages' particle arrays
   std::vector<std::array<Vec3, 4>> stage_force;
   std::vector<std::array<double, 4>> stage_work, stage_wall;

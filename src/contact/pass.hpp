@@ -79,6 +79,15 @@ bool all_finite(const Model& m, const std::vector<Vec3>& x, const std::vector<Ve
 /// After refresh: the first event contact beyond the overlap bound, or -1 (with its overlap).
 std::int32_t refreshed_unstable(const Model& m, const State& st, const detail::Cache& c, double& overlap);
 
+/// Apply a pair vector d (a moment or an impulse) to contact k's partners: -d / m_i to y[i],
+/// +d / m_j to y[j] (a wall takes nothing).
+inline void push(const State& st, std::vector<Vec3>& y, std::int32_t k, const Vec3& d) {
+  const auto& P = st.particles;
+  const std::int32_t i = st.contacts.i[k], j = st.contacts.j[k];
+  y[i] -= d * P.inv_mass[i];
+  if (j >= 0) y[j] += d * P.inv_mass[j];
+}
+
 /// The parity the step in progress writes to.
 inline int next(const Contacts& ct) { return 1 - ct.parity; }
 
@@ -197,6 +206,8 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
             out.begins.push_back({static_cast<std::int32_t>(i), j});
           continue;
         }
+        if constexpr (L::kMemory)
+          if (static_cast<std::size_t>(k) + kAhead < ct.capacity()) prefetch_memory(ct, k + kAhead);
         fold_maxima<L>(m, ct, k);
         own -=
             end_state<L>(m, ct, F, k, pair_geometry(ri, radius[j], d, v[j] - vi), std::min(ri, radius[j]), -1, pr, out);

@@ -56,7 +56,7 @@ void renumber(const Model& m, State& st, detail::Cache& c) {
       if (c.wall_contact[i * nw + w] >= 0) c.order.push_back(c.wall_contact[i * nw + w]);
   }
   if (c.order.size() != ct.size()) throw std::logic_error("neighbour list: a contact's pair is not listed");
-  ct.compact(c.order, c.renamed, c.compact_from, c.compact_done);
+  ct.compact(c.order, c.renamed, c.compact_from, c.compact_done, c.compact_aside);
   core::parallel_for(c.list.contact.size(), m.threads, [&](std::size_t s) {
     if (const auto k = c.list.contact[s]; k >= 0) c.list.contact[s] = c.renamed[k];
   });
@@ -255,24 +255,30 @@ void commit(const Model& m, State& st, detail::Cache& c) {
     }
   }
   // every fractional history takes the overlap at t0 + dt (each its own; a fresh contact's first
-  // interval is [t*, t0 + dt]); a young one that outgrows its slot becomes a compressed History, in
-  // a serial pass after (the History pool is shared), in slot order
-  if (!ct.histories.empty() || !ct.young.empty()) {
+  // interval is [t*, t0 + dt]). A young one that outgrows its slot is compressed into an old slot
+  // (or a History, if irregular), an old one given an irregular interval becomes a History: in a
+  // serial pass after (the pools are shared), in slot order.
+  if (!ct.histories.empty() || !ct.young.empty() || !ct.old.empty()) {
     constexpr std::size_t kSlots = 4096;
     const std::size_t nb = (ct.capacity() + kSlots - 1) / kSlots;
     if (c.promote.size() < nb) c.promote.resize(nb);
     core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
       c.promote[b].clear();
-      for (std::size_t k = b * kSlots; k < std::min(ct.capacity(), (b + 1) * kSlots); ++k) {
-        if (!ct.is_live(k) || ct.rec[k].history == -1) continue;
+      const std::size_t end = std::min(ct.capacity(), (b + 1) * kSlots);
+      for (std::size_t k = b * kSlots; k < end; ++k) {
+        if (k + kAhead < end) prefetch_memory(ct, k + kAhead);
+        const Memory where = ct.memory_kind(k);
+        if (where == Memory::None || !ct.is_live(k)) continue;
         const double h = c.in_event[k] == 2 ? dt - c.events[c.event_of[k]].h0() : dt;
         if (!(h > 0.0)) continue;
         const fractional::Caputo& op = *m.interactions[ct.rec[k].law].caputo;
-        if (ct.has_young(k)) {
-          if (!op.young_commit(ct.young_of(k), h, ct.rec[k].overlap[q]))
-            c.promote[b].push_back(static_cast<std::int32_t>(k));
+        const double f = ct.rec[k].overlap[q];
+        if (where == Memory::Young) {
+          if (!op.young_commit(ct.young_of(k), h, f)) c.promote[b].push_back(static_cast<std::int32_t>(k));
+        } else if (where == Memory::Old) {
+          if (!op.old_commit(ct.old_of(k), h, f)) c.promote[b].push_back(static_cast<std::int32_t>(k));
         } else {
-          op.commit(ct.histories[ct.rec[k].history], h, ct.rec[k].overlap[q]);
+          op.commit(ct.history_of(k), h, f);
         }
       }
     });
@@ -280,17 +286,24 @@ void commit(const Model& m, State& st, detail::Cache& c) {
       for (const auto k : c.promote[b]) {
         const double h = c.in_event[k] == 2 ? dt - c.events[c.event_of[k]].h0() : dt;
         const fractional::Caputo& op = *m.interactions[ct.rec[k].law].caputo;
-        const std::int32_t slot = -2 - ct.rec[k].history;
-        fractional::History& hist = ct.attach_history(k);
-        op.young_promote(ct.young.data() + static_cast<std::size_t>(slot) * ct.young_stride, h, ct.rec[k].overlap[q],
-                         hist);
-        ct.free_young.push_back(slot);
+        fractional::History& hist = c.promoted;
+        if (ct.has_young(k)) {
+          op.young_promote(ct.young_of(k), h, ct.rec[k].overlap[q], hist);
+        } else {
+          op.old_unpack(ct.old_of(k), hist);
+          op.commit(hist, h, ct.rec[k].overlap[q]);
+        }
+        ct.detach_memory(k);
+        if (op.packable(hist))
+          op.old_pack(hist, ct.attach_old(k));
+        else
+          std::swap(ct.attach_history(k), hist);
       }
   }
   for (const auto& e : c.events) c.in_event[e.k] = 0;
   ct.parity = q;
   // confirmed ends, in row order (their list slots cleared in parallel: each has its own)
-  core::parallel_for(c.removals.size(), m.threads, [&](std::size_t q) { point_slots(m, st, c, c.removals[q], -1); });
+  core::parallel_for(c.removals.size(), m.threads, [&](std::size_t r) { point_slots(m, st, c, c.removals[r], -1); });
   for (const auto k : c.removals) {
     const auto [a, b] = ids(k);
     st.events.push_back({ContactEvent::Type::End, a, b, ct.t_end[k], ct.largest_overlap(k), ct.t_begin[k]});

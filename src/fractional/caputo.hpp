@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "fracdem/history.hpp"
@@ -66,6 +67,25 @@ class Caputo {
   /// `out` = the History of young slot y with the sample (h, f) appended (compressed if it is long).
   void young_promote(const double* y, double h, double f, History& out) const;
 
+  // The fast scheme's old histories: compressed ones whose every interval after the first is one
+  // step long (all of them in a run at a fixed step), in contiguous slots of old_stride() doubles
+  // (a second pool of the contact table):
+  //   [0] intervals folded, [1] f(t*), [2] f at the end of the folded part, [3] f one step later
+  //   (the unfolded window), [4] the exponentials' tail for a trial of one step (formed by the
+  //   commit, so the step's evaluation reads five numbers), [5 + j] the exponential states.
+  // The same sums, to the bit, as evaluate() and commit() on the History they were packed from.
+  std::size_t old_stride() const { return kernel_ ? kernel_->size() + 5 : 0; }
+  /// Whether a History can live in an old slot (compressed, regular, a window of one step).
+  bool packable(const History& hist) const;
+  /// Slot y = the packable History hist.
+  void old_pack(const History& hist, double* y) const;
+  /// `out` = the History of old slot y.
+  void old_unpack(const double* y, History& out) const;
+  double old_evaluate(const double* y, double h, double f) const;
+  /// Fold the window and take the sample f at one step after it; false (nothing changed) when h
+  /// is not one step: then old_unpack() and commit() on the History.
+  bool old_commit(double* y, double h, double f) const;
+
  private:
   double alpha_;
   Scheme scheme_;
@@ -84,8 +104,8 @@ class Caputo {
 namespace detail {
 // Sums over the committed intervals in (hist.h, hist.f) plus the trial interval (h, f), newest
 // first; f_start is f at the left end of hist.h[0]. Both return the sum before the 1/Gamma(2-a).
-double l1_sum(double one_minus_a, double f_start, const std::vector<double>& hs, const std::vector<double>& fs,
-              double h, double f);
+double l1_sum(double one_minus_a, double f_start, std::span<const double> hs, std::span<const double> fs, double h,
+              double f);
 double linear_sum(double a, double f_start, const std::vector<double>& hs, const std::vector<double>& fs, double h,
                   double f);
 /// Intervals after which the fast scheme's direct sum costs more than its compressed form.

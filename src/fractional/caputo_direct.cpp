@@ -37,8 +37,8 @@ double linear_weight(double a, double u1, double len) {
 
 }  // namespace
 
-double l1_sum(double one_minus_a, double f_start, const std::vector<double>& hs, const std::vector<double>& fs,
-              double h, double f) {
+double l1_sum(double one_minus_a, double f_start, std::span<const double> hs, std::span<const double> fs, double h,
+              double f) {
   const double p = one_minus_a;
   const std::size_t n = hs.size();
   const double f_last = n > 0 ? fs[n - 1] : f_start;

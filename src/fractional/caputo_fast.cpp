@@ -10,6 +10,7 @@
 // Error against direct L1 on the same grid (tested in test_caputo_fast.cpp):
 //   |D_fast - D_L1| <= eps_K * 1/Gamma(1-a) sum_l |q_l| int (t-s)^(-a) ds,
 // eps_K = SoeKernel::max_relative_error(): a relative error eps_K of L1 applied to |f'|.
+#include <algorithm>
 #include <cmath>
 
 #include "fractional/caputo.hpp"
@@ -18,19 +19,17 @@ namespace fracdem::fractional {
 namespace {
 constexpr double kFoldSlack = 1e-12;  // relative slack on "one step old" against rounding of sums
 
-// sum_j a_j b_j in four interleaved partial sums combined in a fixed order: the same bits on every
-// run and thread count, without the serial dependency of one accumulator
+// sum_j a_j b_j in kLanes partial sums (lane j mod kLanes) combined pairwise in a fixed order:
+// the same bits on every run and thread count, and the lanes fit one vector register
+constexpr std::size_t kLanes = 8;
+double combine(const double* s) { return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7])); }
 double dot(const double* a, const double* b, std::size_t n) {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  double s[kLanes] = {};
   std::size_t j = 0;
-  for (; j + 4 <= n; j += 4) {
-    s0 += a[j] * b[j];
-    s1 += a[j + 1] * b[j + 1];
-    s2 += a[j + 2] * b[j + 2];
-    s3 += a[j + 3] * b[j + 3];
-  }
-  for (; j < n; ++j) s0 += a[j] * b[j];
-  return (s0 + s1) + (s2 + s3);
+  for (; j + kLanes <= n; j += kLanes)
+    for (std::size_t l = 0; l < kLanes; ++l) s[l] += a[j + l] * b[j + l];
+  for (std::size_t l = 0; j < n; ++j, ++l) s[l] += a[j] * b[j];
+  return combine(s);
 }
 }  // namespace
 
@@ -91,6 +90,74 @@ void Caputo::young_promote(const double* y, double h, double f, History& out) co
   begin(out, y[2]);
   for (std::int64_t l = 0; l < m; ++l) commit(out, l == 0 ? y[1] : kernel_->step(), y[3 + l]);
   commit(out, h, f);
+}
+
+bool Caputo::packable(const History& hist) const {
+  return kernel_ && hist.compressed && !hist.irregular && hist.h.size() == 1 && hist.h[0] == kernel_->step() &&
+         hist.soe.size() == kernel_->size();
+}
+
+void Caputo::old_pack(const History& hist, double* y) const {
+  const SoeKernel& k = *kernel_;
+  y[0] = static_cast<double>(hist.merged), y[1] = hist.f0, y[2] = hist.f_merged, y[3] = hist.f[0];
+  std::copy(hist.soe.begin(), hist.soe.end(), y + 5);
+  y[4] = dot(y + 5, k.decay_table(k.step(), k.step()), k.size());
+}
+
+void Caputo::old_unpack(const double* y, History& out) const {
+  const SoeKernel& k = *kernel_;
+  out.f0 = y[1];
+  out.h.assign(1, k.step());
+  out.f.assign(1, y[3]);
+  out.irregular = false;
+  out.compressed = true;
+  out.merged = static_cast<std::int64_t>(y[0]);
+  out.f_merged = y[2];
+  out.soe.assign(y + 5, y + 5 + k.size());
+}
+
+// evaluate_fast's compressed branch for a window of one step, the tail of a one-step trial
+// ready-made
+double Caputo::old_evaluate(const double* y, double h, double f) const {
+  const SoeKernel& k = *kernel_;
+  const std::size_t n = k.size();
+  const double step = k.step();
+  double tail = k.constant() * (y[2] - y[1]);
+  if (h == step) {
+    tail += y[4];
+  } else if (const double* table = k.decay_table(step, h)) {
+    tail += dot(y + 5, table, n);
+  } else {
+    const double span = h + step;
+    for (std::size_t j = 0; j < n; ++j) tail += y[5 + j] * std::exp(-k.node(j) * span);
+  }
+  double near = 0.0;
+  if (const double* w = k.window_weights(step, h)) {
+    near = (f - y[3]) / h * w[0] + (y[3] - y[2]) / step * w[1];
+  } else {
+    near =
+        detail::l1_sum(1.0 - alpha_, y[2], std::span<const double>(&step, 1), std::span<const double>(y + 3, 1), h, f);
+  }
+  return rg2_ * near + rg1_ * tail;
+}
+
+// fold_old_intervals for the one interval the window holds, and the next tail (dot() fused in,
+// the same partial sums)
+bool Caputo::old_commit(double* y, double h, double f) const {
+  const SoeKernel& k = *kernel_;
+  if (h != k.step()) return false;
+  const std::size_t n = k.size();
+  const double df = y[3] - y[2];
+  const double* e = k.decay_step();
+  const double* g = k.gain_step();
+  const double* d = k.decay_table(h, h);
+  double* v = y + 5;
+  for (std::size_t j = 0; j < n; ++j) v[j] = e[j] * v[j] + g[j] * df;
+  y[4] = dot(v, d, n);
+  y[0] += 1.0;
+  y[2] = y[3];
+  y[3] = f;
+  return true;
 }
 
 void Caputo::commit_fast(History& hist, double h, double f) const {

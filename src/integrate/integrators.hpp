@@ -1,5 +1,5 @@
 #pragma once
-// One file per scheme (ARCHITECTURE.md): each advances the State by one step through the contact
+// One file per scheme (docs/architecture.md): each advances the State by one step through the contact
 // passes of contact/pass.hpp. A failed step throws UnstableError with the State as it was.
 #include "contact/cache.hpp"
 #include "fracdem/model.hpp"

@@ -54,13 +54,6 @@ void own(const detail::Cache& c, const detail::Event& e, double dt, Vec3& moment
   impulse = (F[0] + F[1] * 2.0 + F[2] * 2.0 + F[3]) * (dt / 6.0);
 }
 
-void push(const State& st, std::vector<Vec3>& y, std::int32_t k, const Vec3& d) {
-  const auto& P = st.particles;
-  const std::int32_t i = st.contacts.i[k], j = st.contacts.j[k];
-  y[i] -= d * P.inv_mass[i];
-  if (j >= 0) y[j] += d * P.inv_mass[j];
-}
-
 template <class L>
 void step(const Model& m, State& st, detail::Cache& c) {
   Particles& P = st.particles;
@@ -120,8 +113,8 @@ void step(const Model& m, State& st, detail::Cache& c) {
   for (const auto& e : c.events) {
     Vec3 om, oi;
     own(c, e, dt, om, oi);
-    if (e.kind != detail::Event::Tension) push(st, c.x1, e.k, e.moment - om);  // a release: velocities only
-    push(st, c.v1, e.k, e.impulse - oi);
+    if (e.kind != detail::Event::Tension) contact::push(st, c.x1, e.k, e.moment - om);  // a release: velocities only
+    contact::push(st, c.v1, e.k, e.impulse - oi);
   }
   contact::refresh<L>(m, st, c, c.x1, c.v1, t0);
   double over = 0.0;

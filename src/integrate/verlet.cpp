@@ -20,14 +20,6 @@ Vec3 start_force(const Model& m, const State& st, const detail::Cache& c, const 
   return contact::state_geometry(m, st, c, P.x, P.v, t0, e.k).e * st.contacts.force(e.k);
 }
 
-// apply d to the contact's partners: -d / m_i on i, +d / m_j on j
-void push(const State& st, std::vector<Vec3>& y, std::int32_t k, const Vec3& d) {
-  const auto& P = st.particles;
-  const std::int32_t i = st.contacts.i[k], j = st.contacts.j[k];
-  y[i] -= d * P.inv_mass[i];
-  if (j >= 0) y[j] += d * P.inv_mass[j];
-}
-
 template <class L>
 void step(const Model& m, State& st, detail::Cache& c) {
   Particles& P = st.particles;
@@ -76,7 +68,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   // moment instead (a no-tension release changes velocities only: positions stand)
   for (const auto& e : c.events) {
     if (e.kind == detail::Event::Tension) continue;
-    push(st, c.x1, e.k, e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt));
+    contact::push(st, c.x1, e.k, e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt));
   }
   contact::refresh<L>(m, st, c, c.x1, c.v1, t0);
   double over = 0.0;
@@ -86,7 +78,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   double work = 0.0, wall_work = 0.0;
   for (std::size_t b = 0; b < nb; ++b) work += c.blocks[b].work, wall_work += c.blocks[b].wall_work;
   for (const auto& e : c.events) {
-    push(st, c.v1, e.k, e.impulse - (start_force(m, st, c, e, t0) + c.F[e.k]) * (0.5 * dt));
+    contact::push(st, c.v1, e.k, e.impulse - (start_force(m, st, c, e, t0) + c.F[e.k]) * (0.5 * dt));
     work += e.work, wall_work += e.wall_work;
   }
   contact::resum_own(m, st, c);

@@ -127,6 +127,7 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
   w.vec(st.inserted);
   // contacts by particle pair: a canonical order, whatever their slots
   const auto order = ct.ordered();
+  fractional::History unpacked;
   w.template put<std::uint64_t>(order.size());
   for (const auto k : order) {
     w.put(ct.i[k]), w.put(ct.j[k]), w.put(ct.rec[k].status), w.put(ct.rec[k].law), w.put(ct.rec[k].coef[0]),
@@ -137,14 +138,17 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
     const bool peak = m.interactions[ct.rec[k].law].kind == laws::Kind::WaltonBraun;
     for (int q = 0; q < ct.state_size; ++q)
       w.put(peak && q == 0 ? std::max(ct.state(k)[0], ct.overlap(k)) : ct.state(k)[q]);
-    // the history: 0 none, 1 a History, 2 a young slot (its intervals, first length, f0 and values)
-    w.template put<std::uint8_t>(ct.has_young(k) ? 2 : ct.rec[k].history >= 0 ? 1 : 0);
-    if (ct.has_young(k)) {
+    // the history: 0 none, 1 a History (an old slot is written as the History it packs), 2 a young
+    // slot (its intervals, first length, f0 and values)
+    const Memory where = ct.memory_kind(k);
+    w.template put<std::uint8_t>(where == Memory::Young ? 2 : where == Memory::None ? 0 : 1);
+    if (where == Memory::Young) {
       const double* y = ct.young_of(k);
       const auto mi = static_cast<std::size_t>(y[0]);
       for (std::size_t q = 0; q < 3 + mi; ++q) w.put(y[q]);
-    } else if (ct.rec[k].history >= 0) {
-      const auto& h = ct.histories[ct.rec[k].history];
+    } else if (where != Memory::None) {
+      if (where == Memory::Old) m.interactions[ct.rec[k].law].caputo->old_unpack(ct.old_of(k), unpacked);
+      const auto& h = where == Memory::Old ? unpacked : ct.history_of(k);
       w.put(h.f0), w.vec(h.h), w.vec(h.f), w.template put<std::uint8_t>(h.compressed),
           w.template put<std::uint8_t>(h.irregular), w.put(h.merged), w.put(h.f_merged), w.vec(h.soe);
     }
@@ -243,7 +247,10 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
   Contacts& ct = st.contacts;
   ct.state_size = m.contact_state_size;
   for (const auto& in : m.interactions)
-    if (in.caputo) ct.young_stride = std::max(ct.young_stride, in.caputo->young_stride());
+    if (in.caputo) {
+      ct.young_stride = std::max(ct.young_stride, in.caputo->young_stride());
+      ct.old_stride = std::max(ct.old_stride, in.caputo->old_stride());
+    }
   const auto nc = r.get<std::uint64_t>();
   if (nc > (r.end - r.pos) / 16) r.fail("contact count");
   ct.reserve(nc);
@@ -281,9 +288,14 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
       h.irregular = r.get<std::uint8_t>() != 0;
       h.merged = r.get<std::int64_t>(), h.f_merged = r.get<double>(), h.soe = r.vec<double>();
       if (h.h.size() != h.f.size()) r.fail("a history's intervals and values differ in number");
-      const auto* kernel = m.interactions[law].caputo->kernel();
-      if (h.compressed && (!kernel || h.soe.size() != kernel->size()))
+      const fractional::Caputo& op = *m.interactions[law].caputo;
+      if (h.compressed && (!op.kernel() || h.soe.size() != op.kernel()->size()))
         r.fail("a fast history does not fit this model's kernel");
+      if (op.packable(h)) {  // where the engine keeps it (the same sums)
+        const std::size_t slot = ct.memory_slot(k);
+        op.old_pack(h, ct.attach_old(k));
+        ct.free_histories.push_back(static_cast<std::int32_t>(slot));
+      }
     }
   }
   const auto ne = r.get<std::uint64_t>();

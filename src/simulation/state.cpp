@@ -57,7 +57,10 @@ Compiled compile(const Spec& spec) {
   s.time = m.start_time;
   s.contacts.state_size = m.contact_state_size;
   for (const auto& in : m.interactions)
-    if (in.caputo) s.contacts.young_stride = std::max(s.contacts.young_stride, in.caputo->young_stride());
+    if (in.caputo) {
+      s.contacts.young_stride = std::max(s.contacts.young_stride, in.caputo->young_stride());
+      s.contacts.old_stride = std::max(s.contacts.old_stride, in.caputo->old_stride());
+    }
   s.inserted.assign(m.inserters.size(), 0);
   s.reindex();
   contact::external_forces(m, s, s.time, s.particles.f);

@@ -155,6 +155,53 @@ TEST(Caputo, FastIsDirectL1BeforeItSwitches) {
   std::printf("fast scheme before compressing: max |D - D_L1| / L1[|df|] = %.1e\n", worst);
 }
 
+// Once compressed on the engine's grid, a fast history lives in an old slot: the same sums as the
+// History it was packed from, to the bit, for every trial increment, over thousands of steps; an
+// irregular interval is refused (the engine then goes back to the History).
+TEST(Caputo, OldSlotsAreTheCompressedHistoryToTheBit) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double dt = 1e-3;
+  for (double a : {0.0, 0.05, 0.5, 0.95, 1.0}) {
+    const Caputo op(a, Scheme::Fast, FastOptions{.step = dt});
+    History hist;
+    op.begin(hist, 0.0);
+    double f = 0.0;
+    for (std::int64_t m = 0; m <= op.switch_after(); ++m) {
+      EXPECT_FALSE(op.packable(hist));
+      f += u(rng) * dt;
+      op.commit(hist, m == 0 ? 0.41 * dt : dt, f);
+    }
+    ASSERT_TRUE(op.packable(hist)) << "a = " << a;
+    std::vector<double> y(op.old_stride());
+    op.old_pack(hist, y.data());
+    for (int n = 0; n < 3000; ++n) {
+      for (double trial : {dt, 0.5 * dt, 0.37 * dt, 1e-5 * dt}) {
+        const double ft = f + u(rng) * trial;
+        ASSERT_EQ(op.old_evaluate(y.data(), trial, ft), op.evaluate(hist, trial, ft))
+            << "a = " << a << " step " << n << " trial " << trial / dt << " dt";
+      }
+      f += u(rng) * dt;
+      ASSERT_TRUE(op.old_commit(y.data(), dt, f));
+      op.commit(hist, dt, f);
+    }
+    const std::vector<double> before = y;
+    EXPECT_FALSE(op.old_commit(y.data(), 0.5 * dt, f));
+    EXPECT_TRUE(y == before);
+    History back;
+    op.old_unpack(y.data(), back);
+    EXPECT_EQ(back.f0, hist.f0);
+    EXPECT_EQ(back.h, hist.h);
+    EXPECT_EQ(back.f, hist.f);
+    EXPECT_EQ(back.merged, hist.merged);
+    EXPECT_EQ(back.f_merged, hist.f_merged);
+    EXPECT_EQ(back.soe, hist.soe);
+    EXPECT_TRUE(back.compressed);
+    op.commit(hist, 0.5 * dt, f);  // an irregular interval: a History from now on
+    EXPECT_FALSE(op.packable(hist));
+  }
+}
+
 TEST(Caputo, SchemeNamesRoundTrip) {
   for (Scheme s : kSchemes) EXPECT_EQ(parse_scheme(to_string(s)), s);
   EXPECT_FALSE(parse_scheme("direct").has_value());

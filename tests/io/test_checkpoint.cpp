@@ -38,7 +38,8 @@ TEST(Checkpoint, RoundTripIsExactAndResumesBitForBit) {
   State a = c.state;
   for (int n = 0; n < 3000; ++n) step(c.model, a);
   ASSERT_EQ(a.contacts.size(), 2u);
-  ASSERT_TRUE(a.contacts.histories[0].compressed);  // the fast history is active
+  for (const auto k : a.contacts.ordered())  // both fast histories compressed, in old slots
+    ASSERT_TRUE(a.contacts.has_old(k));
   Checkpoint ck{a, {}, 0.0};
   ck.output.frames = 3, ck.output.frame_times = {0.0, 1e-3, 2e-3}, ck.output.contacts = 123;
   const std::string bytes = encode_checkpoint(c.model, ck);
