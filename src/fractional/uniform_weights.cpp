@@ -101,8 +101,9 @@ double UniformWeights::sum(std::int64_t m, double h0, double f0, const double* f
 #pragma omp simd reduction(+ : acc)
     for (std::int64_t l = 1; l < m; ++l) acc += (fs[l] - fs[l - 1]) * w[-l];
     s = (f - fm) * (whole ? 1.0 : half_pow_) + acc;
-    const double g = whole ? first(g1_, g1_terms_, m, theta)
-                           : (m >= 2 ? first(gh_, gh_terms_, m, theta) : exact_first(m - 0.5, theta));
+    const double g =
+        whole ? first(g1_, g1_terms_, m, theta)
+              : (m >= 2 ? first(gh_, gh_terms_, m, theta) : exact_first(static_cast<double>(m) - 0.5, theta));
     return s + df(0) * g;
   }
   // any other increment: the newest two intervals and the first exactly, the rest interpolated
