@@ -1,5 +1,5 @@
 // The fractional engine on a real case: the overlap history of a particle hitting a wall under the
-// fractional law (MODEL.md section 6), whose Caputo derivative is known in closed form:
+// fractional law (docs/model.md, "The exact solution"), whose Caputo derivative is known in closed form:
 //   delta(t)     = v0 t E_{2-a,2}(-lambda t^(2-a)),
 //   D^a delta(t) = v0 t^(1-a) E_{2-a,2-a}(-lambda t^(2-a)),   lambda = c^a k^(1-a) / m.
 // Each scheme differentiates the sampled history on a grid whose first interval is partial (the

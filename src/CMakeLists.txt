@@ -1,4 +1,4 @@
-# The fracdem library: everything but the CLI. Sources are listed by folder (ARCHITECTURE.md), each
+# The fracdem library: everything but the CLI. Sources are listed by folder (docs/architecture.md), each
 # folder depending only on the ones above it: core, fractional, model, neighbor, contact,
 # integrate, simulation, io.
 add_library(fracdem STATIC

@@ -1,4 +1,4 @@
-// fracdem: the command-line interface (INTERFACE.md). Exit codes: 0 ok, 1 anything else, 2 bad
+// fracdem: the command-line interface (docs/scenario.md). Exit codes: 0 ok, 1 anything else, 2 bad
 // input (scenario, checkpoint or arguments), 3 the simulation became unstable, 130 interrupted.
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-# The paper's Fig. 2 (MODEL.md section 7): four identical particles stacked above a bottom plate,
+# The paper's Fig. 2 (docs/model.md, "The paper's Fig. 2"): four identical particles stacked above a bottom plate,
 # all moving towards it at 0.21 m/s; gaps of 4e-4 m between neighbours, 0.029 m to the plate;
 # no gravity; k and c from a contact time of 1e-4 s and a restitution of 0.9.
 # The same stack at alpha = 0.89: the particles cluster and stay on the plate.

@@ -1,5 +1,5 @@
 #pragma once
-// Contact laws as small value types (ARCHITECTURE.md): what a contact pair's normal force is made
+// Contact laws as small value types (docs/architecture.md): what a contact pair's normal force is made
 // of, with coefficients already resolved for that pair. Physics only: no validation, no I/O.
 // P is the repulsive magnitude along the normal (negative = attraction); delta the overlap, m;
 // rate its time derivative, m/s. Each law declares the per-contact state it needs (kStateSize

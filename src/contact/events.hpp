@@ -1,5 +1,5 @@
 #pragma once
-// Contact events on the integrator's path (MODEL.md section 4; the paper's Definitions 1-3 and
+// Contact events on the integrator's path (docs/model.md, "Contacts: begin, end"; the paper's Definitions 1-3 and
 // Algorithm 1): each begin, end, re-touch and no-tension release is located inside the step to
 // the event tolerance, and the event contact's force is integrated over the part of the step it
 // really acts (4-point Gauss-Legendre on the path), so that the integrator's own samples of that

@@ -144,7 +144,7 @@ template <class L>
       }
       return f;
     }
-    // MODEL.md section 6: no tension, the contact ends where P reaches zero
+    // docs/model.md, "Contacts: begin, end": no tension, the contact ends where P reaches zero
     detail::Event e;
     e.k = static_cast<std::int32_t>(k), e.kind = detail::Event::Tension, e.active0 = true, e.work = P;
     out.events.push_back(e);

@@ -1,6 +1,6 @@
 #pragma once
 // The Caputo derivative D^a f of a contact's overlap on its own local, non-uniform time grid
-// (MODEL.md section 3, eq. 7-11 of the paper), 0 <= a <= 1:
+// (docs/model.md, "The Caputo derivative on a contact's grid"; eq. 7-11 of the paper), 0 <= a <= 1:
 //   D^a f(t) = 1/Gamma(1-a) int_{t*}^t f'(s) (t-s)^(-a) ds,
 // so D^0 f = f - f(t*) and D^1 f = f'. One Caputo object serves every contact of one law; the
 // per-contact memory is a History (history.hpp) owned by the contact table.

@@ -1,6 +1,6 @@
 #pragma once
 // The two-parameter Mittag-Leffler function, the kernel of the fractional law's exact solutions
-// (MODEL.md section 6) and of `fracdem calibrate`.
+// (docs/model.md, "The exact solution") and of `fracdem calibrate`.
 
 namespace fracdem::fractional {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Sum-of-exponentials approximation of the Caputo kernel t^(-a) on [delta, T] (MODEL.md section 3):
+// Sum-of-exponentials approximation of the Caputo kernel t^(-a) on [delta, T] (docs/model.md, "The fast history"):
 //   t^(-a) ~ w_c + sum_j w_j exp(-s_j t),  relative error <= max_relative_error() on [delta, T].
 #include <cstddef>
 #include <vector>

@@ -1,9 +1,8 @@
 // Classical Runge-Kutta (the paper's choice) for x'' = F(x, x', t) / m. Each stage evaluates the
 // fractional term from the committed history plus the stage's provisional newest interval
-// (MODEL.md section 5); histories are committed once, at the step's end. Stages see the contacts
-// touching at t0; contacts that begin inside the step enter through the event correction. The
-// path inside the step, for event location, is the cubic Hermite interpolant of (x0, v0) and
-// (x1, v1).
+// (docs/model.md, "Integrators, and the default"); histories are committed once, at the step's end. Stages see the
+// contacts touching at t0; contacts that begin inside the step enter through the event correction. The path inside the
+// step, for event location, is the cubic Hermite interpolant of (x0, v0) and (x1, v1).
 #include "contact/events.hpp"
 #include "contact/pass.hpp"
 #include "integrate/integrators.hpp"

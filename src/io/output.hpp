@@ -1,5 +1,5 @@
 #pragma once
-// The output directory (INTERFACE.md): trajectory.csv, contacts.csv, energy.csv, clusters.csv,
+// The output directory (docs/scenario.md): trajectory.csv, contacts.csv, energy.csv, clusters.csv,
 // frames.pvd + vtk/frame_NNNNNN.vtp. Every file is complete and parseable at any moment: CSV
 // records go out a frame at a time in one write, VTK frames and the collection by rename.
 #include <chrono>

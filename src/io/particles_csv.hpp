@@ -1,5 +1,5 @@
 #pragma once
-// Particles from a CSV file (INTERFACE.md): a header naming the columns radius, mass, x[, y[, z]],
+// Particles from a CSV file (docs/scenario.md): a header naming the columns radius, mass, x[, y[, z]],
 // vx[, vy[, vz]] (one per dimension) and optionally material, in any order; one particle a row.
 #include <string>
 #include <vector>

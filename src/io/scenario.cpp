@@ -1,4 +1,4 @@
-// The scenario schema (INTERFACE.md; every key in docs/scenario.md). Every problem is collected
+// The scenario schema (docs/scenario.md; every key in docs/scenario.md). Every problem is collected
 // with its file position; an unknown key is an error that names the nearest valid key.
 #include "io/scenario.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// A scenario file (INTERFACE.md): YAML -> Spec plus the run's end and its outputs. Every problem
+// A scenario file (docs/scenario.md): YAML -> Spec plus the run's end and its outputs. Every problem
 // is collected in one pass as FILE:LINE:COL; an unknown key names the nearest valid one.
 #include <map>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
-// Spec -> Model and the initial particles, validating everything first (ARCHITECTURE.md habit 7:
-// errors are values at the boundary). Every problem is collected; nothing is built from a broken
+// Spec -> Model and the initial particles, validating everything first
+// (errors are values at the boundary). Every problem is collected; nothing is built from a broken
 // Spec. simulation/ turns the result into the initial State (forces at the start).
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Calibration of the fractional law through its exact binary-contact solution (MODEL.md section 6):
+// Calibration of the fractional law through its exact binary-contact solution (docs/model.md, "The exact solution"):
 // with lambda = K / m_eff, K = c^a k^(1-a), a contact lasts tau0(a) lambda^(-1/(2-a)) and returns
 // e(a) = -E_{2-a,1}(-tau0^(2-a)), where tau0(a) is the first positive zero of
 // x E_{2-a,2}(-x^(2-a)). The restitution depends on a alone; past a ~ 0.4 there is no zero and the

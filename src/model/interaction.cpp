@@ -1,4 +1,5 @@
-// Law coefficients from what the user gave, and the contact times they imply (MODEL.md section 2).
+// Law coefficients from what the user gave, and the contact times they imply (docs/model.md, "k and c from a contact
+// time and a restitution").
 #include <cmath>
 #include <numbers>
 
@@ -88,7 +89,7 @@ double Interaction::implied_contact_time(double m_eff, double speed) const {
   switch (kind) {
     case laws::Kind::Fractional: {
       // pi (m/K)^(1/(2-a)) is the exact duration at a = 0; for a > 0 contacts last longer
-      // (MODEL.md section 6: tau0(a) >= pi), so this is the shortest time scale of the law
+      // (docs/model.md, "The exact solution": tau0(a) >= pi), so this is the shortest time scale of the law
       return kPi * std::pow(m_eff / co[0], 1.0 / (2.0 - alpha));
     }
     case laws::Kind::SpringDashpot: {

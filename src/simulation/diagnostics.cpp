@@ -1,4 +1,4 @@
-// Energy, momentum, contacts and clusters (MODEL.md section 6: kinetic energy + work of contact
+// Energy, momentum, contacts and clusters (docs/model.md, "Energy": kinetic energy + work of contact
 // forces - work of external forces is conserved to the integrator's accuracy; particles that enter
 // or leave bring or take their kinetic energy).
 #include <algorithm>

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""End-to-end tests of the fracdem command line (INTERFACE.md), run by ctest one case at a time:
+"""End-to-end tests of the fracdem command line (docs/scenario.md), run by ctest one case at a time:
 
     test_cli.py CASE --fracdem BUILD/bin/fracdem --root SOURCE_DIR
 

@@ -1,4 +1,4 @@
-// Measured convergence orders of the three schemes at t = 1 (MODEL.md section 3).
+// Measured convergence orders of the three schemes at t = 1 (docs/model.md, "Schemes and their orders").
 // Expected, for f smooth on (0, 1] with f ~ t^p at t* = 0 (derivation in docs/model.md):
 //   L1 and fast: 2 - a (p = 1 is exact);
 //   linear:      min(3 - a, p + 1) (p = 1 and p = 2 are exact: f' is then linear).

@@ -1,4 +1,4 @@
-// The fast scheme against direct L1 on the same grid over 10^6 steps (MODEL.md section 3).
+// The fast scheme against direct L1 on the same grid over 10^6 steps (docs/model.md, "Schemes and their orders").
 // Bound (caputo_fast.cpp): |D_fast - D_L1| <= eps_K * L1[g], where g is the total variation of f
 // (g' = |f'|), so L1[g] = 1/Gamma(1-a) sum_l |q_l| int (t-s)^(-a) ds: the error is relative to the
 // size of the history's contributions, whatever their signs.

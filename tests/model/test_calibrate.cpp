@@ -1,5 +1,5 @@
-// Calibration through the exact solution: MODEL.md's table, and simulated collisions with the
-// returned parameters.
+// Calibration through the exact solution: the figures of docs/model.md, "Calibration", and
+// simulated collisions with the returned parameters.
 #include "model/calibrate.hpp"
 
 #include <gtest/gtest.h>
@@ -39,7 +39,7 @@ TEST(Calibrate, TargetsFixAlphaAndK) {
     EXPECT_NEAR(q.restitution, e, 1e-10);
     EXPECT_NEAR(*q.contact_time, 1e-4, 1e-13);
   }
-  // with the spring-dashpot k, c for (t_c, e) the contact lasts longer: MODEL.md's 1.09, 1.16, 1.26
+  // with the spring-dashpot k, c for (t_c, e) the contact lasts longer: docs/model.md's 1.094, 1.155, 1.261
   for (auto [e, ratio] : {std::pair{0.9, 1.09}, {0.8, 1.16}, {0.5, 1.26}}) {
     const auto p = calibrate_fractional(e, 1e-4, m);
     const double pi = std::numbers::pi, le = std::log(e);

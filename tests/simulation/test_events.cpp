@@ -47,7 +47,7 @@ TEST(Events, NoChatterWhenTheGapStaysBelowEps) {
 }
 
 Spec fig2_stack(double alpha) {
-  // MODEL.md section 7: four particles falling onto the plate, gaps 4e-4 m, plate gap 0.029 m
+  // docs/model.md, "The paper's Fig. 2": four particles falling onto the plate, gaps 4e-4 m, plate gap 0.029 m
   Spec s;
   s.dimension = 1;
   s.step = 2e-6;

@@ -63,7 +63,7 @@ TEST(External, SinusoidalBodyForce) {
   EXPECT_NEAR(std::log2(errors[0] / errors[1]), 2.0, 0.1);
 }
 
-// Creep (MODEL.md section 6): a particle set on the plate under gravity, fractional law. With
+// Creep (docs/model.md, "The exact solution"): a particle set on the plate under gravity, fractional law. With
 // delta(0) = delta'(0) = 0 and the load m g, m delta'' = m g - K D^a delta has the exact solution
 //   delta(t) = g t^2 E_{2-a,3}(-lambda t^(2-a)) -> m g t^a / (K Gamma(1+a)),
 // no static equilibrium: the overlap keeps growing.

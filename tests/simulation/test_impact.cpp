@@ -1,5 +1,5 @@
 // Acceptance: a particle hitting a wall, and two particles head-on, under the fractional law,
-// against the exact Mittag-Leffler solution (MODEL.md section 6), for both integrators and the
+// against the exact Mittag-Leffler solution (docs/model.md, "The exact solution"), for both integrators and the
 // fast and direct histories; the contact begins inside a step. dt = t_c / 100 with t_c = 1e-4 s,
 // the contact time from which k and c follow (the paper's Fig. 2 parameters).
 #include <gtest/gtest.h>
@@ -131,7 +131,7 @@ TEST(Impact, PermanentCohesionAtAlpha06) {
   }
 }
 
-// No tension (MODEL.md section 6): the contact also ends where P reaches zero. On a wall,
+// No tension (docs/model.md, "The exact solution"): the contact also ends where P reaches zero. On a wall,
 // P = -m delta'', and delta'' = -v0 lambda t^(a'-1) E_{a',a'}(-lambda t^a') (a' = 2 - a), so the
 // force vanishes at the first zero t_p of E_{a',a'}; the particle then leaves at -delta'(t_p).
 TEST(Impact, NoTensionEndsWhereTheForceVanishes) {

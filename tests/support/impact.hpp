@@ -1,6 +1,6 @@
 #pragma once
 // One particle hitting a wall (or two particles head-on) under the fractional law, against the
-// exact solution of MODEL.md section 6:
+// exact solution of docs/model.md, "The exact solution":
 //   delta(tau) = v0 tau E_{2-a,2}(-lambda tau^(2-a)),  delta'(tau) = v0 E_{2-a,1}(-lambda tau^(2-a)).
 #include <cmath>
 #include <optional>
