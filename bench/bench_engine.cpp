@@ -34,7 +34,7 @@ void BM_WallImpactAccuracy(benchmark::State& state) {
   s.contact.damping = c;
   s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
   const double gap = kSpeed * dt * 10.37;
-  s.particles.push_back({kRadius, kMass, "grain", {kRadius + gap, 0, 0}, {-kSpeed, 0, 0}});
+  s.particles.push_back({kRadius, kMass, "grain", {kRadius + gap, 0, 0}, {-kSpeed, 0, 0}, {}, std::nullopt});
   const Compiled comp = compile(s);
   std::vector<std::pair<double, double>> samples;  // (time, overlap), analysed after timing
   samples.reserve(1 << 16);
@@ -86,8 +86,13 @@ void BM_CohesiveBox2D(benchmark::State& state) {
   std::uniform_real_distribution<double> u(-0.2, 0.2);
   for (int i = 0; i < 25; ++i)
     for (int j = 0; j < 20; ++j)
-      s.particles.push_back(
-          {kRadius, kMass, "grain", {0.004 + 0.0038 * i, 0.004 + 0.0046 * j, 0}, {u(rng), u(rng), 0}});
+      s.particles.push_back({kRadius,
+                             kMass,
+                             "grain",
+                             {0.004 + 0.0038 * i, 0.004 + 0.0046 * j, 0},
+                             {u(rng), u(rng), 0},
+                             {},
+                             std::nullopt});
   const Compiled comp = compile(s);
   if (!comp.ok()) {
     state.SkipWithError(comp.problems[0].what.c_str());

@@ -20,7 +20,8 @@ int main() {
   s.contact.restitution = 0.9;
   s.walls.push_back({"floor", {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, std::nullopt});
   for (int i = 0; i < 3; ++i)
-    s.particles.push_back({1.4e-3, 1.35e-5, "grain", {0.004 * i, 0.002 + 0.001 * i, 0.0}, {0.0, -0.2, 0.0}});
+    s.particles.push_back(
+        {1.4e-3, 1.35e-5, "grain", {0.004 * i, 0.002 + 0.001 * i, 0.0}, {0.0, -0.2, 0.0}, {}, std::nullopt});
   Compiled c = compile(s);
   if (!c.ok()) {
     for (const auto& p : c.problems) std::fprintf(stderr, "%s: %s\n", p.where.c_str(), p.what.c_str());

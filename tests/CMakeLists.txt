@@ -26,6 +26,7 @@ fracdem_test(test_simulation
   simulation/test_threads.cpp
   simulation/test_population.cpp
   simulation/test_step.cpp
+  simulation/test_friction.cpp
 )
 
 # heap allocations are counted by replacing operator new: its own executable

@@ -4,8 +4,11 @@
 // P is the repulsive magnitude along the normal (negative = attraction); delta the overlap, m;
 // rate its time derivative, m/s. Each law declares the per-contact state it needs (kStateSize
 // doubles, kept by the contact table, Contacts::law_state): the laws hold none themselves.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+
+#include "fracdem/vec.hpp"
 
 namespace fracdem::laws {
 
@@ -53,9 +56,54 @@ struct WaltonBraun {
   // the peak itself is max(peak, delta): reloading follows the unloading line back up to it
 };
 
-/// The most per-contact state any law may declare, in doubles (the contact table moves states of
-/// this size without allocating).
-constexpr int kMaxStateSize = 8;
+/// Tangential friction beside any normal law (Cundall & Strack): a linear spring on the
+/// tangential displacement xi of the contact point (kept by the engine in the current tangent
+/// plane), a dashpot on the slip velocity, and Coulomb's limit |F| <= mu max(P, 0) (an attractive
+/// P holds nothing). F is the force on the contact's partner; vt the partner's slip velocity
+/// relative to particle i at the contact point.
+struct Tangential {
+  double mu;  // Coulomb coefficient
+  double kt;  // N/m, at this overlap (Hertz: the Mindlin no-slip stiffness)
+  double gt;  // N s/m
+  /// The force from spring xi; where it slips, xi becomes the spring that gives the limit force.
+  Vec3 force(Vec3& xi, const Vec3& vt, double P) const {
+    Vec3 F = xi * (-kt) - vt * gt;
+    const double limit = mu * std::max(P, 0.0), f2 = dot(F, F);
+    if (f2 > limit * limit) {
+      F *= limit / std::sqrt(f2);
+      xi = (F + vt * gt) * (-1.0 / kt);
+    }
+    return F;
+  }
+};
+
+/// Rolling resistance, elastic-plastic (LIGGGHTS's epsd2, MercuryDPM): a spring on the relative
+/// rolling angle theta (the integral of w_i - w_j in the tangent plane), limited to
+/// mu_r R_eff max(P, 0). The torque is the one on particle i (the partner takes minus it).
+struct Rolling {
+  double mu_r;   // rolling friction coefficient
+  double kr;     // N m / rad, 2.25 k_n mu_r^2 R_eff^2 (k_n the normal stiffness)
+  double r_eff;  // m
+  Vec3 torque(Vec3& theta, double P) const {
+    Vec3 M = theta * (-kr);
+    const double limit = mu_r * r_eff * std::max(P, 0.0), m2 = dot(M, M);
+    if (m2 > limit * limit) {
+      M *= limit / std::sqrt(m2);
+      theta = M * (-1.0 / kr);
+    }
+    return M;
+  }
+};
+
+/// Doubles of per-contact state friction adds (after the law's own): the tangential spring xi
+/// (3), the rolling angle theta (3), the pair's kt and kr, and the committed tangential force
+/// and rolling torque (3 + 3, for the work).
+constexpr int kFrictionStateSize = 14;
+enum FrictionSlot : int { kXi = 0, kTheta = 3, kKt = 6, kKr = 7, kFt = 8, kMr = 11 };
+
+/// The most per-contact state any law may declare, with friction, in doubles (the contact table
+/// moves states of this size without allocating).
+constexpr int kMaxStateSize = 16;
 
 /// The per-contact state a law of kind k needs, in doubles.
 constexpr int state_size(Kind k) {

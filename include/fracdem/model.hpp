@@ -48,6 +48,11 @@ struct LawSpec {
   std::optional<fractional::Scheme> history;
   std::optional<double> history_tolerance;
   std::optional<bool> no_tension;  // the contact also ends when P reaches zero
+  // friction (beside any normal law): absent or 0 everywhere, particles do not rotate
+  std::optional<double> friction;              // Coulomb mu
+  std::optional<double> tangential_stiffness;  // kt, N/m (Hertz: N/m^1.5, k_t = kt sqrt(delta))
+  std::optional<double> tangential_damping;    // N s/m
+  std::optional<double> rolling_friction;      // mu_r: |rolling torque| <= mu_r R_eff P
 
   /// Fields set here win; the others come from `base`.
   LawSpec merged_over(const LawSpec& base) const;
@@ -79,7 +84,9 @@ struct ParticleSpec {
   double radius = 0.0;         // m
   std::optional<double> mass;  // kg; or from the material's density
   std::string material = "default";
-  Vec3 position, velocity;  // m, m/s
+  Vec3 position, velocity;        // m, m/s
+  Vec3 angular_velocity;          // rad/s (2-D: about z only)
+  std::optional<double> inertia;  // kg m^2; default a solid sphere's 2/5 m r^2 (2-D: a disc's m r^2 / 2)
 };
 
 struct InteractionSpec {
@@ -147,6 +154,9 @@ struct Interaction {
   double stiffness = 0.0, damping = 0.0, unloading_stiffness = 0.0;
   double contact_time = 0.0, restitution = 1.0;
   bool no_tension = false;
+  double friction = 0.0, rolling_friction = 0.0;     // mu, mu_r
+  double tangential_stiffness = 0.0;                 // given kt; 0: the default (friction_stiffness)
+  double tangential_damping = 0.0;                   // N s/m
   std::shared_ptr<const fractional::Caputo> caputo;  // fractional only
 
   /// The law's two coefficients for a pair of effective mass m_eff (kg):
@@ -158,6 +168,11 @@ struct Interaction {
   /// The contact time these parameters imply for m_eff, s (the scale a step is judged by);
   /// `speed` is the impact speed, used by Hertz only.
   double implied_contact_time(double m_eff, double speed) const;
+  /// The pair's tangential and rolling stiffness {kt, kr} (Hertz: their coefficients of
+  /// sqrt(delta)): kt as given, or 2/7 of the normal stiffness (Hertz: Mindlin's 8 G* a for
+  /// Poisson's ratio 0.3); kr = 2.25 k_n mu_r^2 R_eff^2 (epsd2).
+  std::array<double, 2> friction_stiffness(double m_eff, double r_eff) const;
+  bool has_friction() const { return friction > 0.0 || rolling_friction > 0.0; }
 
  private:
   std::array<double, 2> formula(double m_eff) const;
@@ -227,7 +242,10 @@ struct Model {
   double start_time = 0.0;
   std::vector<Inserter> inserters;
   std::vector<Remover> removers;
-  int contact_state_size = 0;          // doubles of law state per contact: the largest a law declares
+  int contact_state_size = 0;          // doubles of law state per contact: the largest a law declares,
+                                       // plus laws::kFrictionStateSize where particles rotate
+  bool rotation = false;               // some interaction has friction: particles carry angular velocity
+  int friction_offset = 0;             // where the friction state starts in a contact's state
   std::uint64_t particles_digest = 0;  // of the initial particles (checkpoints belong to one set)
   // execution, not physics: results are the same bits for every value of threads; sort_every
   // changes the order of sums, not the physics (neither is in the fingerprint)

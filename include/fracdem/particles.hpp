@@ -18,14 +18,25 @@ struct Particles {
   std::vector<double> inv_mass;        // 1/kg
   std::vector<std::int32_t> material;  // index into Model::material_names
   std::vector<std::int64_t> id;        // stable id
+  // rotation, where the model has friction (Model::rotation); otherwise these stay empty
+  bool rotating = false;
+  std::vector<Vec3> w;              // angular velocity, rad/s (2-D: about z)
+  std::vector<Vec3> torque;         // total torque at the State's time, N m
+  std::vector<double> inv_inertia;  // 1/(kg m^2)
 
   std::size_t size() const { return x.size(); }
+  /// Kinetic energy of particle i, translation and rotation, J.
+  double kinetic(std::size_t i) const {
+    const double e = 0.5 * mass[i] * dot(v[i], v[i]);
+    return rotating && inv_inertia[i] > 0.0 ? e + 0.5 * dot(w[i], w[i]) / inv_inertia[i] : e;
+  }
   /// Append one particle (every field); returns its index.
   std::int32_t push_back(const Vec3& position, const Vec3& velocity, double r, double m, std::int32_t mat,
                          std::int64_t particle_id) {
     x.push_back(position), v.push_back(velocity), f.push_back(Vec3{});
     radius.push_back(r), mass.push_back(m), inv_mass.push_back(1.0 / m);
     material.push_back(mat), id.push_back(particle_id);
+    if (rotating) w.push_back(Vec3{}), torque.push_back(Vec3{}), inv_inertia.push_back(0.0);  // set by the caller
     return static_cast<std::int32_t>(x.size()) - 1;
   }
   /// Apply a permutation: the particle now at index k was at index from[k] (every field).

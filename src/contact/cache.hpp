@@ -60,6 +60,12 @@ struct Block {
   }
 };
 
+/// A contact's friction at the step's end (contact/friction.hpp): the tangential force on the
+/// partner, the torques on i and on the partner, the springs to commit and the rolling torque on i.
+struct Tangent {
+  Vec3 F, Ti, Tj, xi, theta, M;
+};
+
 struct Cache {
   bool ready = false;  // box, list and wall slots describe the State
   neighbor::Box box;
@@ -71,8 +77,12 @@ struct Cache {
   // the step's end: positions, velocities (Verlet: the half-step velocity until the last kick),
   // forces; external forces at its start and end
   std::vector<Vec3> x1, v1, f1, fe0, fe1;
-  std::vector<Vec3> F;                 // per contact slot: P e at the step's end (the force on the partner)
-  std::vector<Vec3> own;               // per particle: the force on it of its own contacts (upper slots, walls)
+  std::vector<Vec3> F;    // per contact slot: P e at the step's end (the force on the partner)
+  std::vector<Vec3> own;  // per particle: the force on it of its own contacts (upper slots, walls)
+  // rotation: angular velocities (Verlet: the half step's until the last kick), torques at the
+  // step's end, each particle's own contacts' torque on it, each contact's friction
+  std::vector<Vec3> w1, t1, own_t;
+  std::vector<Tangent> tangent;
   std::vector<std::uint8_t> row_mark;  // per particle: its own sum is to be formed again
   std::vector<std::int32_t> rows;
   std::vector<Block> blocks;

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "contact/cache.hpp"
+#include "contact/friction.hpp"
 #include "contact/geometry.hpp"
 #include "contact/law.hpp"
 #include "core/parallel.hpp"
@@ -168,7 +169,14 @@ template <class L>
 /// The fused pass at the step's end: positions x1, rate velocities vr (Verlet: the half-step
 /// velocity, as in LAMMPS), time t0 + dt. Each particle's row of upper slots and its walls; its
 /// own contacts' force on it goes to c.own.
-template <class L>
+/// Whether contact k, given its end state, acts on at the step's end (not an event, not released).
+inline bool acts_on(const ContactRecord& r, double overlap, int q) {
+  return r.status == ContactStatus::Touching && overlap > 0.0 && !(r.force[q] <= 0.0 && r.no_tension);
+}
+
+/// Rot: particles rotate (angular velocities c.w1 at the rate's time): friction and torques too,
+/// the torques of i's own contacts into c.own_t.
+template <class L, bool Rot = false>
 void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x1, const std::vector<Vec3>& vr,
               double t0, bool trapezoid) {
   const Particles& P = st.particles;
@@ -179,7 +187,12 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
   if (c.blocks.size() < nb) c.blocks.resize(nb);
   if (c.F.size() < ct.capacity()) c.F.resize(ct.capacity());
   c.own.resize(n);
+  if constexpr (Rot) {
+    c.own_t.resize(n);
+    if (c.tangent.size() < ct.capacity()) c.tangent.resize(ct.capacity());
+  }
   const Params pr = Params::of(m, ct, t0, trapezoid);
+  const int q = 1 - pr.p;
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     detail::Block& out = c.blocks[b];
     out.clear();
@@ -195,7 +208,20 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
     for (std::size_t i = b * kRowsPerBlock; i < end; ++i) {
       const Vec3 xi = x[i], vi = v[i];
       const double ri = radius[i];
-      Vec3 own;  // the force of i's own contacts on it (-P e), in row order
+      Vec3 own;    // the force of i's own contacts on it (-P e), in row order
+      Vec3 own_t;  // their torque on it (Rot)
+      // friction of contact k (acting on at the step's end) from its end state g
+      const auto friction = [&](std::int32_t k, const Geometry& g, const Partners& pp) {
+        detail::Tangent& tg = c.tangent[k];
+        if (!acts_on(ct.rec[k], g.overlap, q)) {
+          tg = detail::Tangent{};
+          return;
+        }
+        const double w = tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, pr.dt, tg);
+        if (trapezoid) out.work += w;
+        own -= tg.F;
+        own_t += tg.Ti;
+      };
       for (std::int32_t s = c.list.row_upper(i), e = c.list.row_end(i); s < e; ++s) {
         const std::int32_t j = partner[s];
         const Vec3 d = box.separation(xi, x[j]);
@@ -209,8 +235,9 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
         if constexpr (L::kMemory)
           if (static_cast<std::size_t>(k) + kAhead < ct.capacity()) prefetch_memory(ct, k + kAhead);
         fold_maxima<L>(m, ct, k);
-        own -=
-            end_state<L>(m, ct, F, k, pair_geometry(ri, radius[j], d, v[j] - vi), std::min(ri, radius[j]), -1, pr, out);
+        const Geometry g = pair_geometry(ri, radius[j], d, v[j] - vi);
+        own -= end_state<L>(m, ct, F, k, g, std::min(ri, radius[j]), -1, pr, out);
+        if constexpr (Rot) friction(k, g, pair_partners(ri, radius[j], g.overlap, v[j] - vi, c.w1[i], c.w1[j]));
       }
       for (std::size_t w = 0; w < nw; ++w) {
         const std::int32_t k = wall_contact[i * nw + w];
@@ -220,10 +247,12 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
           continue;
         }
         fold_maxima<L>(m, ct, k);
-        own -= end_state<L>(m, ct, F, k, wall_geometry(m.walls[w], t1, ri, xi, vi), ri, static_cast<std::int32_t>(w),
-                            pr, out);
+        const Geometry g = wall_geometry(m.walls[w], t1, ri, xi, vi);
+        own -= end_state<L>(m, ct, F, k, g, ri, static_cast<std::int32_t>(w), pr, out);
+        if constexpr (Rot) friction(k, g, wall_partners(m.walls[w], t1, ri, g.overlap, vi, c.w1[i]));
       }
       c.own[i] = own;
+      if constexpr (Rot) c.own_t[i] = own_t;
     }
   });
 }
@@ -249,7 +278,17 @@ inline double smaller_radius(const State& st, std::size_t k) {
 /// under the no-tension rule is released at the step's end). The other contacts of the particles
 /// an event moved keep the state classify gave them: the correction is O(dt^2 P/m), and what it
 /// would change of their force O(dt^3) per event (docs/model.md measures it).
-template <class L>
+/// Friction's view of contact k in geometry g at velocities v, angular velocities c.w1, time t.
+inline Partners state_partners(const Model& m, const State& st, const detail::Cache& c, const std::vector<Vec3>& v,
+                               double t, std::size_t k, const Geometry& g) {
+  const Contacts& ct = st.contacts;
+  const Particles& P = st.particles;
+  const std::int32_t i = ct.i[k], j = ct.j[k];
+  if (j < 0) return wall_partners(m.walls[wall_of(j)], t, P.radius[i], g.overlap, v[i], c.w1[i]);
+  return pair_partners(P.radius[i], P.radius[j], g.overlap, v[j] - v[i], c.w1[i], c.w1[j]);
+}
+
+template <class L, bool Rot = false>
 void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x1, const std::vector<Vec3>& vr,
              double t0) {
   Contacts& ct = st.contacts;
@@ -262,7 +301,8 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
     ct.rec[k].overlap[q] = g.overlap;
     ct.rec[k].force[q] = 0.0;
     c.F[k] = Vec3{};
-    if (ev.kind == detail::Event::Begin || ev.kind == detail::Event::Retouch) {
+    const bool on = ev.kind == detail::Event::Begin || ev.kind == detail::Event::Retouch;
+    if (on) {
       const double P = L::force(m, ct, k, g, dt - ev.h0());
       if (P <= 0.0 && ct.rec[k].no_tension) {
         ev.cut = true;
@@ -270,6 +310,16 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
         ct.rec[k].force[q] = P;
         c.F[k] = g.e * P;
       }
+    }
+    if constexpr (Rot) {
+      // friction from where the contact begins acting (a begin's spring starts there); a release
+      // lets go of the force it had at the step's start
+      const Partners pp = state_partners(m, st, c, vr, t1, k, g);
+      c.tangent[k] = detail::Tangent{};
+      if (on && !ev.cut)
+        ev.work += tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, dt - ev.from, c.tangent[k]);
+      else if (ev.active0)
+        ev.work += tangent_release_work(m, ct, k, g, pp, dt);
     }
   });
 }

@@ -92,6 +92,7 @@ void merge_blocks(const Model& m, State& st, detail::Cache& c, double /*t0*/) {
   const std::size_t fresh = c.offsets[nb], first = c.events.size();
   ct.take(fresh, c.created);
   if (c.F.size() < ct.capacity()) c.F.resize(ct.capacity());
+  if (m.rotation && c.tangent.size() < ct.capacity()) c.tangent.resize(ct.capacity());
   c.events.resize(first + fresh);
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     const auto& begins = c.blocks[b].begins;
@@ -104,6 +105,9 @@ void merge_blocks(const Model& m, State& st, detail::Cache& c, double /*t0*/) {
       const auto coef = in.coefficients(effective_mass(P.inv_mass[i], j >= 0 ? P.inv_mass[j] : 0.0));
       ct.rec[k].coef[0] = coef[0], ct.rec[k].coef[1] = coef[1];
       ct.rec[k].no_tension = in.no_tension;
+      if (m.rotation)
+        tangent_begin(m, ct, k, effective_mass(P.inv_mass[i], j >= 0 ? P.inv_mass[j] : 0.0),
+                      j >= 0 ? P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]) : P.radius[i]);
       point_slots(m, st, c, k, k);
       detail::Event& e = c.events[first + c.offsets[b] + q];
       e = detail::Event{};
@@ -205,12 +209,17 @@ void resum_own(const Model& m, State& st, detail::Cache& c) {
   for (const auto& e : c.events) mark(ct.i[e.k]);
   core::parallel_for(c.rows.size(), m.threads, [&](std::size_t q) {
     const std::int32_t i = c.rows[q];
-    Vec3 own;
+    Vec3 own, own_t;
+    const auto add = [&](std::int32_t k) {
+      own -= c.F[k];
+      if (m.rotation) own -= c.tangent[k].F, own_t += c.tangent[k].Ti;
+    };
     for (std::int32_t s = list.row_upper(i); s < list.row_end(i); ++s)
-      if (const std::int32_t k = list.contact[s]; k >= 0) own -= c.F[k];
+      if (const std::int32_t k = list.contact[s]; k >= 0) add(k);
     for (std::size_t w = 0; w < nw; ++w)
-      if (const std::int32_t k = c.wall_contact[static_cast<std::size_t>(i) * nw + w]; k >= 0) own -= c.F[k];
+      if (const std::int32_t k = c.wall_contact[static_cast<std::size_t>(i) * nw + w]; k >= 0) add(k);
     c.own[i] = own;
+    if (m.rotation) c.own_t[i] = own_t;
   });
   for (const auto i : c.rows) c.row_mark[i] = 0;
 }
@@ -301,6 +310,11 @@ void commit(const Model& m, State& st, detail::Cache& c) {
       }
   }
   for (const auto& e : c.events) c.in_event[e.k] = 0;
+  // friction: the springs of the contacts that act on, nothing held by the others
+  if (m.rotation)
+    core::parallel_for(ct.capacity(), m.threads, [&](std::size_t k) {
+      if (ct.is_live(k)) tangent_commit(m, ct, k, c.tangent[k]);
+    });
   ct.parity = q;
   // confirmed ends, in row order (their list slots cleared in parallel: each has its own)
   core::parallel_for(c.removals.size(), m.threads, [&](std::size_t r) { point_slots(m, st, c, c.removals[r], -1); });
@@ -316,6 +330,7 @@ void commit(const Model& m, State& st, detail::Cache& c) {
   Pm.x.swap(c.x1);
   Pm.v.swap(c.v1);
   Pm.f.swap(c.f1);
+  if (Pm.rotating) Pm.w.swap(c.w1), Pm.torque.swap(c.t1);
   ++st.step;
   st.time = m.start_time + static_cast<double>(st.step) * dt;
 }

@@ -20,7 +20,7 @@ Vec3 start_force(const Model& m, const State& st, const detail::Cache& c, const 
   return contact::state_geometry(m, st, c, P.x, P.v, t0, e.k).e * st.contacts.force(e.k);
 }
 
-template <class L>
+template <class L, bool Rot>
 void step(const Model& m, State& st, detail::Cache& c) {
   Particles& P = st.particles;
   const std::size_t n = P.size();
@@ -28,6 +28,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   const double t_next = m.start_time + static_cast<double>(st.step + 1) * dt;  // the State's next time
   contact::prepare(m, st, c);
   c.x1.resize(n), c.v1.resize(n);
+  if constexpr (Rot) c.w1.resize(n), c.t1.resize(n);
 
   // kick and drift (c.v1 holds the half-step velocity until the closing kick); has any particle
   // moved more than skin / 2 since the list was built?
@@ -41,6 +42,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
       const Vec3 a0 = P.f[i] * P.inv_mass[i];
       c.v1[i] = P.v[i] + a0 * (0.5 * dt);
       c.x1[i] = P.x[i] + c.v1[i] * dt;
+      if constexpr (Rot) c.w1[i] = P.w[i] + P.torque[i] * (0.5 * dt * P.inv_inertia[i]);
       const Vec3 d = c.box.separation(c.list.x_ref[i], c.x1[i]);
       out.moved = out.moved || !(dot(d, d) <= limit);  // a non-finite position counts as moved
     }
@@ -55,7 +57,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   }
 
   // the fused pass, then the new contacts
-  contact::classify<L>(m, st, c, c.x1, c.v1, t0, true);
+  contact::classify<L, Rot>(m, st, c, c.x1, c.v1, t0, true);
   contact::merge_blocks(m, st, c, t0);
   for (std::size_t b = 0; b < nb; ++b)
     if (c.blocks[b].unstable >= 0)
@@ -70,7 +72,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
     if (e.kind == detail::Event::Tension) continue;
     contact::push(st, c.x1, e.k, e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt));
   }
-  contact::refresh<L>(m, st, c, c.x1, c.v1, t0);
+  contact::refresh<L, Rot>(m, st, c, c.x1, c.v1, t0);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
 
@@ -95,11 +97,21 @@ void step(const Model& m, State& st, detail::Cache& c) {
     for (std::size_t i = b * contact::kRowsPerBlock; i < std::min(n, (b + 1) * contact::kRowsPerBlock); ++i) {
       const Vec3 fe = external ? ext1.at(i, P.mass[i]) : Vec3{};
       Vec3 f = fe + c.own[i];
+      Vec3 tq;
+      if constexpr (Rot) tq = c.own_t[i];
       for (std::int32_t s = list.row_begin(i); s < list.row_upper(i); ++s)
-        if (const std::int32_t k = list.contact[s]; k >= 0) f += c.F[k];
+        if (const std::int32_t k = list.contact[s]; k >= 0) {
+          f += c.F[k];
+          if constexpr (Rot) f += c.tangent[k].F, tq += c.tangent[k].Tj;
+        }
       c.own[i] = f;  // the pass's own sums become the forces at the step's end
       const Vec3 v = c.v1[i] + f * (0.5 * dt * P.inv_mass[i]);
       c.v1[i] = v;
+      if constexpr (Rot) {
+        const Vec3 w = c.w1[i] + tq * (0.5 * dt * P.inv_inertia[i]);
+        c.w1[i] = w, c.t1[i] = tq;
+        finite = finite && std::isfinite(w.x + w.y + w.z);
+      }
       if (external) power += dot(ext0.at(i, P.mass[i]), P.v[i]) + dot(fe, v);
       const Vec3& x = c.x1[i];
       finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
@@ -112,7 +124,12 @@ void step(const Model& m, State& st, detail::Cache& c) {
   for (std::size_t b = 0; b < nb; ++b) {
     if (c.blocks[b].nonfinite) {
       std::int32_t i = static_cast<std::int32_t>(b * contact::kRowsPerBlock);
-      while (std::isfinite(c.v1[i].x + c.v1[i].y + c.v1[i].z) && std::isfinite(c.x1[i].x + c.x1[i].y + c.x1[i].z)) ++i;
+      const auto ok = [&](std::int32_t q) {
+        const bool w = !Rot || std::isfinite(c.w1[q].x + c.w1[q].y + c.w1[q].z);
+        return w && std::isfinite(c.v1[q].x + c.v1[q].y + c.v1[q].z) &&
+               std::isfinite(c.x1[q].x + c.x1[q].y + c.x1[q].z);
+      };
+      while (ok(i)) ++i;
       contact::fail_nonfinite(m, st, c, i, t1);
     }
     ext += c.blocks[b].work;
@@ -129,7 +146,12 @@ void step(const Model& m, State& st, detail::Cache& c) {
 }  // namespace
 
 void verlet_step(const Model& m, State& st, detail::Cache& c) {
-  contact::with_law(m, [&]<class L>() { step<L>(m, st, c); });
+  contact::with_law(m, [&]<class L>() {
+    if (m.rotation)
+      step<L, true>(m, st, c);
+    else
+      step<L, false>(m, st, c);
+  });
 }
 
 }  // namespace fracdem::integrate

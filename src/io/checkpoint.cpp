@@ -58,6 +58,8 @@ std::uint64_t model_fingerprint(const Model& m) {
     w.put(static_cast<int>(in.kind)), w.put(in.alpha), w.put(in.by_contact_time), w.put(in.stiffness),
         w.put(in.damping);
     w.put(in.unloading_stiffness), w.put(in.contact_time), w.put(in.restitution), w.put(in.no_tension);
+    if (m.rotation)  // (frictionless models keep the fingerprint they had before friction existed)
+      w.put(in.friction), w.put(in.rolling_friction), w.put(in.tangential_stiffness), w.put(in.tangential_damping);
     if (in.caputo) {
       w.put(static_cast<int>(in.caputo->scheme()));
       if (const auto* k = in.caputo->kernel()) w.put(k->tolerance()), w.put(k->horizon_steps());
@@ -121,6 +123,7 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
   w.put(model_fingerprint(m));
   w.put(st.step), w.put(st.time), w.put(st.next_id);
   w.vec(P.x), w.vec(P.v), w.vec(P.f), w.vec(P.radius), w.vec(P.mass), w.vec(P.inv_mass), w.vec(P.material), w.vec(P.id);
+  if (m.rotation) w.vec(P.w), w.vec(P.torque), w.vec(P.inv_inertia);
   w.put(st.contact_work), w.put(st.external_work), w.put(st.initial_kinetic), w.put(st.removed_kinetic),
       w.put(st.inserted_kinetic);
   w.put(st.contacts_begun), w.put(st.contacts_ended), w.put(st.particles_removed);
@@ -229,12 +232,18 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
   if (P.v.size() != n || P.f.size() != n || P.radius.size() != n || P.mass.size() != n || P.inv_mass.size() != n ||
       P.material.size() != n || P.id.size() != n)
     r.fail("the particle arrays differ in length");
+  if (m.rotation) {
+    P.rotating = true;
+    P.w = r.vec<Vec3>(), P.torque = r.vec<Vec3>(), P.inv_inertia = r.vec<double>();
+    if (P.w.size() != n || P.torque.size() != n || P.inv_inertia.size() != n)
+      r.fail("the particle arrays differ in length");
+  }
   if (st.next_id < 0 || st.next_id > (std::int64_t{1} << 40)) r.fail("the next particle id is out of range");
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(st.next_id), 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (P.id[i] < 0 || P.id[i] >= st.next_id || seen[P.id[i]]++) r.fail(fmt::format("particle {} has a bad id", i));
     if (P.material[i] < 0 || static_cast<std::size_t>(P.material[i]) >= m.material_names.size() ||
-        !(P.radius[i] > 0.0) || !(P.mass[i] > 0.0))
+        !(P.radius[i] > 0.0) || !(P.mass[i] > 0.0) || (P.rotating && !(P.inv_inertia[i] > 0.0)))
       r.fail(fmt::format("particle {} has an unusable radius, mass or material", P.id[i]));
   }
   st.contact_work = r.get<double>(), st.external_work = r.get<double>(), st.initial_kinetic = r.get<double>();

@@ -241,7 +241,8 @@ void Parser::parse(const YAML::Node& root) {
         const std::string path = fmt::format("particles[{}]", k);
         const YAML::Node p = list[k];
         note(path, p);
-        if (!mapping(p, path, {"material", "radius", "mass", "position", "velocity"})) continue;
+        if (!mapping(p, path, {"material", "radius", "mass", "position", "velocity", "angular_velocity", "inertia"}))
+          continue;
         ParticleSpec ps;
         if (p["material"]) ps.material = text(p["material"], path + ".material").value_or("default");
         if (p["radius"])
@@ -254,6 +255,19 @@ void Parser::parse(const YAML::Node& root) {
         else
           error(p, fmt::format("particle {} has no position (m)", k), path + ".position");
         if (p["velocity"]) ps.velocity = vector(p["velocity"], path + ".velocity").value_or(Vec3{});
+        if (const YAML::Node w = p["angular_velocity"]) {
+          // 2-D: one number, the spin about z; 3-D: a vector
+          if (dim == 2 && w.IsScalar())
+            ps.angular_velocity.z = number(w, path + ".angular_velocity").value_or(0.0);
+          else if (dim == 3)
+            ps.angular_velocity = vector(w, path + ".angular_velocity").value_or(Vec3{});
+          else
+            error(w,
+                  dim == 2 ? "angular_velocity in 2-D is one number: the spin about z (rad/s)"
+                           : "in 1-D particles do not rotate: no angular_velocity",
+                  path + ".angular_velocity");
+        }
+        ps.inertia = number(p, "inertia", path + ".inertia");
         s.particles.push_back(ps);
       }
   }

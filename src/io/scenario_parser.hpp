@@ -30,7 +30,11 @@ const Keys kLawKeys{"law",
                     "unloading_stiffness",
                     "history",
                     "history_tolerance",
-                    "no_tension"};
+                    "no_tension",
+                    "friction",
+                    "tangential_stiffness",
+                    "tangential_damping",
+                    "rolling_friction"};
 
 struct Parser {
   std::string file;
@@ -184,6 +188,10 @@ struct Parser {
                                                {"fast", fractional::Scheme::Fast}});
     ls.history_tolerance = number(n, "history_tolerance", path + ".history_tolerance");
     if (n["no_tension"]) ls.no_tension = boolean(n["no_tension"], path + ".no_tension");
+    ls.friction = number(n, "friction", path + ".friction");
+    ls.tangential_stiffness = number(n, "tangential_stiffness", path + ".tangential_stiffness");
+    ls.tangential_damping = number(n, "tangential_damping", path + ".tangential_damping");
+    ls.rolling_friction = number(n, "rolling_friction", path + ".rolling_friction");
     return ls;
   }
 

@@ -20,5 +20,7 @@ Built build(const Spec& spec);
 
 /// The mass of a sphere of radius r and density rho (spheres in every dimension).
 double sphere_mass(double radius, double density);
+/// The moment of inertia of a solid sphere (2/5 m r^2), or in 2-D of a disc (m r^2 / 2), kg m^2.
+double solid_inertia(int dim, double mass, double radius);
 
 }  // namespace fracdem::model

@@ -19,6 +19,8 @@ double sphere_mass(double radius, double density) {
   return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
 }
 
+double solid_inertia(int dim, double mass, double radius) { return (dim == 2 ? 0.5 : 0.4) * mass * radius * radius; }
+
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -50,6 +52,32 @@ struct Checker {
     for (int k = dim; k < 3; ++k)
       if (v[k] != 0.0)
         bad(where, fmt::format("{} has a component beyond dimension {} (give {} numbers)", what, dim, dim));
+  }
+
+  // the friction keys of a law
+  void friction(const std::string& where, const LawSpec& ls, Interaction& in) {
+    const auto nonneg = [&](const std::optional<double>& v, const char* key, const char* unit) {
+      if (v && !(*v >= 0.0 && std::isfinite(*v)))
+        bad(where + "." + key, fmt::format("{} must be zero or positive{}, got {}", key, unit, *v));
+      return v && *v >= 0.0 && std::isfinite(*v) ? *v : 0.0;
+    };
+    in.friction = nonneg(ls.friction, "friction", "");
+    in.rolling_friction = nonneg(ls.rolling_friction, "rolling_friction", "");
+    in.tangential_damping = nonneg(ls.tangential_damping, "tangential_damping", " (N s/m)");
+    if (ls.tangential_stiffness) {
+      in.tangential_stiffness = *ls.tangential_stiffness;
+      if (!(in.tangential_stiffness > 0.0 && std::isfinite(in.tangential_stiffness)))
+        bad(where + ".tangential_stiffness",
+            fmt::format("tangential_stiffness must be positive ({}), got {}",
+                        in.kind == laws::Kind::Hertz ? "N/m^1.5" : "N/m", in.tangential_stiffness));
+    }
+    if (in.friction == 0.0) {
+      // a spring or a dashpot with nothing to limit them would be a glue, not friction
+      if (ls.tangential_stiffness && *ls.tangential_stiffness > 0.0)
+        warn(where + ".tangential_stiffness", "friction is 0 here: the tangential spring does nothing");
+      if (ls.tangential_damping && *ls.tangential_damping > 0.0)
+        warn(where + ".tangential_damping", "friction is 0 here: the tangential dashpot does nothing");
+    }
   }
 
   // a LawSpec resolved against the default, into an Interaction
@@ -122,6 +150,7 @@ struct Checker {
       if (ls.history)
         bad(where + ".history", fmt::format("history applies to the fractional law only, not {}", law_name(in.kind)));
     }
+    friction(where, ls, in);
     return in;
   }
 };
@@ -203,6 +232,13 @@ Built build(const Spec& spec) {
     }
     ck.check_vec(where + ".position", p.position, dim, "position");
     ck.check_vec(where + ".velocity", p.velocity, dim, "velocity");
+    if (!finite(p.angular_velocity)) ck.bad(where + ".angular_velocity", "angular_velocity must be finite");
+    if (dim == 2 && (p.angular_velocity.x != 0.0 || p.angular_velocity.y != 0.0))
+      ck.bad(where + ".angular_velocity", "in 2-D a particle spins about z only: give one number (rad/s)");
+    if (dim == 1 && !(p.angular_velocity == Vec3{}))
+      ck.bad(where + ".angular_velocity", "in 1-D particles do not rotate");
+    if (p.inertia && !(*p.inertia > 0.0 && std::isfinite(*p.inertia)))
+      ck.bad(where + ".inertia", fmt::format("particle {}: inertia must be positive (kg m^2), got {}", i, *p.inertia));
     ps.push_back(p.position, p.velocity, p.radius, mass > 0.0 ? mass : 1.0, std::max(mi, 0),
                  static_cast<std::int64_t>(i));
     ps.mass.back() = mass;
@@ -500,6 +536,20 @@ Built build(const Spec& spec) {
   for (auto& in : m.interactions) {
     in.resolve();
     m.contact_state_size = std::max(m.contact_state_size, laws::state_size(in.kind));
+    m.rotation = m.rotation || in.has_friction();
+  }
+  // rotation: where some contact has friction, or some particle is given a spin
+  for (const auto& p : spec.particles) m.rotation = m.rotation || !(p.angular_velocity == Vec3{}) || p.inertia;
+  if (m.rotation) {
+    m.friction_offset = m.contact_state_size;
+    m.contact_state_size += laws::kFrictionStateSize;
+    ps.rotating = true;
+    ps.w.resize(np), ps.torque.assign(np, Vec3{}), ps.inv_inertia.resize(np);
+    for (std::size_t i = 0; i < np; ++i) {
+      const auto& p = spec.particles[i];
+      ps.w[i] = p.angular_velocity;
+      ps.inv_inertia[i] = 1.0 / (p.inertia ? *p.inertia : solid_inertia(dim, ps.mass[i], ps.radius[i]));
+    }
   }
 
   // a checkpoint resumes only with the particles it started from

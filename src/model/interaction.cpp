@@ -33,6 +33,10 @@ LawSpec LawSpec::merged_over(const LawSpec& base) const {
   take(r.history, history);
   take(r.history_tolerance, history_tolerance);
   take(r.no_tension, no_tension);
+  take(r.friction, friction);
+  take(r.tangential_stiffness, tangential_stiffness);
+  take(r.tangential_damping, tangential_damping);
+  take(r.rolling_friction, rolling_friction);
   // another law does not inherit the fields of the default law's kind
   if (kind && base.kind && *kind != *base.kind) {
     if (!alpha) r.alpha.reset();
@@ -103,6 +107,28 @@ double Interaction::implied_contact_time(double m_eff, double speed) const {
       return 0.5 * kPi * (std::sqrt(m_eff / co[0]) + std::sqrt(m_eff / co[1]));
   }
   return 0.0;
+}
+
+std::array<double, 2> Interaction::friction_stiffness(double m_eff, double r_eff) const {
+  // the normal stiffness k_n the defaults scale with (Hertz: the coefficient of sqrt(delta) in
+  // dP/d(delta) = 3/2 k sqrt(delta))
+  double kn = 0.0;
+  switch (kind) {
+    case laws::Kind::Fractional:
+      kn = by_contact_time ? stiffness_from(m_eff, contact_time, restitution) : stiffness;
+      break;
+    case laws::Kind::SpringDashpot:
+    case laws::Kind::WaltonBraun:
+      kn = coefficients(m_eff)[0];
+      break;
+    case laws::Kind::Hertz:
+      kn = 1.5 * stiffness;
+      break;
+  }
+  // Mindlin: k_t / k_n = 4 G* / E* = 2 (1 - nu) / (2 - nu), nu = 0.3
+  const double ratio = kind == laws::Kind::Hertz ? 2.0 * 0.7 / 1.7 : 2.0 / 7.0;
+  const double kt = tangential_stiffness > 0.0 ? tangential_stiffness : ratio * kn;
+  return {kt, 2.25 * kn * rolling_friction * rolling_friction * r_eff * r_eff};
 }
 
 Vec3 Wall::offset(double t) const { return direction * (amplitude * std::sin(omega * t + phase)); }

@@ -41,7 +41,7 @@ Diagnostics diagnostics(const Model& model, const State& state) {
   d.time = state.time;
   d.particles = static_cast<std::int64_t>(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
-    d.kinetic += 0.5 * P.mass[i] * dot(P.v[i], P.v[i]);
+    d.kinetic += P.kinetic(i);
     d.momentum += P.v[i] * P.mass[i];
   }
   d.contact_work = state.contact_work;

@@ -34,6 +34,11 @@ void permute(State& st, detail::Cache& c, const std::vector<std::int32_t>& from)
   Particles::permute(P.inv_mass, from, c.tmp_double);
   Particles::permute(P.material, from, c.tmp_int);
   Particles::permute(P.id, from, c.tmp_id);
+  if (P.rotating) {
+    Particles::permute(P.w, from, c.tmp_vec);
+    Particles::permute(P.torque, from, c.tmp_vec);
+    Particles::permute(P.inv_inertia, from, c.tmp_double);
+  }
 }
 
 // contacts follow their particles: where[old] is the new index; pairs keep i < j
@@ -81,6 +86,7 @@ std::int32_t append(const Model& m, State& st, const Vec3& x, const Vec3& v, dou
                     std::int32_t material) {
   const std::int32_t i = st.particles.push_back(x, v, r, mass, material, st.next_id++);
   st.index_of_id.push_back(i);
+  if (st.particles.rotating) st.particles.inv_inertia[i] = 1.0 / model::solid_inertia(m.dim, mass, r);
   // its force now: external only (it touches nothing)
   Vec3 f = m.gravity * mass;
   for (const auto& b : m.body_forces)
@@ -111,7 +117,7 @@ void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::
   c.where.assign(P.size(), -1);
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (flag[i]) {
-      st.removed_kinetic += 0.5 * P.mass[i] * dot(P.v[i], P.v[i]);
+      st.removed_kinetic += P.kinetic(i);
       ++st.particles_removed;
       continue;
     }

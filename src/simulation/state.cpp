@@ -65,7 +65,7 @@ Compiled compile(const Spec& spec) {
   s.reindex();
   contact::external_forces(m, s, s.time, s.particles.f);
   const Particles& P = s.particles;
-  for (std::size_t i = 0; i < P.size(); ++i) s.initial_kinetic += 0.5 * P.mass[i] * dot(P.v[i], P.v[i]);
+  for (std::size_t i = 0; i < P.size(); ++i) s.initial_kinetic += P.kinetic(i);
   return out;
 }
 

@@ -18,8 +18,8 @@ Compiled cohesive_pair() {
   s.contact.contact_time = 1e-4;
   s.contact.restitution = 0.9;
   s.walls.push_back({"floor", {0, 0, 0}, {0, 1, 0}, std::nullopt});
-  s.particles.push_back({1e-3, 1e-5, "g", {0, 1.001e-3, 0}, {0, -0.1, 0}});
-  s.particles.push_back({1e-3, 1e-5, "g", {0, 3.2e-3, 0}, {0, -0.2, 0}});
+  s.particles.push_back({1e-3, 1e-5, "g", {0, 1.001e-3, 0}, {0, -0.1, 0}, {}, std::nullopt});
+  s.particles.push_back({1e-3, 1e-5, "g", {0, 3.2e-3, 0}, {0, -0.2, 0}, {}, std::nullopt});
   return compile(s);
 }
 
@@ -72,8 +72,8 @@ TEST(Checkpoint, RefusesDamage) {
   other.contact.kind = laws::Kind::SpringDashpot;
   other.contact.contact_time = 1e-4;
   other.contact.restitution = 0.9;
-  other.particles.push_back({1e-3, 1e-5, "g", {0, 0, 0}, {0, 0, 0}});
-  other.particles.push_back({1e-3, 1e-5, "g", {0, 0.01, 0}, {0, 0, 0}});
+  other.particles.push_back({1e-3, 1e-5, "g", {0, 0, 0}, {0, 0, 0}, {}, std::nullopt});
+  other.particles.push_back({1e-3, 1e-5, "g", {0, 0.01, 0}, {0, 0, 0}, {}, std::nullopt});
   EXPECT_NE(message(good, compile(other).model).find("another model"), std::string::npos);
 }
 

@@ -164,7 +164,8 @@ particles:
         "bad.yaml:3:10: gravity has 3 components, the dimension is 2 (give 2 numbers)",
         "bad.yaml:6:3: unknown key 'alfa' in contact (did you mean 'alpha'?)",
         "bad.yaml:7:16: contact.restitution must be a number, got 'high'",
-        "bad.yaml:9:43: unknown key 'colour' in particles[0] (valid keys: material, radius, mass, position, velocity)",
+        "bad.yaml:9:43: unknown key 'colour' in particles[0] (valid keys: material, radius, mass, position, velocity, "
+        "angular_velocity, inertia)",
     };
     EXPECT_EQ(got, want);
   }

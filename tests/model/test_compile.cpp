@@ -16,8 +16,8 @@ Spec good() {
   s.contact.contact_time = 1e-4;
   s.contact.restitution = 0.9;
   s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
-  s.particles.push_back({0.0014, 1.35e-5, "grain", {0.01, 0, 0}, {-0.21, 0, 0}});
-  s.particles.push_back({0.0014, 1.35e-5, "grain", {0.02, 0, 0}, {-0.21, 0, 0}});
+  s.particles.push_back({0.0014, 1.35e-5, "grain", {0.01, 0, 0}, {-0.21, 0, 0}, {}, std::nullopt});
+  s.particles.push_back({0.0014, 1.35e-5, "grain", {0.02, 0, 0}, {-0.21, 0, 0}, {}, std::nullopt});
   return s;
 }
 
@@ -99,7 +99,7 @@ TEST(Compile, TouchingWithinEpsIsAllowedAndManyOverlapsAreCounted) {
   s.walls.clear();
   s.particles.clear();
   for (int i = 0; i < 30; ++i)
-    s.particles.push_back({0.0014, 1.35e-5, "grain", {i * 0.0028 * (1 - 1e-16), 0, 0}, {0, 0, 0}});
+    s.particles.push_back({0.0014, 1.35e-5, "grain", {i * 0.0028 * (1 - 1e-16), 0, 0}, {0, 0, 0}, {}, std::nullopt});
   EXPECT_TRUE(compile(s).ok());
   for (auto& p : s.particles) p.position.x *= 0.9;
   const Compiled c = compile(s);

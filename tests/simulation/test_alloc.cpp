@@ -60,7 +60,9 @@ Spec gas(laws::Kind law) {
                                1.35e-5,
                                "grain",
                                {(a + 0.5) * 1.2 * d, (b + 0.5) * 1.2 * d, (c + 0.5) * 1.2 * d},
-                               {u(rng), u(rng), u(rng)}});
+                               {u(rng), u(rng), u(rng)},
+                               {},
+                               std::nullopt});
   return s;
 }
 

@@ -23,7 +23,7 @@ int begins_on_vibrating_plate(double eps, double amplitude, int* ends) {
   s.contact.stiffness = 1.0;  // soft and heavy: the particle stays put to 1e-15 m
   s.contact.damping = 0.0;
   s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, VibrationSpec{amplitude, 100.0, 0.0, std::nullopt}});
-  s.particles.push_back({1e-3, 1e3, "heavy", {1e-3, 0, 0}, {0, 0, 0}});
+  s.particles.push_back({1e-3, 1e3, "heavy", {1e-3, 0, 0}, {0, 0, 0}, {}, std::nullopt});
   const Compiled c = compile(s);
   EXPECT_TRUE(c.ok()) << (c.problems.empty() ? "" : c.problems[0].what);
   State st = c.state;
@@ -58,7 +58,8 @@ Spec fig2_stack(double alpha) {
   s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
   const double r = 0.0014;
   double x = 0.029 + r;
-  for (int i = 0; i < 4; ++i, x += 2 * r + 4e-4) s.particles.push_back({r, 1.35e-5, "grain", {x, 0, 0}, {-0.21, 0, 0}});
+  for (int i = 0; i < 4; ++i, x += 2 * r + 4e-4)
+    s.particles.push_back({r, 1.35e-5, "grain", {x, 0, 0}, {-0.21, 0, 0}, {}, std::nullopt});
   return s;
 }
 
@@ -141,7 +142,9 @@ TEST(Events, MomentumConservedToRoundOff) {
                                  1.35e-5 * (1.0 + 0.5 * (u(rng) + 0.5)),
                                  "grain",
                                  {0.0025 + 0.005 * i, 0.0025 + 0.005 * j, 0},
-                                 {u(rng), u(rng), 0}});
+                                 {u(rng), u(rng), 0},
+                                 {},
+                                 std::nullopt});
       const Compiled c = compile(s);
       ASSERT_TRUE(c.ok()) << c.problems[0].what;
       State st = c.state;

@@ -20,7 +20,7 @@ Spec one_particle(double dt, Vec3 x, Vec3 v) {
   s.contact.kind = laws::Kind::SpringDashpot;
   s.contact.contact_time = 1e-4;
   s.contact.restitution = 0.9;
-  s.particles.push_back({1e-3, 1e-5, "grain", x, v});
+  s.particles.push_back({1e-3, 1e-5, "grain", x, v, {}, std::nullopt});
   return s;
 }
 
@@ -79,7 +79,7 @@ TEST(External, CreepUnderConstantLoadFollowsTheExactSolution) {
     s.contact.restitution = 0.9;
     s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
     const double r = 1.4e-3, m = 1.35e-5;
-    s.particles.push_back({r, m, "grain", {r, 0, 0}, {0, 0, 0}});  // touching, at rest
+    s.particles.push_back({r, m, "grain", {r, 0, 0}, {0, 0, 0}, {}, std::nullopt});  // touching, at rest
     const Compiled c = compile(s);
     ASSERT_TRUE(c.ok()) << c.problems[0].what;
     State st = c.state;
@@ -114,7 +114,7 @@ TEST(External, VibratingPlateWorkClosesTheBalance) {
     s.contact.contact_time = 1e-4;
     s.contact.restitution = 0.9;
     s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, VibrationSpec{2e-4, 60.0, 0.0, std::nullopt}});
-    s.particles.push_back({1e-3, 1e-5, "grain", {1.5e-3, 0, 0}, {0, 0, 0}});
+    s.particles.push_back({1e-3, 1e-5, "grain", {1.5e-3, 0, 0}, {0, 0, 0}, {}, std::nullopt});
     const Compiled c = compile(s);
     ASSERT_TRUE(c.ok()) << c.problems[0].what;
     State st = c.state;

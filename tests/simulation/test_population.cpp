@@ -31,7 +31,8 @@ Spec pour(bool drain, std::int64_t sort_every = 1000) {
   const double L = 0.02;
   s.domain = DomainSpec{{0, 0, -0.01}, {L, L, 0.04}, {true, true, false}};
   if (!drain) s.walls.push_back({"floor", {0, 0, 0}, {0, 0, 1}, std::nullopt});
-  s.particles.push_back({kR, kMass, "grain", {0.01, 0.01, kR + 1e-4}, {0, 0, 0}});  // one already there
+  s.particles.push_back(
+      {kR, kMass, "grain", {0.01, 0.01, kR + 1e-4}, {0, 0, 0}, {}, std::nullopt});  // one already there
   InsertSpec in;
   in.lower = {0, 0, 0.004}, in.upper = {L, L, 0.010};
   in.material = "grain";

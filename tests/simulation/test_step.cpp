@@ -30,8 +30,13 @@ Spec runaway(laws::Kind law, IntegratorKind integ) {
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b)
       for (int c = 0; c < n; ++c)
-        s.particles.push_back(
-            {0.5 * d, 1.35e-5, "grain", {(a + 0.5) * d, (b + 0.5) * d, (c + 0.5) * d}, {u(rng), u(rng), u(rng)}});
+        s.particles.push_back({0.5 * d,
+                               1.35e-5,
+                               "grain",
+                               {(a + 0.5) * d, (b + 0.5) * d, (c + 0.5) * d},
+                               {u(rng), u(rng), u(rng)},
+                               {},
+                               std::nullopt});
   return s;
 }
 
@@ -74,8 +79,8 @@ TEST(Step, ANonFiniteStepLeavesTheStateAsItWas) {
   s.contact.restitution = 0.9;
   // a body force that overflows the velocity within a few steps
   s.body_forces.push_back({{1e306, 0, 0}, {0, 0, 0}, 0.0, 0.0, {}});
-  s.particles.push_back({1e-3, 1e-5, "g", {0, 0, 0}, {0, 0, 0}});
-  s.particles.push_back({1e-3, 1e-5, "g", {0, 0.01, 0}, {0, 0, 0}});
+  s.particles.push_back({1e-3, 1e-5, "g", {0, 0, 0}, {0, 0, 0}, {}, std::nullopt});
+  s.particles.push_back({1e-3, 1e-5, "g", {0, 0.01, 0}, {0, 0, 0}, {}, std::nullopt});
   const Compiled c = compile(s);
   ASSERT_TRUE(c.ok()) << c.problems[0].what;
   State st = c.state;

@@ -29,7 +29,9 @@ Spec dense_box(IntegratorKind integ) {
                              1.35e-5,
                              "g",
                              {0.0015 + 0.00295 * i, 0.0015 + 0.00295 * j, 0},
-                             {0.05 * ((i * 7 + j * 3) % 5 - 2), 0.05 * ((i * 3 + j * 11) % 5 - 2), 0}});
+                             {0.05 * ((i * 7 + j * 3) % 5 - 2), 0.05 * ((i * 3 + j * 11) % 5 - 2), 0},
+                             {},
+                             std::nullopt});
   return s;
 }
 
@@ -77,7 +79,9 @@ Spec gas_with_pouring(IntegratorKind integ, laws::Kind law) {
                                "g",
                                {(a + 0.5) * d, (b + 0.5) * d, (c + 0.5) * d + 0.0002},
                                {0.2 * ((a * 7 + b * 3 + c) % 5 - 2), 0.2 * ((a * 3 + b * 11 + c * 5) % 5 - 2),
-                                0.2 * ((a + b * 5 + c * 7) % 5 - 2)}});
+                                0.2 * ((a + b * 5 + c * 7) % 5 - 2)},
+                               {},
+                               std::nullopt});
   InsertSpec in;
   in.lower = {0, 0, L + 0.002}, in.upper = {L, L, L + 0.008};
   in.material = "g";

@@ -22,11 +22,11 @@ inline Spec binary_contact(const LawSpec& law, double dt, bool pair, IntegratorK
   s.contact = law;
   const double gap = v0 * dt * (10.0 + phase);
   if (pair) {
-    s.particles.push_back({r, m, "grain", {0, 0, 0}, {0.5 * v0, 0, 0}});
-    s.particles.push_back({r, m, "grain", {2 * r + gap, 0, 0}, {-0.5 * v0, 0, 0}});
+    s.particles.push_back({r, m, "grain", {0, 0, 0}, {0.5 * v0, 0, 0}, {}, std::nullopt});
+    s.particles.push_back({r, m, "grain", {2 * r + gap, 0, 0}, {-0.5 * v0, 0, 0}, {}, std::nullopt});
   } else {
     s.walls.push_back({"plate", {0, 0, 0}, {1, 0, 0}, std::nullopt});
-    s.particles.push_back({r, m, "grain", {r + gap, 0, 0}, {-v0, 0, 0}});
+    s.particles.push_back({r, m, "grain", {r + gap, 0, 0}, {-v0, 0, 0}, {}, std::nullopt});
   }
   return s;
 }

@@ -1,0 +1,112 @@
+#pragma once
+// Friction and rolling resistance of one contact (include/fracdem/laws.hpp: Tangential, Rolling),
+// beside whichever normal law gives P. The springs start at the located begin, live in the
+// contact's state (committed), are carried into the current tangent plane as the contact turns
+// (their length kept, as LAMMPS does), and grow by the slip over the part of the step the
+// contact acts. Torque arms reach the contact point: R - delta/2 for a pair, R - delta on a wall.
+#include <cmath>
+
+#include "contact/cache.hpp"
+#include "contact/geometry.hpp"
+#include "fracdem/contacts.hpp"
+#include "fracdem/model.hpp"
+
+namespace fracdem::contact {
+
+/// x carried into the plane normal to e, its length kept.
+inline Vec3 into_plane(const Vec3& x, const Vec3& e) {
+  const double x2 = dot(x, x);
+  if (!(x2 > 0.0)) return Vec3{};
+  Vec3 p = x - e * dot(x, e);
+  const double p2 = dot(p, p);
+  return p2 > 0.0 ? p * std::sqrt(x2 / p2) : Vec3{};
+}
+
+/// The two partners of a contact as friction sees them: contact-point arms, the velocity of the
+/// partner relative to i (a wall's own velocity for a wall), angular velocities, R_eff.
+struct Partners {
+  double ai, aj;  // m (aj = 0 for a wall)
+  Vec3 vrel;      // v_j - v_i, m/s
+  Vec3 wi, wj;    // rad/s (wj = 0 for a wall)
+  double r_eff;   // m
+};
+
+inline Partners pair_partners(double ri, double rj, double overlap, const Vec3& vrel, const Vec3& wi, const Vec3& wj) {
+  return {ri - 0.5 * overlap, rj - 0.5 * overlap, vrel, wi, wj, ri * rj / (ri + rj)};
+}
+inline Partners wall_partners(const Wall& w, double t, double ri, double overlap, const Vec3& vi, const Vec3& wi) {
+  return {ri - overlap, 0.0, w.velocity(t) - vi, wi, Vec3{}, ri};
+}
+
+/// Slip velocity of the partner's contact point relative to i's, in the tangent plane, and the
+/// relative rolling velocity w_i - w_j in that plane.
+inline void slip(const Partners& p, const Vec3& e, Vec3& vt, Vec3& wr) {
+  const Vec3 vc = p.vrel - cross(p.wi * p.ai + p.wj * p.aj, e);
+  vt = vc - e * dot(vc, e);
+  wr = p.wi - p.wj;
+  wr -= e * dot(wr, e);
+}
+
+/// Contact k, touching at the step's end in geometry g with normal force P, acting for the last h
+/// of the step: its springs, tangential force and torques into t. Returns the work the tangential
+/// force and the rolling torque took from the particles over h (trapezoidal).
+inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, const Geometry& g, double P,
+                            const Partners& p, double h, detail::Tangent& t) {
+  const Interaction& in = m.interactions[ct.rec[k].law];
+  t = detail::Tangent{};
+  if (!in.has_friction()) return 0.0;
+  const double* s = ct.state(k) + m.friction_offset;
+  double kt = s[laws::kKt], kr = s[laws::kKr];
+  if (in.kind == laws::Kind::Hertz) {  // Mindlin: k_t grows with the contact radius, sqrt(R delta)
+    const double root = std::sqrt(std::max(g.overlap, 0.0));
+    kt *= root, kr *= root;
+  }
+  Vec3 vt, wr;
+  slip(p, g.e, vt, wr);
+  const Vec3& e = g.e;
+  if (in.friction > 0.0) {
+    t.xi = into_plane(Vec3{s[laws::kXi], s[laws::kXi + 1], s[laws::kXi + 2]}, e) + vt * h;
+    t.F = laws::Tangential{in.friction, kt, in.tangential_damping}.force(t.xi, vt, P);
+  }
+  if (in.rolling_friction > 0.0) {
+    t.theta = into_plane(Vec3{s[laws::kTheta], s[laws::kTheta + 1], s[laws::kTheta + 2]}, e) + wr * h;
+    t.M = laws::Rolling{in.rolling_friction, kr, p.r_eff}.torque(t.theta, P);
+  }
+  const Vec3 G = cross(e, t.F);  // the torque of F about the contact point's arm, per metre
+  t.Ti = t.M - G * p.ai;
+  t.Tj = -t.M - G * p.aj;
+  const Vec3 F0{s[laws::kFt], s[laws::kFt + 1], s[laws::kFt + 2]}, M0{s[laws::kMr], s[laws::kMr + 1], s[laws::kMr + 2]};
+  return -0.5 * h * (dot(F0 + t.F, vt) + dot(M0 + t.M, wr));
+}
+
+/// The work over the step of a contact that was touching at its start and is released inside it
+/// (its tangential force falls to zero): half the start's power over the step.
+inline double tangent_release_work(const Model& m, const Contacts& ct, std::size_t k, const Geometry& g,
+                                   const Partners& p, double dt) {
+  if (!m.interactions[ct.rec[k].law].has_friction()) return 0.0;
+  const double* s = ct.state(k) + m.friction_offset;
+  Vec3 vt, wr;
+  slip(p, g.e, vt, wr);
+  const Vec3 F0{s[laws::kFt], s[laws::kFt + 1], s[laws::kFt + 2]}, M0{s[laws::kMr], s[laws::kMr + 1], s[laws::kMr + 2]};
+  return -0.5 * dt * (dot(F0, vt) + dot(M0, wr));
+}
+
+/// Contact k's friction state at its creation: the pair's kt and kr, springs at zero.
+inline void tangent_begin(const Model& m, Contacts& ct, std::size_t k, double m_eff, double r_eff) {
+  const Interaction& in = m.interactions[ct.rec[k].law];
+  double* s = ct.state(k) + m.friction_offset;
+  const auto kk = in.friction_stiffness(m_eff, r_eff);
+  s[laws::kKt] = kk[0], s[laws::kKr] = kk[1];
+}
+
+/// Commit contact k's friction state: what the step computed if it touches, else nothing held.
+inline void tangent_commit(const Model& m, Contacts& ct, std::size_t k, const detail::Tangent& t) {
+  double* s = ct.state(k) + m.friction_offset;
+  const bool on = ct.touching(k);
+  const Vec3 z{};
+  const Vec3* v[4] = {on ? &t.xi : &z, on ? &t.theta : &z, on ? &t.F : &z, on ? &t.M : &z};
+  const int at[4] = {laws::kXi, laws::kTheta, laws::kFt, laws::kMr};
+  for (int q = 0; q < 4; ++q) s[at[q]] = v[q]->x, s[at[q] + 1] = v[q]->y, s[at[q] + 2] = v[q]->z;
+}
+
+}  // namespace fracdem::contact

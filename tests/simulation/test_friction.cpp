@@ -1,0 +1,201 @@
+// Friction and rotation against exact rigid-body results: a sphere (a disc in 2-D) on an incline
+// rolls at g sin(theta) / (1 + I / (m R^2)) while friction holds and slides at
+// g (sin(theta) - mu cos(theta)) when it does not; an oblique impact in gross sliding takes the
+// tangential impulse mu J_n (J_n = m (1 + e) v_n, e exact for the fractional law); rolling
+// resistance decelerates a rolling sphere at 5/7 mu_r g.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "fracdem/simulation.hpp"
+#include "fractional/mittag_leffler.hpp"
+#include "support/impact.hpp"
+
+namespace fracdem {
+namespace {
+
+constexpr double kG = 9.81;
+
+// a sphere of radius R, mass m resting on the plane z = 0 (2-D: y = 0) at its equilibrium overlap
+// under a gravity tilted by theta along x
+struct Incline {
+  int dim = 3;
+  double R = 0.01, m = 0.0105, theta = 20.0 * std::numbers::pi / 180.0;
+  double tc = 1e-3, e = 0.3;  // normal spring-dashpot
+  double mu = 0.3, gt = 10.0, mu_r = 0.0;
+  Vec3 v0, w0;
+  double dt = 1e-5;
+
+  int up() const { return dim - 1; }  // the plane's normal axis
+  double k() const {
+    const double le = std::log(e);
+    return m * (std::numbers::pi * std::numbers::pi + le * le) / (tc * tc);
+  }
+  double rest_overlap() const { return m * kG * std::cos(theta) / k(); }
+  Spec spec() const {
+    Spec s;
+    s.dimension = dim;
+    s.step = dt;
+    s.gravity[0] = kG * std::sin(theta), s.gravity[up()] = -kG * std::cos(theta);
+    s.contact.kind = laws::Kind::SpringDashpot;
+    s.contact.contact_time = tc, s.contact.restitution = e;
+    s.contact.friction = mu, s.contact.tangential_damping = gt, s.contact.rolling_friction = mu_r;
+    Vec3 n;
+    n[up()] = 1.0;
+    s.walls.push_back({"plane", Vec3{}, n, std::nullopt});
+    ParticleSpec p;
+    p.radius = R, p.mass = m;
+    p.position[up()] = R;  // touching: it settles onto its rest overlap within a few contact times
+    p.velocity = v0, p.angular_velocity = w0;
+    s.particles.push_back(p);
+    return s;
+  }
+};
+
+struct Sample {
+  double t;
+  Vec3 x, v, w;
+};
+
+// run the spec to each time of `times`, sampling particle 0
+std::vector<Sample> run(const Spec& spec, std::initializer_list<double> times, Compiled* keep = nullptr) {
+  Compiled c = compile(spec);
+  EXPECT_TRUE(c.ok()) << (c.problems.empty() ? "" : c.problems[0].where + ": " + c.problems[0].what);
+  std::vector<Sample> out;
+  for (double t : times) {
+    while (c.state.time < t - 0.5 * c.model.dt) step(c.model, c.state);
+    const auto& P = c.state.particles;
+    out.push_back({c.state.time, P.x[0], P.v[0], P.w[0]});
+  }
+  if (keep) *keep = std::move(c);
+  return out;
+}
+
+TEST(Friction, SphereRollsDownAnInclineAtFiveSevenths) {
+  for (int dim : {3, 2}) {
+    Incline in;
+    in.dim = dim;
+    const auto s = run(in.spec(), {0.05, 0.25});
+    const double dt = s[1].t - s[0].t, a = (s[1].v.x - s[0].v.x) / dt;
+    const double arm = in.R - in.rest_overlap(), I = (dim == 3 ? 0.4 : 0.5) * in.m * in.R * in.R;
+    const double exact = kG * std::sin(in.theta) / (1.0 + I / (in.m * arm * arm));
+    // rolling without slip: the contact point is at rest, v = w x (arm n)
+    const double spin = dim == 3 ? s[1].w.y : -s[1].w.z;
+    std::printf("%d-D rolling: a = %.6f, exact %.6f (rel err %.1e), v / (w arm) = %.6f\n", dim, a, exact,
+                std::abs(a - exact) / exact, s[1].v.x / (spin * arm));
+    EXPECT_NEAR(a, exact, 1e-4 * exact) << dim << "-D";
+    EXPECT_NEAR(s[1].v.x, spin * arm, 1e-4 * s[1].v.x) << dim << "-D";
+  }
+}
+
+TEST(Friction, SphereSlidesWhenFrictionCannotHold) {
+  for (int dim : {3, 2}) {
+    Incline in;
+    in.dim = dim, in.mu = 0.05;  // below (2/7) tan(theta) = 0.104: it slides
+    const auto s = run(in.spec(), {0.05, 0.25});
+    const double dt = s[1].t - s[0].t, a = (s[1].v.x - s[0].v.x) / dt;
+    const double exact = kG * (std::sin(in.theta) - in.mu * std::cos(in.theta));
+    const double arm = in.R - in.rest_overlap(), I = (dim == 3 ? 0.4 : 0.5) * in.m * in.R * in.R;
+    const double spin_rate = in.mu * in.m * kG * std::cos(in.theta) * arm / I;
+    const double alpha = dim == 3 ? (s[1].w.y - s[0].w.y) / dt : -(s[1].w.z - s[0].w.z) / dt;
+    std::printf("%d-D sliding: a = %.6f, exact %.6f (rel err %.1e); dw/dt %.4f, exact %.4f\n", dim, a, exact,
+                std::abs(a - exact) / exact, alpha, spin_rate);
+    EXPECT_NEAR(a, exact, 1e-4 * exact) << dim << "-D";
+    EXPECT_NEAR(alpha, spin_rate, 1e-4 * spin_rate) << dim << "-D";
+  }
+}
+
+// A rolling sphere on a level plane under rolling resistance: the torque mu_r R P with P = m g
+// decelerates it at mu_r g / (1 + I / (m R^2)) = 5/7 mu_r g, and it stops at v0^2 / (2 a).
+TEST(Friction, RollingResistanceStopsARollingSphere) {
+  Incline in;
+  in.theta = 0.0, in.mu = 0.5, in.mu_r = 0.01;
+  const double arm = in.R - in.rest_overlap();
+  in.v0 = {0.1, 0, 0}, in.w0 = {0, 0.1 / arm, 0};
+  const auto s = run(in.spec(), {0.1, 0.6, 2.0, 2.5});
+  const double a = (s[0].v.x - s[1].v.x) / (s[1].t - s[0].t);
+  const double I = 0.4 * in.m * in.R * in.R;
+  // the torque's limit uses R_eff = R; the arm of the friction force is R - delta
+  const double exact = in.mu_r * in.R * in.m * kG / (in.m * arm + I / arm);
+  const double stop = 0.5 * 0.1 * 0.1 / exact;
+  std::printf("rolling resistance: deceleration %.6f, exact %.6f; rest at x = %.5f, exact %.5f\n", a, exact, s[3].x.x,
+              stop);
+  EXPECT_NEAR(a, exact, 1e-3 * exact);
+  EXPECT_NEAR(s[3].x.x, stop, 2e-3 * stop);
+  EXPECT_NEAR(s[3].x.x, s[2].x.x, 1e-4) << "at rest, held by the rolling spring";
+}
+
+// A fractional sphere hits a wall obliquely, fast enough along the wall to slide throughout
+// (v_t > 7/2 mu (1 + e) v_n). The normal motion is the exact one-contact solution, whose force
+// P = -m delta'' is repulsive until t_p (the first zero of E_{2-a,2-a}(-lambda t^(2-a))) and
+// attractive after it (a > 0); friction holds only against a repulsive P. So it takes
+// mu J+ from the tangential momentum, J+ = int_0^t_p P dt = m (v_n - delta'(t_p)) (delta' < 0 there),
+// and gives the spin mu (R J+ - int_0^t_p delta P dt) / I about the arm R - delta, with
+// int_0^t_p delta P dt = m (int_0^t_p delta'^2 dt - delta(t_p) delta'(t_p)) by parts.
+TEST(Friction, ObliqueImpactInGrossSlidingIsExact) {
+  constexpr double m = 1.35e-5, R = 1.4e-3, tc = 1e-4, E = 0.9, vn = 0.2, vt = 0.5, mu = 0.1;
+  const double pi = std::numbers::pi, le = std::log(E);
+  const double k = m * (pi * pi + le * le) / (tc * tc), c = -2.0 * m * le / tc;
+  for (double a : {0.0, 0.1, 0.3}) {
+    Spec s;
+    s.dimension = 3;
+    s.step = tc / 400;
+    s.contact.kind = laws::Kind::Fractional;
+    s.contact.alpha = a, s.contact.stiffness = k, s.contact.damping = c, s.contact.friction = mu;
+    s.walls.push_back({"plate", Vec3{}, {0, 0, 1}, std::nullopt});
+    ParticleSpec p;
+    p.radius = R, p.mass = m;
+    p.position = {0, 0, R + vn * s.step * 10.37};
+    p.velocity = {vt, 0, -vn};
+    s.particles.push_back(p);
+    const double K = std::pow(c, a) * std::pow(k, 1.0 - a);
+    const testing::ExactImpact exact{a, K / m, vn};
+    const double duration = *exact.duration(1.0), e = exact.restitution(duration);
+    // t_p by bisection (the repulsive phase is the whole contact at a = 0), then
+    // int_0^t_p delta'^2 dt by Simpson's rule
+    const double al = 2.0 - a;
+    const auto e_aa = [&](double t) { return fractional::mittag_leffler(al, al, -(K / m) * std::pow(t, al)); };
+    double lo = a > 0.0 ? 0.0 : duration, hi = duration;
+    for (int i = 0; i < 200 && a > 0.0; ++i) (e_aa(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+    const double tp = 0.5 * (lo + hi);
+    const int nq = 4000;
+    double q2 = 0.0;
+    for (int i = 0; i <= nq; ++i) {
+      const double t = tp * i / nq, r = exact.rate(t);
+      q2 += (i == 0 || i == nq ? 1.0 : (i % 2 ? 4.0 : 2.0)) * r * r;
+    }
+    q2 *= tp / (3.0 * nq);
+    const double J = m * (vn - exact.rate(tp)), held = m * (q2 - exact.overlap(tp) * exact.rate(tp));
+    Compiled run_state;
+    const auto out = run(s, {3.0 * duration}, &run_state);
+    const double I = 0.4 * m * R * R;
+    const double vx = vt - mu * J / m, wy = mu * (R * J - held) / I;
+    const Diagnostics d = diagnostics(run_state.model, run_state.state);
+    const double lost = 0.5 * m * (vt * vt + vn * vn) - d.kinetic;
+    std::printf(
+        "a = %.1f: v_n' %.6f (exact %.6f), v_t' %.6f (exact %.6f), spin %.4f (exact %.4f, %.1e), energy error %.1e "
+        "of the loss\n",
+        a, out[0].v.z, e * vn, out[0].v.x, vx, out[0].w.y, wy, std::abs(out[0].w.y - wy) / wy,
+        std::abs(d.energy_error) / lost);
+    EXPECT_NEAR(out[0].v.z, e * vn, 1e-3 * e * vn) << "a = " << a;
+    EXPECT_NEAR(out[0].v.x, vx, 1e-3 * (vt - vx)) << "a = " << a;
+    EXPECT_NEAR(out[0].w.y, wy, 1e-3 * wy) << "a = " << a;
+    EXPECT_NEAR(out[0].w.x, 0.0, 1e-12) << "a = " << a;
+    EXPECT_LT(std::abs(d.energy_error), 1e-3 * lost) << "a = " << a;
+  }
+}
+
+// Friction off: the spring-dashpot incline is frictionless sliding at g sin(theta), no spin.
+TEST(Friction, FrictionlessParticlesDoNotRotate) {
+  Incline in;
+  in.mu = 0.0, in.gt = 0.0;
+  Compiled c = compile(in.spec());
+  ASSERT_TRUE(c.ok());
+  EXPECT_FALSE(c.model.rotation);
+  EXPECT_TRUE(c.state.particles.w.empty());
+}
+
+}  // namespace
+}  // namespace fracdem
