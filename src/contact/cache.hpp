@@ -96,6 +96,11 @@ struct Cache {
   // RK4: each contact's force at the four stages, and the stages' particle arrays
   std::vector<std::array<Vec3, 4>> stage_force;
   std::vector<std::array<double, 4>> stage_work, stage_wall;
+  // RK4 with friction: each contact's slip and rolling rates at the last stage, what they add up
+  // to over the step (the springs' growth), and friction's work; stage angular velocities
+  std::vector<std::array<Vec3, 2>> stage_rates, grown;
+  std::vector<double> friction_work;
+  std::vector<Vec3> W, AW, sumW, sumAW;
   std::vector<Vec3> X, V, A, sumV, sumA, path_x1, path_v1;
   // re-sorting and the particle set's changes
   neighbor::Grid grid;

@@ -48,10 +48,13 @@ inline void slip(const Partners& p, const Vec3& e, Vec3& vt, Vec3& wr) {
 }
 
 /// Contact k, touching at the step's end in geometry g with normal force P, acting for the last h
-/// of the step: its springs, tangential force and torques into t. Returns the work the tangential
-/// force and the rolling torque took from the particles over h (trapezoidal).
+/// of the step: its springs, tangential force and torques into t. The springs grow by the slip
+/// times h, or by `grown` (the slip and the rolling angle the integrator gave them, RK4). Returns
+/// the work the tangential force and the rolling torque took from the particles over h
+/// (trapezoidal).
 inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, const Geometry& g, double P,
-                            const Partners& p, double h, detail::Tangent& t) {
+                            const Partners& p, double h, detail::Tangent& t, const Vec3* grown = nullptr,
+                            Vec3* rates = nullptr) {
   const Interaction& in = m.interactions[ct.rec[k].law];
   t = detail::Tangent{};
   if (!in.has_friction()) return 0.0;
@@ -63,13 +66,15 @@ inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, c
   }
   Vec3 vt, wr;
   slip(p, g.e, vt, wr);
+  if (rates) rates[0] = vt, rates[1] = wr;
   const Vec3& e = g.e;
   if (in.friction > 0.0) {
-    t.xi = into_plane(Vec3{s[laws::kXi], s[laws::kXi + 1], s[laws::kXi + 2]}, e) + vt * h;
+    t.xi = into_plane(Vec3{s[laws::kXi], s[laws::kXi + 1], s[laws::kXi + 2]}, e) + (grown ? grown[0] : vt * h);
     t.F = laws::Tangential{in.friction, kt, in.tangential_damping}.force(t.xi, vt, P);
   }
   if (in.rolling_friction > 0.0) {
-    t.theta = into_plane(Vec3{s[laws::kTheta], s[laws::kTheta + 1], s[laws::kTheta + 2]}, e) + wr * h;
+    t.theta =
+        into_plane(Vec3{s[laws::kTheta], s[laws::kTheta + 1], s[laws::kTheta + 2]}, e) + (grown ? grown[1] : wr * h);
     t.M = laws::Rolling{in.rolling_friction, kr, p.r_eff}.torque(t.theta, P);
   }
   const Vec3 G = cross(e, t.F);  // the torque of F about the contact point's arm, per metre

@@ -40,9 +40,9 @@ void rollback(State& st, detail::Cache& c);
 /// summed, again): the rows of the event contacts.
 void resum_own(const Model& m, State& st, detail::Cache& c);
 /// f = external + every contact's force, particle by particle in a fixed order (lower slots,
-/// upper slots, walls).
+/// upper slots, walls); with `torque`, friction's forces (c.tangent) too, and the torques.
 void gather(const Model& m, const State& st, const detail::Cache& c, const std::vector<Vec3>& external,
-            std::vector<Vec3>& f);
+            std::vector<Vec3>& f, std::vector<Vec3>* torque = nullptr);
 /// External forces at time t (gravity and body forces), assigned.
 void external_forces(const Model& m, const State& st, double t, std::vector<Vec3>& f);
 
@@ -217,7 +217,8 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
           tg = detail::Tangent{};
           return;
         }
-        const double w = tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, pr.dt, tg);
+        const Vec3* grown = trapezoid ? nullptr : c.grown[k].data();  // RK4: the springs grew by its stages
+        const double w = tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, pr.dt, tg, grown);
         if (trapezoid) out.work += w;
         own -= tg.F;
         own_t += tg.Ti;
@@ -288,9 +289,11 @@ inline Partners state_partners(const Model& m, const State& st, const detail::Ca
   return pair_partners(P.radius[i], P.radius[j], g.overlap, v[j] - v[i], c.w1[i], c.w1[j]);
 }
 
+/// Rot: friction of the event contacts too (a begin's springs from where it begins; `release_work`:
+/// the work of a released one's start force, when the integrator does not sample it itself).
 template <class L, bool Rot = false>
 void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x1, const std::vector<Vec3>& vr,
-             double t0) {
+             double t0, bool release_work = true) {
   Contacts& ct = st.contacts;
   const double dt = m.dt, t1 = t0 + dt;
   const int q = next(ct);
@@ -318,7 +321,7 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
       c.tangent[k] = detail::Tangent{};
       if (on && !ev.cut)
         ev.work += tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, dt - ev.from, c.tangent[k]);
-      else if (ev.active0)
+      else if (ev.active0 && release_work)
         ev.work += tangent_release_work(m, ct, k, g, pp, dt);
     }
   });

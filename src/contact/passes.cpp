@@ -180,20 +180,30 @@ External::External(const Model& m, const State& st, double t, std::vector<Vec3>&
 }
 
 void gather(const Model& m, const State& st, const detail::Cache& c, const std::vector<Vec3>& external,
-            std::vector<Vec3>& f) {
+            std::vector<Vec3>& f, std::vector<Vec3>* torque) {
   const std::size_t n = st.particles.size(), nw = m.walls.size();
   const neighbor::List& list = c.list;
   f.resize(n);
+  const bool rot = torque != nullptr;
+  if (rot) torque->resize(n);
   core::parallel_for(n, m.threads, [&](std::size_t i) {
-    Vec3 sum = external[i];
+    Vec3 sum = external[i], tq;
     // partners below i: i is the contact's j (+P e); above: its i (-P e); walls: -P e
     for (std::int32_t s = list.row_begin(i); s < list.row_upper(i); ++s)
-      if (const std::int32_t k = list.contact[s]; k >= 0) sum += c.F[k];
+      if (const std::int32_t k = list.contact[s]; k >= 0) {
+        sum += c.F[k];
+        if (rot) sum += c.tangent[k].F, tq += c.tangent[k].Tj;
+      }
+    const auto own = [&](std::int32_t k) {
+      sum -= c.F[k];
+      if (rot) sum -= c.tangent[k].F, tq += c.tangent[k].Ti;
+    };
     for (std::int32_t s = list.row_upper(i); s < list.row_end(i); ++s)
-      if (const std::int32_t k = list.contact[s]; k >= 0) sum -= c.F[k];
+      if (const std::int32_t k = list.contact[s]; k >= 0) own(k);
     for (std::size_t w = 0; w < nw; ++w)
-      if (const std::int32_t k = c.wall_contact[i * nw + w]; k >= 0) sum -= c.F[k];
+      if (const std::int32_t k = c.wall_contact[i * nw + w]; k >= 0) own(k);
     f[i] = sum;
+    if (rot) (*torque)[i] = tq;
   });
 }
 

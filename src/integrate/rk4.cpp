@@ -16,7 +16,7 @@ constexpr double kStageWeight[4] = {1.0, 2.0, 2.0, 1.0};
 
 // accelerations at a stage from the contacts touching at t0; records each contact's force there.
 // Returns the power of the external forces.
-template <class L>
+template <class L, bool Rot>
 double stage(const Model& m, State& st, detail::Cache& c, int s, double t0) {
   const Particles& P = st.particles;
   Contacts& ct = st.contacts;
@@ -24,8 +24,13 @@ double stage(const Model& m, State& st, detail::Cache& c, int s, double t0) {
   contact::external_forces(m, st, tau, c.fe0);
   const double power = core::parallel_sum(P.size(), m.threads, [&](std::size_t i) { return dot(c.fe0[i], c.V[i]); });
   // each contact's force (its own record only), then the sums per particle in a fixed order
+  const double h = kStageTime[s] * m.dt, w6 = kStageWeight[s] * m.dt / 6.0;
   core::parallel_for(ct.capacity(), m.threads, [&](std::size_t k) {
     c.F[k] = Vec3{};
+    if constexpr (Rot) {
+      c.tangent[k] = detail::Tangent{};
+      if (s == 0) c.grown[k] = {}, c.friction_work[k] = 0.0, c.stage_rates[k] = {};
+    }
     if (!ct.is_live(k) || !ct.touching(k)) return;
     const contact::Geometry g = contact::state_geometry(m, st, c, c.X, c.V, tau, k);
     const double F = g.overlap > 0.0 ? L::force(m, ct, k, g, kStageTime[s] * m.dt) : 0.0;
@@ -37,9 +42,25 @@ double stage(const Model& m, State& st, detail::Cache& c, int s, double t0) {
       const Wall& w = m.walls[wall_of(ct.j[k])];
       c.stage_wall[k][s] = F * dot(w.normal, w.velocity(tau));
     }
+    if constexpr (Rot) {
+      // the springs at the stage: the committed ones grown at the previous stage's rates (RK4's
+      // own update of a state variable); their rates now go into the step's growth
+      if (!(g.overlap > 0.0)) return;
+      const auto& prev = c.stage_rates[k];
+      const Vec3 grown[2] = {prev[0] * h, prev[1] * h};
+      Vec3 rates[2];
+      detail::Tangent& t = c.tangent[k];
+      contact::tangent_state(m, ct, k, g, F, contact::state_partners(m, st, c, c.V, tau, k, g), h, t, grown, rates);
+      c.stage_rates[k] = {rates[0], rates[1]};
+      c.grown[k][0] += rates[0] * w6, c.grown[k][1] += rates[1] * w6;
+      c.friction_work[k] -= w6 * (dot(t.F, rates[0]) + dot(t.M, rates[1]));
+    }
   });
-  contact::gather(m, st, c, c.fe0, c.A);
-  core::parallel_for(P.size(), m.threads, [&](std::size_t i) { c.A[i] *= P.inv_mass[i]; });
+  contact::gather(m, st, c, c.fe0, c.A, Rot ? &c.AW : nullptr);
+  core::parallel_for(P.size(), m.threads, [&](std::size_t i) {
+    c.A[i] *= P.inv_mass[i];
+    if constexpr (Rot) c.AW[i] *= P.inv_inertia[i];
+  });
   return power;
 }
 
@@ -53,7 +74,7 @@ void own(const detail::Cache& c, const detail::Event& e, double dt, Vec3& moment
   impulse = (F[0] + F[1] * 2.0 + F[2] * 2.0 + F[3]) * (dt / 6.0);
 }
 
-template <class L>
+template <class L, bool Rot>
 void step(const Model& m, State& st, detail::Cache& c) {
   Particles& P = st.particles;
   const std::size_t n = P.size();
@@ -65,6 +86,15 @@ void step(const Model& m, State& st, detail::Cache& c) {
   c.stage_force.resize(std::max(c.stage_force.size(), cap));
   c.stage_work.resize(std::max(c.stage_work.size(), cap));
   c.stage_wall.resize(std::max(c.stage_wall.size(), cap));
+  if constexpr (Rot) {
+    c.tangent.resize(std::max(c.tangent.size(), cap));
+    c.stage_rates.resize(std::max(c.stage_rates.size(), cap));
+    c.grown.resize(std::max(c.grown.size(), cap));
+    c.friction_work.resize(std::max(c.friction_work.size(), cap));
+    c.W = P.w;
+    c.AW.resize(n);
+    c.sumW.assign(n, Vec3{}), c.sumAW.assign(n, Vec3{});
+  }
   c.X = P.x, c.V = P.v;
   c.A.resize(n);
   c.sumV.assign(n, Vec3{}), c.sumA.assign(n, Vec3{});
@@ -75,12 +105,16 @@ void step(const Model& m, State& st, detail::Cache& c) {
       core::parallel_for(n, m.threads, [&](std::size_t i) {
         c.X[i] = P.x[i] + c.V[i] * h;  // V, A still hold the previous stage's derivatives
         c.V[i] = P.v[i] + c.A[i] * h;
+        if constexpr (Rot) c.W[i] = P.w[i] + c.AW[i] * h;
       });
     }
-    ext += kStageWeight[s] * stage<L>(m, st, c, s, t0);
+    if constexpr (Rot) c.w1.swap(c.W);  // the stage's angular velocities, where friction looks for them
+    ext += kStageWeight[s] * stage<L, Rot>(m, st, c, s, t0);
+    if constexpr (Rot) c.w1.swap(c.W);
     core::parallel_for(n, m.threads, [&](std::size_t i) {
       c.sumV[i] += c.V[i] * kStageWeight[s];
       c.sumA[i] += c.A[i] * kStageWeight[s];
+      if constexpr (Rot) c.sumAW[i] += c.AW[i] * kStageWeight[s];
     });
   }
   c.x1.resize(n), c.v1.resize(n);
@@ -88,6 +122,10 @@ void step(const Model& m, State& st, detail::Cache& c) {
     c.x1[i] = P.x[i] + c.sumV[i] * (dt / 6.0);
     c.v1[i] = P.v[i] + c.sumA[i] * (dt / 6.0);
   });
+  if constexpr (Rot) {
+    c.w1.resize(n), c.t1.resize(n);
+    core::parallel_for(n, m.threads, [&](std::size_t i) { c.w1[i] = P.w[i] + c.sumAW[i] * (dt / 6.0); });
+  }
   if (!contact::all_finite(m, c.x1, c.v1)) contact::fail_nonfinite(m, st, c, contact::first_nonfinite(c.x1, c.v1), t1);
   c.path_x1 = c.x1, c.path_v1 = c.v1;  // the path is RK4's own, before any correction
 
@@ -99,7 +137,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
     moved = dot(d, d) > limit;
   }
   if (moved) contact::rebuild(m, st, c, c.x1);
-  contact::classify<L>(m, st, c, c.x1, c.v1, t0, false);
+  contact::classify<L, Rot>(m, st, c, c.x1, c.v1, t0, false);
   contact::merge_blocks(m, st, c, t0);
   const std::size_t nb = contact::block_count(n);
   for (std::size_t b = 0; b < nb; ++b)
@@ -115,15 +153,17 @@ void step(const Model& m, State& st, detail::Cache& c) {
     if (e.kind != detail::Event::Tension) contact::push(st, c.x1, e.k, e.moment - om);  // a release: velocities only
     contact::push(st, c.v1, e.k, e.impulse - oi);
   }
-  contact::refresh<L>(m, st, c, c.x1, c.v1, t0);
+  contact::refresh<L, Rot>(m, st, c, c.x1, c.v1, t0, false);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
   contact::external_forces(m, st, t_next, c.fe1);
-  contact::gather(m, st, c, c.fe1, c.f1);
+  contact::gather(m, st, c, c.fe1, c.f1, Rot ? &c.t1 : nullptr);
 
   // the work of the contacts without events from the stages, in row order (each contact once)
   double work = 0.0, wall_work = 0.0;
   const auto stages_of = [&](std::int32_t k, double& w, double& ww) {
+    if constexpr (Rot)  // friction's, of every contact its stages saw (events included)
+      if (k >= 0 && static_cast<std::size_t>(k) < c.friction_work.size()) w += c.friction_work[k];
     if (k < 0 || c.in_event[k] || !st.contacts.touching(k)) return;
     for (int s = 0; s < 4; ++s) {
       w += kStageWeight[s] * c.stage_work[k][s] * dt / 6.0;
@@ -148,7 +188,12 @@ void step(const Model& m, State& st, detail::Cache& c) {
 }  // namespace
 
 void rk4_step(const Model& m, State& st, detail::Cache& c) {
-  contact::with_law(m, [&]<class L>() { step<L>(m, st, c); });
+  contact::with_law(m, [&]<class L>() {
+    if (m.rotation)
+      step<L, true>(m, st, c);
+    else
+      step<L, false>(m, st, c);
+  });
 }
 
 }  // namespace fracdem::integrate

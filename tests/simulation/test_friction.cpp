@@ -11,6 +11,7 @@
 
 #include "fracdem/simulation.hpp"
 #include "fractional/mittag_leffler.hpp"
+#include "io/checkpoint.hpp"
 #include "support/impact.hpp"
 
 namespace fracdem {
@@ -27,6 +28,7 @@ struct Incline {
   double mu = 0.3, gt = 10.0, mu_r = 0.0;
   Vec3 v0, w0;
   double dt = 1e-5;
+  IntegratorKind integ = IntegratorKind::Verlet;
 
   int up() const { return dim - 1; }  // the plane's normal axis
   double k() const {
@@ -38,6 +40,7 @@ struct Incline {
     Spec s;
     s.dimension = dim;
     s.step = dt;
+    s.integrator = integ;
     s.gravity[0] = kG * std::sin(theta), s.gravity[up()] = -kG * std::cos(theta);
     s.contact.kind = laws::Kind::SpringDashpot;
     s.contact.contact_time = tc, s.contact.restitution = e;
@@ -73,58 +76,65 @@ std::vector<Sample> run(const Spec& spec, std::initializer_list<double> times, C
   return out;
 }
 
+const char* name(IntegratorKind k) { return k == IntegratorKind::Verlet ? "verlet" : "rk4"; }
+
 TEST(Friction, SphereRollsDownAnInclineAtFiveSevenths) {
-  for (int dim : {3, 2}) {
-    Incline in;
-    in.dim = dim;
-    const auto s = run(in.spec(), {0.05, 0.25});
-    const double dt = s[1].t - s[0].t, a = (s[1].v.x - s[0].v.x) / dt;
-    const double arm = in.R - in.rest_overlap(), I = (dim == 3 ? 0.4 : 0.5) * in.m * in.R * in.R;
-    const double exact = kG * std::sin(in.theta) / (1.0 + I / (in.m * arm * arm));
-    // rolling without slip: the contact point is at rest, v = w x (arm n)
-    const double spin = dim == 3 ? s[1].w.y : -s[1].w.z;
-    std::printf("%d-D rolling: a = %.6f, exact %.6f (rel err %.1e), v / (w arm) = %.6f\n", dim, a, exact,
-                std::abs(a - exact) / exact, s[1].v.x / (spin * arm));
-    EXPECT_NEAR(a, exact, 1e-4 * exact) << dim << "-D";
-    EXPECT_NEAR(s[1].v.x, spin * arm, 1e-4 * s[1].v.x) << dim << "-D";
-  }
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
+    for (int dim : {3, 2}) {
+      Incline in;
+      in.dim = dim, in.integ = integ;
+      const auto s = run(in.spec(), {0.05, 0.25});
+      const double dt = s[1].t - s[0].t, a = (s[1].v.x - s[0].v.x) / dt;
+      const double arm = in.R - in.rest_overlap(), I = (dim == 3 ? 0.4 : 0.5) * in.m * in.R * in.R;
+      const double exact = kG * std::sin(in.theta) / (1.0 + I / (in.m * arm * arm));
+      // rolling without slip: the contact point is at rest, v = w x (arm n)
+      const double spin = dim == 3 ? s[1].w.y : -s[1].w.z;
+      std::printf("%s %d-D rolling: a = %.6f, exact %.6f (rel err %.1e), v / (w arm) = %.6f\n", name(integ), dim, a,
+                  exact, std::abs(a - exact) / exact, s[1].v.x / (spin * arm));
+      EXPECT_NEAR(a, exact, 1e-4 * exact) << dim << "-D";
+      EXPECT_NEAR(s[1].v.x, spin * arm, 1e-4 * s[1].v.x) << dim << "-D";
+    }
 }
 
 TEST(Friction, SphereSlidesWhenFrictionCannotHold) {
-  for (int dim : {3, 2}) {
-    Incline in;
-    in.dim = dim, in.mu = 0.05;  // below (2/7) tan(theta) = 0.104: it slides
-    const auto s = run(in.spec(), {0.05, 0.25});
-    const double dt = s[1].t - s[0].t, a = (s[1].v.x - s[0].v.x) / dt;
-    const double exact = kG * (std::sin(in.theta) - in.mu * std::cos(in.theta));
-    const double arm = in.R - in.rest_overlap(), I = (dim == 3 ? 0.4 : 0.5) * in.m * in.R * in.R;
-    const double spin_rate = in.mu * in.m * kG * std::cos(in.theta) * arm / I;
-    const double alpha = dim == 3 ? (s[1].w.y - s[0].w.y) / dt : -(s[1].w.z - s[0].w.z) / dt;
-    std::printf("%d-D sliding: a = %.6f, exact %.6f (rel err %.1e); dw/dt %.4f, exact %.4f\n", dim, a, exact,
-                std::abs(a - exact) / exact, alpha, spin_rate);
-    EXPECT_NEAR(a, exact, 1e-4 * exact) << dim << "-D";
-    EXPECT_NEAR(alpha, spin_rate, 1e-4 * spin_rate) << dim << "-D";
-  }
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
+    for (int dim : {3, 2}) {
+      Incline in;
+      in.dim = dim, in.integ = integ, in.mu = 0.05;  // below (2/7) tan(theta) = 0.104: it slides
+      const auto s = run(in.spec(), {0.05, 0.25});
+      const double dt = s[1].t - s[0].t, a = (s[1].v.x - s[0].v.x) / dt;
+      const double exact = kG * (std::sin(in.theta) - in.mu * std::cos(in.theta));
+      const double arm = in.R - in.rest_overlap(), I = (dim == 3 ? 0.4 : 0.5) * in.m * in.R * in.R;
+      const double spin_rate = in.mu * in.m * kG * std::cos(in.theta) * arm / I;
+      const double alpha = dim == 3 ? (s[1].w.y - s[0].w.y) / dt : -(s[1].w.z - s[0].w.z) / dt;
+      std::printf("%s %d-D sliding: a = %.6f, exact %.6f (rel err %.1e); dw/dt %.4f, exact %.4f\n", name(integ), dim, a,
+                  exact, std::abs(a - exact) / exact, alpha, spin_rate);
+      EXPECT_NEAR(a, exact, 1e-4 * exact) << dim << "-D";
+      EXPECT_NEAR(alpha, spin_rate, 1e-4 * spin_rate) << dim << "-D";
+    }
 }
 
 // A rolling sphere on a level plane under rolling resistance: the torque mu_r R P with P = m g
 // decelerates it at mu_r g / (1 + I / (m R^2)) = 5/7 mu_r g, and it stops at v0^2 / (2 a).
 TEST(Friction, RollingResistanceStopsARollingSphere) {
-  Incline in;
-  in.theta = 0.0, in.mu = 0.5, in.mu_r = 0.01;
-  const double arm = in.R - in.rest_overlap();
-  in.v0 = {0.1, 0, 0}, in.w0 = {0, 0.1 / arm, 0};
-  const auto s = run(in.spec(), {0.1, 0.6, 2.0, 2.5});
-  const double a = (s[0].v.x - s[1].v.x) / (s[1].t - s[0].t);
-  const double I = 0.4 * in.m * in.R * in.R;
-  // the torque's limit uses R_eff = R; the arm of the friction force is R - delta
-  const double exact = in.mu_r * in.R * in.m * kG / (in.m * arm + I / arm);
-  const double stop = 0.5 * 0.1 * 0.1 / exact;
-  std::printf("rolling resistance: deceleration %.6f, exact %.6f; rest at x = %.5f, exact %.5f\n", a, exact, s[3].x.x,
-              stop);
-  EXPECT_NEAR(a, exact, 1e-3 * exact);
-  EXPECT_NEAR(s[3].x.x, stop, 2e-3 * stop);
-  EXPECT_NEAR(s[3].x.x, s[2].x.x, 1e-4) << "at rest, held by the rolling spring";
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+    Incline in;
+    in.integ = integ;
+    in.theta = 0.0, in.mu = 0.5, in.mu_r = 0.01;
+    const double arm = in.R - in.rest_overlap();
+    in.v0 = {0.1, 0, 0}, in.w0 = {0, 0.1 / arm, 0};
+    const auto s = run(in.spec(), {0.1, 0.6, 2.0, 2.5});
+    const double a = (s[0].v.x - s[1].v.x) / (s[1].t - s[0].t);
+    const double I = 0.4 * in.m * in.R * in.R;
+    // the torque's limit uses R_eff = R; the arm of the friction force is R - delta
+    const double exact = in.mu_r * in.R * in.m * kG / (in.m * arm + I / arm);
+    const double stop = 0.5 * 0.1 * 0.1 / exact;
+    std::printf("%s rolling resistance: deceleration %.6f, exact %.6f; rest at x = %.5f, exact %.5f\n", name(integ), a,
+                exact, s[3].x.x, stop);
+    EXPECT_NEAR(a, exact, 1e-3 * exact);
+    EXPECT_NEAR(s[3].x.x, stop, 2e-3 * stop);
+    EXPECT_NEAR(s[3].x.x, s[2].x.x, 1e-4) << "at rest, held by the rolling spring";
+  }
 }
 
 // A fractional sphere hits a wall obliquely, fast enough along the wall to slide throughout
@@ -138,53 +148,100 @@ TEST(Friction, ObliqueImpactInGrossSlidingIsExact) {
   constexpr double m = 1.35e-5, R = 1.4e-3, tc = 1e-4, E = 0.9, vn = 0.2, vt = 0.5, mu = 0.1;
   const double pi = std::numbers::pi, le = std::log(E);
   const double k = m * (pi * pi + le * le) / (tc * tc), c = -2.0 * m * le / tc;
-  for (double a : {0.0, 0.1, 0.3}) {
-    Spec s;
-    s.dimension = 3;
-    s.step = tc / 400;
-    s.contact.kind = laws::Kind::Fractional;
-    s.contact.alpha = a, s.contact.stiffness = k, s.contact.damping = c, s.contact.friction = mu;
-    s.walls.push_back({"plate", Vec3{}, {0, 0, 1}, std::nullopt});
-    ParticleSpec p;
-    p.radius = R, p.mass = m;
-    p.position = {0, 0, R + vn * s.step * 10.37};
-    p.velocity = {vt, 0, -vn};
-    s.particles.push_back(p);
-    const double K = std::pow(c, a) * std::pow(k, 1.0 - a);
-    const testing::ExactImpact exact{a, K / m, vn};
-    const double duration = *exact.duration(1.0), e = exact.restitution(duration);
-    // t_p by bisection (the repulsive phase is the whole contact at a = 0), then
-    // int_0^t_p delta'^2 dt by Simpson's rule
-    const double al = 2.0 - a;
-    const auto e_aa = [&](double t) { return fractional::mittag_leffler(al, al, -(K / m) * std::pow(t, al)); };
-    double lo = a > 0.0 ? 0.0 : duration, hi = duration;
-    for (int i = 0; i < 200 && a > 0.0; ++i) (e_aa(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
-    const double tp = 0.5 * (lo + hi);
-    const int nq = 4000;
-    double q2 = 0.0;
-    for (int i = 0; i <= nq; ++i) {
-      const double t = tp * i / nq, r = exact.rate(t);
-      q2 += (i == 0 || i == nq ? 1.0 : (i % 2 ? 4.0 : 2.0)) * r * r;
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
+    for (double a : {0.0, 0.1, 0.3}) {
+      Spec s;
+      s.dimension = 3;
+      s.integrator = integ;
+      s.step = tc / 400;
+      s.contact.kind = laws::Kind::Fractional;
+      s.contact.alpha = a, s.contact.stiffness = k, s.contact.damping = c, s.contact.friction = mu;
+      s.walls.push_back({"plate", Vec3{}, {0, 0, 1}, std::nullopt});
+      ParticleSpec p;
+      p.radius = R, p.mass = m;
+      p.position = {0, 0, R + vn * s.step * 10.37};
+      p.velocity = {vt, 0, -vn};
+      s.particles.push_back(p);
+      const double K = std::pow(c, a) * std::pow(k, 1.0 - a);
+      const testing::ExactImpact exact{a, K / m, vn};
+      const double duration = *exact.duration(1.0), e = exact.restitution(duration);
+      // t_p by bisection (the repulsive phase is the whole contact at a = 0), then
+      // int_0^t_p delta'^2 dt by Simpson's rule
+      const double al = 2.0 - a;
+      const auto e_aa = [&](double t) { return fractional::mittag_leffler(al, al, -(K / m) * std::pow(t, al)); };
+      double lo = a > 0.0 ? 0.0 : duration, hi = duration;
+      for (int i = 0; i < 200 && a > 0.0; ++i) (e_aa(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+      const double tp = 0.5 * (lo + hi);
+      const int nq = 4000;
+      double q2 = 0.0;
+      for (int i = 0; i <= nq; ++i) {
+        const double t = tp * i / nq, r = exact.rate(t);
+        q2 += (i == 0 || i == nq ? 1.0 : (i % 2 ? 4.0 : 2.0)) * r * r;
+      }
+      q2 *= tp / (3.0 * nq);
+      const double J = m * (vn - exact.rate(tp)), held = m * (q2 - exact.overlap(tp) * exact.rate(tp));
+      Compiled run_state;
+      const auto out = run(s, {3.0 * duration}, &run_state);
+      const double I = 0.4 * m * R * R;
+      const double vx = vt - mu * J / m, wy = mu * (R * J - held) / I;
+      const Diagnostics d = diagnostics(run_state.model, run_state.state);
+      const double lost = 0.5 * m * (vt * vt + vn * vn) - d.kinetic;
+      std::printf(
+          "%s a = %.1f: v_n' %.6f (exact %.6f), v_t' %.6f (exact %.6f), spin %.4f (exact %.4f, %.1e), energy error "
+          "%.1e "
+          "of the loss\n",
+          name(integ), a, out[0].v.z, e * vn, out[0].v.x, vx, out[0].w.y, wy, std::abs(out[0].w.y - wy) / wy,
+          std::abs(d.energy_error) / lost);
+      EXPECT_NEAR(out[0].v.z, e * vn, 1e-3 * e * vn) << "a = " << a;
+      EXPECT_NEAR(out[0].v.x, vx, 1e-3 * (vt - vx)) << "a = " << a;
+      EXPECT_NEAR(out[0].w.y, wy, 1e-3 * wy) << "a = " << a;
+      EXPECT_NEAR(out[0].w.x, 0.0, 1e-12) << "a = " << a;
+      EXPECT_LT(std::abs(d.energy_error), 1e-3 * lost) << "a = " << a;
     }
-    q2 *= tp / (3.0 * nq);
-    const double J = m * (vn - exact.rate(tp)), held = m * (q2 - exact.overlap(tp) * exact.rate(tp));
-    Compiled run_state;
-    const auto out = run(s, {3.0 * duration}, &run_state);
-    const double I = 0.4 * m * R * R;
-    const double vx = vt - mu * J / m, wy = mu * (R * J - held) / I;
-    const Diagnostics d = diagnostics(run_state.model, run_state.state);
-    const double lost = 0.5 * m * (vt * vt + vn * vn) - d.kinetic;
-    std::printf(
-        "a = %.1f: v_n' %.6f (exact %.6f), v_t' %.6f (exact %.6f), spin %.4f (exact %.4f, %.1e), energy error %.1e "
-        "of the loss\n",
-        a, out[0].v.z, e * vn, out[0].v.x, vx, out[0].w.y, wy, std::abs(out[0].w.y - wy) / wy,
-        std::abs(d.energy_error) / lost);
-    EXPECT_NEAR(out[0].v.z, e * vn, 1e-3 * e * vn) << "a = " << a;
-    EXPECT_NEAR(out[0].v.x, vx, 1e-3 * (vt - vx)) << "a = " << a;
-    EXPECT_NEAR(out[0].w.y, wy, 1e-3 * wy) << "a = " << a;
-    EXPECT_NEAR(out[0].w.x, 0.0, 1e-12) << "a = " << a;
-    EXPECT_LT(std::abs(d.energy_error), 1e-3 * lost) << "a = " << a;
-  }
+}
+
+// A frictional heap settling in a 2-D box: a checkpoint mid-run continues bit for bit (the springs,
+// the spins and the torques are in it), for both integrators and a fractional and a Hertz law.
+TEST(Friction, CheckpointResumesBitForBit) {
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
+    for (auto law : {laws::Kind::Fractional, laws::Kind::Hertz}) {
+      Spec s;
+      s.dimension = 2;
+      s.step = 2e-6;
+      s.integrator = integ;
+      s.gravity = {0, -9.81, 0};
+      s.contact.kind = law;
+      if (law == laws::Kind::Fractional)
+        s.contact.alpha = 0.2, s.contact.contact_time = 1e-4, s.contact.restitution = 0.7;
+      else
+        s.contact.stiffness = 5e5, s.contact.damping = 2.0;
+      s.contact.friction = 0.5, s.contact.rolling_friction = 0.1;
+      s.walls = {{"bottom", {0, 0, 0}, {0, 1, 0}, std::nullopt}, {"left", {0, 0, 0}, {1, 0, 0}, std::nullopt}};
+      for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 5; ++j) {
+          ParticleSpec p;
+          p.radius = 1.4e-3, p.mass = 1.35e-5;
+          p.position = {0.0015 + 0.0029 * i + 0.0003 * j, 0.0015 + 0.003 * j, 0};
+          p.velocity = {-0.05 * (i % 3), -0.1, 0};
+          s.particles.push_back(p);
+        }
+      const Compiled c = compile(s);
+      ASSERT_TRUE(c.ok()) << c.problems[0].where << ": " << c.problems[0].what;
+      State a = c.state;
+      for (int n = 0; n < 10000; ++n) step(c.model, a);
+      double spin = 0.0;
+      for (const auto& w : a.particles.w) spin += std::abs(w.z);
+      EXPECT_GT(spin, 1.0) << "the particles turn";
+      EXPECT_GT(a.contacts.size(), 0u);
+      EXPECT_GT(a.contacts_begun, 40);
+      const std::string bytes = io::encode_checkpoint(c.model, {a, {}, 0.0});
+      io::Checkpoint back = io::decode_checkpoint(bytes, "ck.fdc", c.model);
+      EXPECT_TRUE(io::encode_checkpoint(c.model, back) == bytes);
+      State b = back.state;
+      for (int n = 0; n < 4000; ++n) step(c.model, a), step(c.model, b);
+      EXPECT_TRUE(io::encode_checkpoint(c.model, {a, {}, 0.0}) == io::encode_checkpoint(c.model, {b, {}, 0.0}))
+          << name(integ);
+    }
 }
 
 // Friction off: the spring-dashpot incline is frictionless sliding at g sin(theta), no spin.

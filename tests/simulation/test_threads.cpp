@@ -8,8 +8,9 @@
 namespace fracdem {
 namespace {
 
-Spec dense_box(IntegratorKind integ) {
+Spec dense_box(IntegratorKind integ, bool friction = false) {
   Spec s;
+  if (friction) s.contact.friction = 0.5, s.contact.rolling_friction = 0.05, s.contact.tangential_damping = 1e-3;
   s.dimension = 2;
   s.step = 2e-6;
   s.integrator = integ;
@@ -36,29 +37,31 @@ Spec dense_box(IntegratorKind integ) {
 }
 
 TEST(Threads, SameBitsForEveryThreadCount) {
-  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
-    Compiled c = compile(dense_box(integ));
-    ASSERT_TRUE(c.ok()) << c.problems[0].what;
-    std::string reference;
-    for (int threads : {1, 2, 3, 4}) {
-      c.model.threads = threads;
-      State st = c.state;
-      for (int n = 0; n < 1500; ++n) step(c.model, st);
-      EXPECT_GT(st.contacts.size(), 300u);  // the parallel paths were taken
-      const std::string bytes = io::encode_checkpoint(c.model, {st, {}, 0.0});
-      if (threads == 1)
-        reference = bytes;
-      else
-        EXPECT_TRUE(bytes == reference) << threads << " threads differ from one";
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
+    for (bool friction : {false, true}) {
+      Compiled c = compile(dense_box(integ, friction));
+      ASSERT_TRUE(c.ok()) << c.problems[0].what;
+      std::string reference;
+      for (int threads : {1, 2, 3, 4}) {
+        c.model.threads = threads;
+        State st = c.state;
+        for (int n = 0; n < 1500; ++n) step(c.model, st);
+        EXPECT_GT(st.contacts.size(), 300u);  // the parallel paths were taken
+        const std::string bytes = io::encode_checkpoint(c.model, {st, {}, 0.0});
+        if (threads == 1)
+          reference = bytes;
+        else
+          EXPECT_TRUE(bytes == reference) << threads << " threads differ from one";
+      }
     }
-  }
 }
 
 // Large enough for every threaded path (the neighbour build, the pair pass in many blocks, the new
 // contacts' set-up, the events): a 3-D periodic gas of 4096 spheres with a floor-less drain and
 // pouring going on, re-sorted every 50 steps.
-Spec gas_with_pouring(IntegratorKind integ, laws::Kind law) {
+Spec gas_with_pouring(IntegratorKind integ, laws::Kind law, bool friction = false) {
   Spec s;
+  if (friction) s.contact.friction = 0.4, s.contact.rolling_friction = 0.02;
   s.dimension = 3;
   s.step = 2e-6;
   s.integrator = integ;
@@ -96,8 +99,10 @@ Spec gas_with_pouring(IntegratorKind integ, laws::Kind law) {
 
 TEST(Threads, SameBitsForEveryThreadCountAtScale) {
   for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
-    for (auto law : {laws::Kind::SpringDashpot, laws::Kind::Fractional}) {
-      Compiled c = compile(gas_with_pouring(integ, law));
+    const std::pair<laws::Kind, bool> cases[] = {
+        {laws::Kind::SpringDashpot, false}, {laws::Kind::Fractional, false}, {laws::Kind::SpringDashpot, true}};
+    for (const auto& [law, friction] : cases) {
+      Compiled c = compile(gas_with_pouring(integ, law, friction));
       ASSERT_TRUE(c.ok()) << c.problems[0].where << ": " << c.problems[0].what;
       std::string reference;
       for (int threads : {1, 2, 3}) {
