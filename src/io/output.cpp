@@ -12,7 +12,7 @@ namespace {
 std::string frame_name(std::int64_t k) { return fmt::format("vtk/frame_{:06d}.vtp", k); }
 }  // namespace
 
-Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputRecord* resume)
+Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputRecord* resume, bool rotation)
     : sc_(sc), dir_(directory) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -26,7 +26,7 @@ Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputR
     clusters_.open(path("clusters.csv"), rec_.clusters);
     contacts_.open(path("contacts.csv"), rec_.contacts);
     if (!resume) {
-      trajectory_.append("t,id,x,y,z,vx,vy,vz\n");
+      trajectory_.append(rotation ? "t,id,x,y,z,vx,vy,vz,wx,wy,wz\n" : "t,id,x,y,z,vx,vy,vz\n");
       energy_.append("t,kinetic,contact_work,external_work,contacts,clusters\n");
       clusters_.append("t,cluster,members\n");
       contacts_.append("i,j,begin,end,max_overlap\n");
@@ -57,8 +57,11 @@ void Outputs::write_frame(const Model& m, const State& st) {
     for (const std::int32_t i : st.index_of_id) {
       if (i < 0) continue;
       const Vec3 &x = P.x[i], &v = P.v[i];
-      fmt::format_to(std::back_inserter(rows), "{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}\n", st.time,
+      fmt::format_to(std::back_inserter(rows), "{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}", st.time,
                      P.id[i], x.x, x.y, x.z, v.x, v.y, v.z);
+      if (P.rotating)
+        fmt::format_to(std::back_inserter(rows), ",{:.15g},{:.15g},{:.15g}", P.w[i].x, P.w[i].y, P.w[i].z);
+      rows += '\n';
     }
     trajectory_.append(rows);
     const Diagnostics d = diagnostics(m, st);

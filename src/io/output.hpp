@@ -24,7 +24,8 @@ struct OutputRecord {
 class Outputs {
  public:
   /// Create (or, with `resume`, reopen and cut back to the record) the files in `directory`.
-  Outputs(const Scenario& sc, const std::string& directory, const OutputRecord* resume);
+  /// `rotation`: the particles rotate (Model::rotation), and trajectory.csv carries their spin.
+  Outputs(const Scenario& sc, const std::string& directory, const OutputRecord* resume, bool rotation = false);
 
   /// The next frame's time: start + frames * every.
   double next_frame_time() const;

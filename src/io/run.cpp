@@ -125,7 +125,7 @@ RunResult run(const RunOptions& opt) {
   }
   // the scenario's particle list has done its work (the State holds the particles now)
   std::vector<ParticleSpec>().swap(l.scenario.spec.particles);
-  Outputs out(sc, result.directory, resuming ? &record : nullptr);
+  Outputs out(sc, result.directory, resuming ? &record : nullptr, m.rotation);
   if (!resuming) out.write_frame(m, st);
 
   const auto checkpoint = [&]() {

@@ -35,7 +35,7 @@ std::string vtp_frame(const Model& /*m*/, const State& st) {
   }
   std::vector<std::int64_t> id;
   std::vector<std::int32_t> contacts;
-  std::vector<double> radius, velocity, points;
+  std::vector<double> radius, velocity, points, spin;
   std::vector<std::int64_t> connectivity(n), offsets(n);
   id.reserve(n), contacts.reserve(n), radius.reserve(n), velocity.reserve(3 * n), points.reserve(3 * n);
   for (std::int32_t i : st.index_of_id) {
@@ -44,6 +44,8 @@ std::string vtp_frame(const Model& /*m*/, const State& st) {
     contacts.push_back(contacts_of[i]);
     radius.push_back(P.radius[i]);
     for (int k = 0; k < 3; ++k) velocity.push_back(P.v[i][k]), points.push_back(P.x[i][k]);
+    if (P.rotating)
+      for (int k = 0; k < 3; ++k) spin.push_back(P.w[i][k]);
   }
   for (std::size_t q = 0; q < n; ++q) {
     connectivity[q] = static_cast<std::int64_t>(q);
@@ -56,6 +58,7 @@ std::string vtp_frame(const Model& /*m*/, const State& st) {
     block(data, v);
   };
   add(id), add(radius), add(velocity), add(contacts), add(points), add(connectivity), add(offsets);
+  if (P.rotating) add(spin);
   std::string xml = fmt::format(
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
@@ -71,6 +74,7 @@ std::string vtp_frame(const Model& /*m*/, const State& st) {
       "        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"appended\" "
       "offset=\"{}\"/>\n"
       "        <DataArray type=\"Int32\" Name=\"contacts\" format=\"appended\" offset=\"{}\"/>\n"
+      "{}"
       "      </PointData>\n"
       "      <Points>\n"
       "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n"
@@ -82,7 +86,12 @@ std::string vtp_frame(const Model& /*m*/, const State& st) {
       "    </Piece>\n"
       "  </PolyData>\n"
       "  <AppendedData encoding=\"raw\">\n_",
-      st.time, n, n, offset[0], offset[1], offset[2], offset[3], offset[4], offset[5], offset[6]);
+      st.time, n, n, offset[0], offset[1], offset[2], offset[3],
+      P.rotating ? fmt::format("        <DataArray type=\"Float64\" Name=\"angular_velocity\" NumberOfComponents=\"3\" "
+                               "format=\"appended\" offset=\"{}\"/>\n",
+                               offset[7])
+                 : std::string(),
+      offset[4], offset[5], offset[6]);
   xml += data;
   xml += "\n  </AppendedData>\n</VTKFile>\n";
   return xml;

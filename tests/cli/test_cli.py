@@ -3,7 +3,7 @@
 
     test_cli.py CASE --fracdem BUILD/bin/fracdem --root SOURCE_DIR
 
-Cases: version, broken, golden, resume, interrupt, checkpoint_errors, vtk, kill, progress,
+Cases: version, broken, golden, resume, interrupt, checkpoint_errors, vtk, kill, progress, friction,
 calibrate, unstable. `golden --update` rewrites the stored outputs (after a deliberate change).
 """
 import argparse
@@ -487,6 +487,53 @@ particles:
     if json.load(open(os.path.join(tmp, "summary.json")))["time"] != summary["time"]:
         fail("the resumed run failed at another time")
     print("an unstable run stops with exit 3, its outputs intact, its last good state checkpointed")
+
+
+def case_friction():
+    """A frictional run: spin in trajectory.csv and in the VTK frames (read back with VTK), a
+    closed energy balance, and a resume from its checkpoint identical to the uninterrupted run."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    tmp = tempfile.mkdtemp()
+    full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
+    src = scenario_path("friction2d.yaml")
+    r = run(["run", src, "-o", full, "--quiet"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    rows = read_csv(os.path.join(full, "trajectory.csv"))
+    if rows[0] != ["t", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz"]:
+        fail(f"trajectory.csv header {rows[0]}")
+    if rows[1][10] != "150" or any(float(r[8]) != 0 or float(r[9]) != 0 for r in rows[1:]):
+        fail("the given spin is not in the first frame, or a 2-D spin is not about z")
+    last_t = rows[-1][0]
+    spins = {int(r[1]): float(r[10]) for r in rows[1:] if r[0] == last_t}
+    if sum(1 for w in spins.values() if abs(w) > 1.0) < 10:
+        fail(f"few particles turn: {spins}")
+    sets = ET.parse(os.path.join(full, "frames.pvd")).getroot().find("Collection").findall("DataSet")
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join(full, sets[-1].get("file")))
+    reader.Update()
+    pd = reader.GetOutput().GetPointData()
+    w = vtk_to_numpy(pd.GetArray("angular_velocity"))
+    ids = vtk_to_numpy(pd.GetArray("id"))
+    for q, i in enumerate(ids):
+        if abs(w[q][2] - spins[int(i)]) > 1e-12 * (1 + abs(spins[int(i)])) or w[q][0] != 0 or w[q][1] != 0:
+            fail(f"particle {i}: VTK spin {w[q]} vs CSV {spins[int(i)]}")
+    summary = json.load(open(os.path.join(full, "summary.json")))
+    if abs(summary["energy_balance_error_relative"]) > 1e-3:
+        fail(f"energy balance {summary['energy_balance_error_relative']}")
+    short = os.path.join(tmp, "short.yaml")
+    with_end(src, short, 0.01)
+    if run(["run", short, "-o", part, "--quiet"]).returncode != 0:
+        fail("short run failed")
+    ck = os.path.join(tmp, "at-0.01.fdc")
+    shutil.copy(os.path.join(part, "checkpoint.fdc"), ck)
+    r = run(["run", src, "-o", part, "--resume", ck, "--quiet"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    n = outputs_identical(full, part)
+    print(f"spin in CSV and VTK, energy balance {summary['energy_balance_error_relative']:.1e}, "
+          f"resumed run identical ({n} outputs)")
 
 
 def main():
