@@ -20,11 +20,12 @@ namespace fracdem::detail {
 /// the integrator's path (Algorithm 1), then its force integrated over the part of the step it
 /// really acts.
 struct Event {
-  enum Kind : std::uint8_t { Begin, End, Retouch, Tension };
+  // Engage: a contact released by the no-tension rule presses again (its force turns positive)
+  enum Kind : std::uint8_t { Begin, End, Retouch, Tension, Engage };
   std::int32_t k = -1;  // contact slot
   Kind kind = Begin;
   bool active0 = false;         // touching at t0: the integrator sampled its force there
-  bool cut = false;             // Begin or Retouch whose force at the step's end is not positive under
+  bool cut = false;             // Begin, Retouch or Engage whose force at the step's end is not positive under
                                 // the no-tension rule: released at the step's end
   double from = 0.0, to = 0.0;  // s: where its force acts in the step
   Vec3 impulse, moment;         // int P e ds and int (dt - s) P e ds over [from, to]

@@ -118,6 +118,13 @@ void resolve_events(const Model& m, const State& st, const detail::Cache& c_, st
         e.from = locate_root(overlap_at, 0.0, dt, ct.overlap(k), d1, eps);
         e.to = dt;
         break;
+      case detail::Event::Engage: {  // where P turns positive again
+        const auto force_at = [&](double s) { return L::force(m, ct, k, path_geometry(m, st, t0, k, motion, s), s); };
+        const double p0 = force_at(0.0), p1 = force_at(dt);
+        e.from = p0 < 0.0 ? locate_root(force_at, 0.0, dt, p0, p1, 1e-12 * std::abs(p1)) : 0.0;
+        e.to = dt;
+        break;
+      }
       case detail::Event::Tension: {  // where P reaches zero
         const auto force_at = [&](double s) { return L::force(m, ct, k, path_geometry(m, st, t0, k, motion, s), s); };
         const double pa = ct.force(k);

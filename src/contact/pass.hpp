@@ -158,6 +158,14 @@ template <class L>
     detail::Event e;
     e.k = static_cast<std::int32_t>(k), e.kind = detail::Event::Retouch, e.active0 = false;
     out.events.push_back(e);
+  } else if (r.status == ContactStatus::Tension && g.overlap > 0.0) {
+    // released by the no-tension rule, still overlapping: it acts again once the pair presses
+    // (its force turns positive: its history went on meanwhile)
+    if (L::force(m, ct, k, g, pr.dt) > 0.0) {
+      detail::Event e;
+      e.k = static_cast<std::int32_t>(k), e.kind = detail::Event::Engage, e.active0 = false;
+      out.events.push_back(e);
+    }
   } else if (g.overlap < -pr.eps) {
     out.removals.push_back(static_cast<std::int32_t>(k));  // released and apart by eps: the end stands
   }
@@ -304,7 +312,8 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
     ct.rec[k].overlap[q] = g.overlap;
     ct.rec[k].force[q] = 0.0;
     c.F[k] = Vec3{};
-    const bool on = ev.kind == detail::Event::Begin || ev.kind == detail::Event::Retouch;
+    const bool on =
+        ev.kind == detail::Event::Begin || ev.kind == detail::Event::Retouch || ev.kind == detail::Event::Engage;
     if (on) {
       const double P = L::force(m, ct, k, g, dt - ev.h0());
       if (P <= 0.0 && ct.rec[k].no_tension) {

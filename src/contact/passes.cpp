@@ -261,6 +261,7 @@ void commit(const Model& m, State& st, detail::Cache& c) {
         ct.t_end[k] = t0 + e.to;
         break;
       case detail::Event::Retouch:
+      case detail::Event::Engage:
         ct.rec[k].status = ContactStatus::Touching;
         break;
       case detail::Event::Tension:

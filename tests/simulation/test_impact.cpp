@@ -172,5 +172,47 @@ TEST(Impact, NoTensionEndsWhereTheForceVanishes) {
   }
 }
 
+// A particle dropped onto a plate under gravity with the no-tension rule bounces, is released
+// while it still overlaps (P reached zero), and must act again when it presses the plate again:
+// it comes to rest on the plate, carried by P = m g (at the spring-dashpot's overlap m g / k; the
+// fractional contact creeps), instead of sinking through it.
+TEST(Impact, NoTensionContactActsAgainWhenThePairPresses) {
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
+    for (double a : {-1.0, 0.3}) {  // -1: spring-dashpot
+      LawSpec law;
+      if (a < 0.0) {
+        law.kind = laws::Kind::SpringDashpot;
+      } else {
+        law.kind = laws::Kind::Fractional;
+        law.alpha = a;
+      }
+      law.contact_time = kTc, law.restitution = 0.5, law.no_tension = true;
+      Spec s = testing::binary_contact(law, kTc / 50, false, integ, kRadius, kMass, kSpeed);
+      s.gravity = {-9.81, 0, 0};
+      Compiled c = compile(s);
+      ASSERT_TRUE(c.ok());
+      std::int64_t releases = 0;
+      while (c.state.time < 0.1) {
+        ASSERT_NO_THROW(step(c.model, c.state)) << "t = " << c.state.time;
+        for (const auto& e : c.state.events) releases += e.type == ContactEvent::Type::End;
+        c.state.events.clear();
+      }
+      const Contacts& ct = c.state.contacts;
+      ASSERT_EQ(ct.size(), 1u);
+      const std::size_t k = static_cast<std::size_t>(ct.ordered()[0]);
+      const double weight = kMass * 9.81, P = ct.force(k);
+      std::printf("%s %s: at rest after %lld ends, P / (m g) = %.6f, overlap %.3e m\n",
+                  integ == IntegratorKind::Verlet ? "verlet" : "rk4", a < 0.0 ? "spring-dashpot" : "fractional 0.3",
+                  static_cast<long long>(releases), P / weight, ct.overlap(k));
+      EXPECT_TRUE(ct.touching(k));
+      EXPECT_NEAR(P, weight, 1e-3 * weight);
+      EXPECT_LT(std::abs(c.state.particles.v[0].x), 1e-4);
+      if (a < 0.0) {
+        const double k_spring = kMass * (M_PI * M_PI + std::log(0.5) * std::log(0.5)) / (kTc * kTc);
+        EXPECT_NEAR(ct.overlap(k), weight / k_spring, 1e-3 * weight / k_spring);
+      }
+    }
+}
+
 }  // namespace
 }  // namespace fracdem
