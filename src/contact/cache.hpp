@@ -78,6 +78,7 @@ struct Cache {
   // the step's end: positions, velocities (Verlet: the half-step velocity until the last kick),
   // forces; external forces at its start and end
   std::vector<Vec3> x1, v1, f1, fe0, fe1;
+  std::vector<Vec3> vp;   // Verlet with damping: the velocity predicted at the step's end
   std::vector<Vec3> F;    // per contact slot: P e at the step's end (the force on the partner)
   std::vector<Vec3> own;  // per particle: the force on it of its own contacts (upper slots, walls)
   // rotation: angular velocities (Verlet: the half step's until the last kick), torques at the

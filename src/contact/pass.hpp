@@ -182,11 +182,12 @@ inline bool acts_on(const ContactRecord& r, double overlap, int q) {
   return r.status == ContactStatus::Touching && overlap > 0.0 && !(r.force[q] <= 0.0 && r.no_tension);
 }
 
-/// Rot: particles rotate (angular velocities c.w1 at the rate's time): friction and torques too,
-/// the torques of i's own contacts into c.own_t.
+/// Rot: particles rotate (angular velocities c.w1): friction and torques too, the torques of i's
+/// own contacts into c.own_t; the springs grow by the slip at velocities vs (Verlet: the half
+/// step's, the midpoint rule), or at vr where vs is null.
 template <class L, bool Rot = false>
 void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x1, const std::vector<Vec3>& vr,
-              double t0, bool trapezoid) {
+              double t0, bool trapezoid, const std::vector<Vec3>* vs = nullptr) {
   const Particles& P = st.particles;
   Contacts& ct = st.contacts;
   const std::size_t n = P.size(), nw = m.walls.size();
@@ -210,6 +211,7 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
     const std::int32_t* wall_contact = c.wall_contact.data();
     const Vec3* x = x1.data();
     const Vec3* v = vr.data();
+    const Vec3* u = (vs ? *vs : vr).data();
     const double* radius = P.radius.data();
     Vec3* F = c.F.data();
     const std::size_t end = std::min(n, (b + 1) * kRowsPerBlock);
@@ -246,7 +248,7 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
         fold_maxima<L>(m, ct, k);
         const Geometry g = pair_geometry(ri, radius[j], d, v[j] - vi);
         own -= end_state<L>(m, ct, F, k, g, std::min(ri, radius[j]), -1, pr, out);
-        if constexpr (Rot) friction(k, g, pair_partners(ri, radius[j], g.overlap, v[j] - vi, c.w1[i], c.w1[j]));
+        if constexpr (Rot) friction(k, g, pair_partners(ri, radius[j], g.overlap, u[j] - u[i], c.w1[i], c.w1[j]));
       }
       for (std::size_t w = 0; w < nw; ++w) {
         const std::int32_t k = wall_contact[i * nw + w];
@@ -258,7 +260,7 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
         fold_maxima<L>(m, ct, k);
         const Geometry g = wall_geometry(m.walls[w], t1, ri, xi, vi);
         own -= end_state<L>(m, ct, F, k, g, ri, static_cast<std::int32_t>(w), pr, out);
-        if constexpr (Rot) friction(k, g, wall_partners(m.walls[w], t1, ri, g.overlap, vi, c.w1[i]));
+        if constexpr (Rot) friction(k, g, wall_partners(m.walls[w], t1, ri, g.overlap, u[i], c.w1[i]));
       }
       c.own[i] = own;
       if constexpr (Rot) c.own_t[i] = own_t;
@@ -301,7 +303,7 @@ inline Partners state_partners(const Model& m, const State& st, const detail::Ca
 /// the work of a released one's start force, when the integrator does not sample it itself).
 template <class L, bool Rot = false>
 void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x1, const std::vector<Vec3>& vr,
-             double t0, bool release_work = true) {
+             double t0, bool release_work = true, const std::vector<Vec3>* vs = nullptr) {
   Contacts& ct = st.contacts;
   const double dt = m.dt, t1 = t0 + dt;
   const int q = next(ct);
@@ -326,7 +328,7 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
     if constexpr (Rot) {
       // friction from where the contact begins acting (a begin's spring starts there); a release
       // lets go of the force it had at the step's start
-      const Partners pp = state_partners(m, st, c, vr, t1, k, g);
+      const Partners pp = state_partners(m, st, c, vs ? *vs : vr, t1, k, g);
       c.tangent[k] = detail::Tangent{};
       if (on && !ev.cut)
         ev.work += tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, dt - ev.from, c.tangent[k]);

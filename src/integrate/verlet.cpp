@@ -28,6 +28,12 @@ void step(const Model& m, State& st, detail::Cache& c) {
   const double t_next = m.start_time + static_cast<double>(st.step + 1) * dt;  // the State's next time
   contact::prepare(m, st, c);
   c.x1.resize(n), c.v1.resize(n);
+  // a damping force sees the velocity predicted at the step's end, v0 + dt a0 (second order; the
+  // half step's velocity, as LAMMPS uses, makes it first order), the springs grow at the half
+  // step's (the midpoint rule)
+  const bool damped = m.damped;
+  if (damped) c.vp.resize(n);
+  const std::vector<Vec3>& vr = damped ? c.vp : c.v1;
   if constexpr (Rot) c.w1.resize(n), c.t1.resize(n);
 
   // kick and drift (c.v1 holds the half-step velocity until the closing kick); has any particle
@@ -42,6 +48,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
       const Vec3 a0 = P.f[i] * P.inv_mass[i];
       c.v1[i] = P.v[i] + a0 * (0.5 * dt);
       c.x1[i] = P.x[i] + c.v1[i] * dt;
+      if (damped) c.vp[i] = P.v[i] + a0 * dt;
       if constexpr (Rot) c.w1[i] = P.w[i] + P.torque[i] * (0.5 * dt * P.inv_inertia[i]);
       const Vec3 d = c.box.separation(c.list.x_ref[i], c.x1[i]);
       out.moved = out.moved || !(dot(d, d) <= limit);  // a non-finite position counts as moved
@@ -57,7 +64,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   }
 
   // the fused pass, then the new contacts
-  contact::classify<L, Rot>(m, st, c, c.x1, c.v1, t0, true);
+  contact::classify<L, Rot>(m, st, c, c.x1, vr, t0, true, &c.v1);
   contact::merge_blocks(m, st, c, t0);
   for (std::size_t b = 0; b < nb; ++b)
     if (c.blocks[b].unstable >= 0)
@@ -72,7 +79,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
     if (e.kind == detail::Event::Tension) continue;
     contact::push(st, c.x1, e.k, e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt));
   }
-  contact::refresh<L, Rot>(m, st, c, c.x1, c.v1, t0);
+  contact::refresh<L, Rot>(m, st, c, c.x1, vr, t0, true, &c.v1);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
 

@@ -537,6 +537,9 @@ Built build(const Spec& spec) {
     in.resolve();
     m.contact_state_size = std::max(m.contact_state_size, laws::state_size(in.kind));
     m.rotation = m.rotation || in.has_friction();
+    const bool dashpot = in.kind == laws::Kind::SpringDashpot || in.kind == laws::Kind::Hertz;
+    m.damped =
+        m.damped || (dashpot && in.coefficients(1.0)[1] > 0.0) || (in.friction > 0.0 && in.tangential_damping > 0.0);
   }
   // rotation: where some contact has friction, or some particle is given a spin
   for (const auto& p : spec.particles) m.rotation = m.rotation || !(p.angular_velocity == Vec3{}) || p.inertia;

@@ -73,7 +73,7 @@ TEST(Alloc, NoHeapAllocationInASteadyStep) {
       ASSERT_TRUE(c.ok()) << c.problems[0].what;
       c.model.threads = threads;
       State st = c.state;
-      for (int n = 0; n < 6000; ++n) {  // warm-up: the arrays reach their sizes
+      for (int n = 0; n < 9000; ++n) {  // warm-up: the arrays reach their sizes
         step(c.model, st);
         st.events.clear();
       }

@@ -112,5 +112,42 @@ TEST(ClassicalLaws, WaltonBraunRestitutionAndLoadingTimes) {
   EXPECT_NEAR(r.duration, t_geom, 1e-3 * t_geom);
 }
 
+// The damped laws' convergence orders: the restitution's error at dt = t_c / 50, / 100, / 200
+// against the exact e (spring-dashpot) and against RK4 at t_c / 3200 (Hertz with Kuwabara-Kono
+// damping, which has no closed form). The spring-dashpot converges at second order under both
+// integrators: Verlet's damping sees the velocity predicted at the step's end (the half step's,
+// as in LAMMPS, gives first order). Kuwabara-Kono's force grows as sqrt(t) from the begin, which
+// no polynomial scheme resolves: its errors are small but fall irregularly (reported only).
+TEST(ClassicalLaws, DampedLawsConvergeAtSecondOrder) {
+  LawSpec sd;
+  sd.kind = laws::Kind::SpringDashpot;
+  sd.contact_time = 1e-4, sd.restitution = 0.5;
+  LawSpec hz;
+  hz.kind = laws::Kind::Hertz;
+  hz.stiffness = 1.0e9, hz.damping = 300.0;
+  for (const LawSpec* law : {&sd, &hz}) {
+    const bool hertz = law == &hz;
+    // the elastic Hertz contact time (HertzElasticPeakForceAndContactTime) sets the step
+    const double dmax = std::pow(5.0 * kMass * kSpeed * kSpeed / (4.0 * 1.0e9), 0.4);
+    const double beta = std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9);
+    const double tc = hertz ? 0.8 * beta * dmax / kSpeed : 1e-4;
+    const double e_ref = hertz ? collide(*law, tc / 3200, false, IntegratorKind::RK4).restitution : 0.5;
+    for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+      double err[3];
+      for (int q = 0; q < 3; ++q) err[q] = std::abs(collide(*law, tc / (50 << q), false, integ).restitution - e_ref);
+      const double p1 = std::log2(err[0] / err[1]), p2 = std::log2(err[1] / err[2]);
+      std::printf("%s %s: restitution errors %.2e %.2e %.2e, orders %.2f %.2f\n", hertz ? "hertz" : "spring-dashpot",
+                  integ == IntegratorKind::Verlet ? "verlet" : "rk4", err[0], err[1], err[2], p1, p2);
+      if (hertz) {
+        EXPECT_LT(err[2], 2e-5);
+      } else {
+        EXPECT_GT(p1, 1.8);
+        EXPECT_GT(p2, 1.8);
+        EXPECT_LT(err[0], 1e-3);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fracdem
