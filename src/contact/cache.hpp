@@ -20,8 +20,9 @@ namespace fracdem::detail {
 /// the integrator's path (Algorithm 1), then its force integrated over the part of the step it
 /// really acts.
 struct Event {
-  // Engage: a contact released by the no-tension rule presses again (its force turns positive)
-  enum Kind : std::uint8_t { Begin, End, Retouch, Tension, Engage };
+  // Engage: a contact released by the no-tension rule presses again (its force turns positive);
+  // Transit: a pair that touches only inside the step (apart at both its ends)
+  enum Kind : std::uint8_t { Begin, End, Retouch, Tension, Engage, Transit };
   std::int32_t k = -1;  // contact slot
   Kind kind = Begin;
   bool active0 = false;         // touching at t0: the integrator sampled its force there
@@ -31,13 +32,16 @@ struct Event {
   Vec3 impulse, moment;         // int P e ds and int (dt - s) P e ds over [from, to]
   double work = 0.0;            // int P d(overlap); before the quadrature (Tension): the trial force at dt
   double wall_work = 0.0;       // int P n.u ds for a moving wall (external work)
+  double peak = 0.0;            // Transit: the largest overlap on the path, m
   /// s of its newest committed history sample: a fresh contact's begin, else the step's start
-  double h0() const { return kind == Begin ? from : 0.0; }
+  double h0() const { return kind == Begin || kind == Transit ? from : 0.0; }
+  bool fresh() const { return kind == Begin || kind == Transit; }
 };
 
 /// A particle pair (or particle-wall pair, j < 0) that touches at the step's end without a contact.
 struct Candidate {
   std::int32_t i, j;
+  bool transit = false;  // apart at the step's end: it touched only inside the step
 };
 
 /// What one block of rows found in a pass (blocks are merged in order: the same result for every
@@ -52,6 +56,7 @@ struct Block {
   bool nonfinite = false;
   std::int32_t nonfinite_particle = -1;
   bool moved = false;  // some particle moved more than skin / 2 since the list was built
+  double reach = 0.0;  // the largest displacement of a particle over the step, m
   void clear() {
     begins.clear(), events.clear(), removals.clear();
     work = wall_work = 0.0;

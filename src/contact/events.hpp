@@ -118,6 +118,30 @@ void resolve_events(const Model& m, const State& st, const detail::Cache& c_, st
         e.from = locate_root(overlap_at, 0.0, dt, ct.overlap(k), d1, eps);
         e.to = dt;
         break;
+      case detail::Event::Transit: {
+        // the deepest point of the path (golden section: the overlap is unimodal over a step
+        // short beside the contact), then the roots on either side of it
+        const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+        double a = 0.0, b = dt, x1 = b - g * (b - a), x2 = a + g * (b - a);
+        double f1 = overlap_at(x1), f2 = overlap_at(x2);
+        for (int it = 0; it < 60 && b - a > 1e-12 * dt; ++it) {
+          if (f1 > f2)
+            b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = overlap_at(x1);
+          else
+            a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = overlap_at(x2);
+        }
+        const double s = 0.5 * (a + b), peak = overlap_at(s);
+        e.peak = peak;
+        if (!(peak > 0.0)) {  // the chord touched, the path does not
+          e.from = e.to = s;
+          e.impulse = e.moment = Vec3{};
+          e.work = e.wall_work = 0.0;
+          return;
+        }
+        e.from = std::min(locate_root(overlap_at, 0.0, s, overlap_at(0.0), peak, eps), s * (1.0 - 1e-9));
+        e.to = locate_root(overlap_at, s, dt, peak, d1, eps);
+        break;
+      }
       case detail::Event::Engage: {  // where P turns positive again
         const auto force_at = [&](double s) { return L::force(m, ct, k, path_geometry(m, st, t0, k, motion, s), s); };
         const double p0 = force_at(0.0), p1 = force_at(dt);

@@ -111,7 +111,7 @@ void merge_blocks(const Model& m, State& st, detail::Cache& c, double /*t0*/) {
       point_slots(m, st, c, k, k);
       detail::Event& e = c.events[first + c.offsets[b] + q];
       e = detail::Event{};
-      e.k = k, e.kind = detail::Event::Begin, e.active0 = false;
+      e.k = k, e.kind = begins[q].transit ? detail::Event::Transit : detail::Event::Begin, e.active0 = false;
     }
   });
   // the fractional ones' histories (a pool shared by all: in order)
@@ -127,7 +127,7 @@ void merge_blocks(const Model& m, State& st, detail::Cache& c, double /*t0*/) {
   if (c.event_of.size() < ct.capacity()) c.event_of.resize(ct.capacity(), 0);
   for (std::size_t q = 0; q < c.events.size(); ++q) {
     const auto& e = c.events[q];
-    c.in_event[e.k] = e.kind == detail::Event::Begin ? 2 : 1;
+    c.in_event[e.k] = e.fresh() ? 2 : 1;
     c.event_of[e.k] = static_cast<std::int32_t>(q);
   }
 }
@@ -254,6 +254,21 @@ void commit(const Model& m, State& st, detail::Cache& c) {
         const auto [a, b] = ids(k);
         st.events.push_back({ContactEvent::Type::Begin, a, b, ct.t_begin[k], 0.0, ct.t_begin[k]});
         ++st.contacts_begun;
+        break;
+      }
+      case detail::Event::Transit: {
+        if (!(e.to > e.from)) {  // the chord touched, the path did not: no contact
+          point_slots(m, st, c, static_cast<std::int32_t>(k), -1);
+          ct.release(static_cast<std::int32_t>(k));
+          break;
+        }
+        ct.t_begin[k] = t0 + e.from;
+        const auto [a, b] = ids(k);
+        st.events.push_back({ContactEvent::Type::Begin, a, b, ct.t_begin[k], 0.0, ct.t_begin[k]});
+        ++st.contacts_begun;
+        ct.rec[k].status = ContactStatus::Overlap;  // released: its end is confirmed once the pair is apart by eps
+        ct.t_end[k] = t0 + e.to;
+        ct.rec[k].max_overlap = e.peak;
         break;
       }
       case detail::Event::End:

@@ -128,6 +128,9 @@ void step(const Model& m, State& st, detail::Cache& c) {
   }
   if (!contact::all_finite(m, c.x1, c.v1)) contact::fail_nonfinite(m, st, c, contact::first_nonfinite(c.x1, c.v1), t1);
   c.path_x1 = c.x1, c.path_v1 = c.v1;  // the path is RK4's own, before any correction
+  double reach = 0.0;                  // the largest displacement over the step (pairs that touched only inside it)
+  for (std::size_t i = 0; i < n; ++i) reach = std::max(reach, dot(c.x1[i] - P.x[i], c.x1[i] - P.x[i]));
+  reach = std::sqrt(reach);
 
   // the list, the fused pass at the step's end (its forces are the State's f), new contacts
   const double limit = 0.25 * c.list.skin * c.list.skin;
@@ -137,7 +140,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
     moved = dot(d, d) > limit;
   }
   if (moved) contact::rebuild(m, st, c, c.x1);
-  contact::classify<L, Rot>(m, st, c, c.x1, c.v1, t0, false);
+  contact::classify<L, Rot>(m, st, c, c.x1, c.v1, t0, false, nullptr, reach);
   contact::merge_blocks(m, st, c, t0);
   const std::size_t nb = contact::block_count(n);
   for (std::size_t b = 0; b < nb; ++b)

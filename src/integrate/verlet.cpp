@@ -44,6 +44,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     detail::Block& out = c.blocks[b];
     out.moved = false;
+    double reach2 = 0.0;
     for (std::size_t i = b * contact::kRowsPerBlock; i < std::min(n, (b + 1) * contact::kRowsPerBlock); ++i) {
       const Vec3 a0 = P.f[i] * P.inv_mass[i];
       c.v1[i] = P.v[i] + a0 * (0.5 * dt);
@@ -52,10 +53,13 @@ void step(const Model& m, State& st, detail::Cache& c) {
       if constexpr (Rot) c.w1[i] = P.w[i] + P.torque[i] * (0.5 * dt * P.inv_inertia[i]);
       const Vec3 d = c.box.separation(c.list.x_ref[i], c.x1[i]);
       out.moved = out.moved || !(dot(d, d) <= limit);  // a non-finite position counts as moved
+      reach2 = std::max(reach2, dot(c.v1[i], c.v1[i]));
     }
+    out.reach = std::sqrt(reach2) * dt;
   });
   bool moved = m.neighbor == NeighborKind::LinkedCells;
-  for (std::size_t b = 0; b < nb; ++b) moved = moved || c.blocks[b].moved;
+  double reach = 0.0;
+  for (std::size_t b = 0; b < nb; ++b) moved = moved || c.blocks[b].moved, reach = std::max(reach, c.blocks[b].reach);
   if (moved) {
     if (const auto i = contact::first_nonfinite(c.x1, c.v1); i >= 0) contact::fail_nonfinite(m, st, c, i, t1);
     contact::rebuild(m, st, c, c.x1);
@@ -64,7 +68,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   }
 
   // the fused pass, then the new contacts
-  contact::classify<L, Rot>(m, st, c, c.x1, vr, t0, true, &c.v1);
+  contact::classify<L, Rot>(m, st, c, c.x1, vr, t0, true, &c.v1, reach);
   contact::merge_blocks(m, st, c, t0);
   for (std::size_t b = 0; b < nb; ++b)
     if (c.blocks[b].unstable >= 0)

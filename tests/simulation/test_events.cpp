@@ -199,5 +199,51 @@ TEST(Events, ClustersAreConnectedComponents) {
   EXPECT_EQ(groups[1], (std::vector<std::int64_t>{1, 5}));
 }
 
+// A grazing pass that touches only inside one step (apart at both ends of it): the contact is
+// found on the step's path. A passes B at offset b just under R = r_A + r_B; on the straight path
+// (no force acts at the step's start) it touches while |v t| < sqrt(R^2 - b^2) around the closest
+// approach, and its force pushes B off the line by int k delta (b / |sep|) dt.
+TEST(Events, AContactInsideOneStepIsFound) {
+  constexpr double r = 1e-3, R = 2 * r, m = 1e-5, v = 1.0, dt = 1e-5;
+  const double b = R * (1.0 - 1e-6), half = std::sqrt(R * R - b * b) / v;  // half the contact: 2.8e-6 s
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+    Spec s;
+    s.dimension = 2;
+    s.step = dt;
+    s.integrator = integ;
+    s.contact.kind = laws::Kind::SpringDashpot;
+    s.contact.contact_time = 2e-4, s.contact.restitution = 1.0;
+    const double tc = 20.5 * dt;  // the closest approach, mid-step
+    s.particles.push_back({r, m, "g", {0, 0, 0}, {v, 0, 0}, {}, std::nullopt});
+    s.particles.push_back({r, m, "g", {v * tc, b, 0}, {0, 0, 0}, {}, std::nullopt});
+    Compiled c = compile(s);
+    ASSERT_TRUE(c.ok()) << c.problems[0].what;
+    std::vector<ContactEvent> log;
+    while (c.state.time < 40 * dt) {
+      step(c.model, c.state);
+      log.insert(log.end(), c.state.events.begin(), c.state.events.end());
+      c.state.events.clear();
+    }
+    ASSERT_EQ(log.size(), 2u) << "one begin, one end";
+    EXPECT_NEAR(log[0].time, tc - half, 1e-3 * half);
+    EXPECT_NEAR(log[1].time, tc + half, 1e-3 * half);
+    // the exact impulse on the straight path, by Simpson's rule
+    const double k = *c.model.interactions[0].coefficients(0.5 * m).data();
+    const int nq = 2000;
+    double J = 0.0;
+    for (int q = 0; q <= nq; ++q) {
+      const double t = -half + 2 * half * q / nq, sep = std::sqrt(b * b + v * v * t * t);
+      J += (q == 0 || q == nq ? 1.0 : (q % 2 ? 4.0 : 2.0)) * k * std::max(R - sep, 0.0) * b / sep;
+    }
+    J *= 2 * half / (3.0 * nq);
+    const Vec3 vb = c.state.velocity(1), va = c.state.velocity(0);
+    std::printf("%s: contact %.4e s to %.4e s inside step %lld, B pushed at %.6e m/s (exact %.6e)\n",
+                integ == IntegratorKind::Verlet ? "verlet" : "rk4", log[0].time, log[1].time,
+                static_cast<long long>(tc / dt), vb.y, J / m);
+    EXPECT_NEAR(vb.y, J / m, 1e-3 * J / m);
+    EXPECT_NEAR(va.y + vb.y, 0.0, 1e-15) << "momentum";
+  }
+}
+
 }  // namespace
 }  // namespace fracdem
