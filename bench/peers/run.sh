@@ -7,7 +7,8 @@
 # (particle-steps per second of the stepping loop: LAMMPS's and LIGGGHTS's 'Loop time', fracdem's
 # summary.json) and the peak memory of each run (/usr/bin/time). Then fracdem alone: the same gas
 # with the fractional law (a = 0.05, fast history), on two threads, and at n = BIG against n = 22
-# over the same BIG_STEPS steps. Installs lammps and liggghts from Debian when they are missing (as root or via sudo).
+# over the same BIG_STEPS steps; and both problems with friction (mu = 0.5) beside LAMMPS's
+# gran/hooke/history. Installs lammps and liggghts from Debian when they are missing (as root or via sudo).
 #
 #   bench/peers/run.sh                          (all of it; REPS=3)
 #   REPS=1 SIZES="10 22" PROBLEMS=gas bench/peers/run.sh
@@ -41,10 +42,11 @@ echo "code,problem,n,steps,threads,variant,psps,peak_kb" > "$rows"
 steps_for() { case $1 in 10) echo 50000 ;; 22) echo 6000 ;; 46) echo 1500 ;; *) echo 200 ;; esac; }
 
 # one run: prints "particle-steps/s peak-KB"
-peer() {  # code problem n steps
+peer() {  # code problem n steps [extra -var arguments]
   local exe vars
   case $1 in lammps) exe="lmp" ;; liggghts) exe="liggghts -st" ;; esac
   case $2 in gas) vars="-var n $3" ;; bed) vars="-var nx $3 -var ny $3 -var nz $3" ;; esac
+  vars="$vars ${5:-}"
   # shellcheck disable=SC2086
   (cd "$here" && $PIN /usr/bin/time -f "%M" -o "$tmp/mem" $exe -log none -in "${1}_${2}.in" $vars -var nsteps "$4") \
       > "$tmp/peer.out" 2>&1 || { echo "bench/peers: $1 $2 n=$3 failed" >&2; tail "$tmp/peer.out" >&2; exit 1; }
@@ -85,6 +87,11 @@ for rep in $(seq "$REPS"); do
     record fracdem gas 46 1500 2 hooke "$(ours gas 46 1500 2)"
     record fracdem gas 22 "$BIG_STEPS" 1 big-baseline "$(ours gas 22 "$BIG_STEPS" 1)"
     record fracdem gas "$BIG" "$BIG_STEPS" 1 big "$(ours gas "$BIG" "$BIG_STEPS" 1)"
+    echo "#  rep $rep friction mu = 0.5: fracdem and LAMMPS gran/hooke/history, n=22" >&2
+    for p in gas bed; do
+      record fracdem "$p" 22 6000 1 friction "$(ours "$p" 22 6000 1 --friction 0.5)"
+      record lammps "$p" 22 6000 1 friction "$(peer lammps "$p" 22 6000 "-var pair gran/hooke/history -var kt NULL -var mu 0.5")"
+    done
   fi
 done
 /usr/bin/python3 "$here/table.py" "$rows"

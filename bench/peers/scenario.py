@@ -9,9 +9,10 @@
 Both: normal-only spring-dashpot k = 6669 N/m, c = m_eff gamma_n with gamma_n = 2107 1/s (LAMMPS's
 gran/hooke convention: c = 0.01422 N s/m for a pair, 0.02844 N s/m for the floor), step 2e-6 s,
 velocity Verlet, neighbour skin 0.1 d. `--alpha A` makes the law fractional of order A with the same
-k and c (K = c^A k^(1-A)), fast history.
+k and c (K = c^A k^(1-A)), fast history; `--friction MU` adds Coulomb friction (tangential spring
+2/7 k, no tangential damping: LAMMPS's gran/hooke/history 6669 NULL 2107 0 MU 0).
 
-    scenario.py gas|bed N_PER_SIDE STEPS [--alpha A] > scenario.yaml
+    scenario.py gas|bed N_PER_SIDE STEPS [--alpha A] [--friction MU] > scenario.yaml
 """
 import argparse
 
@@ -20,16 +21,18 @@ ap.add_argument("problem", choices=["gas", "bed"])
 ap.add_argument("n", type=int)
 ap.add_argument("steps", type=int)
 ap.add_argument("--alpha", type=float)
+ap.add_argument("--friction", type=float, help="Coulomb mu (tangential spring 2/7 k, no tangential damping)")
 a = ap.parse_args()
 n, d, m, dt = a.n, 0.0028, 1.35e-5, 2.0e-6
 end = a.steps * dt
 c_pair, c_wall = 0.5 * m * 2107.0, m * 2107.0
+mu = f", friction: {a.friction!r}" if a.friction else ""
 if a.alpha is None:
-    law = f"{{law: spring-dashpot, stiffness: 6669.0, damping: {c_pair!r}}}"
-    wall_law = f"{{between: [grain, floor], stiffness: 6669.0, damping: {c_wall!r}}}"
+    law = f"{{law: spring-dashpot, stiffness: 6669.0, damping: {c_pair!r}{mu}}}"
+    wall_law = f"{{between: [grain, floor], stiffness: 6669.0, damping: {c_wall!r}{mu}}}"
 else:
-    law = f"{{law: fractional, alpha: {a.alpha!r}, stiffness: 6669.0, damping: {c_pair!r}, history: fast}}"
-    wall_law = f"{{between: [grain, floor], stiffness: 6669.0, damping: {c_wall!r}}}"
+    law = f"{{law: fractional, alpha: {a.alpha!r}, stiffness: 6669.0, damping: {c_pair!r}, history: fast{mu}}}"
+    wall_law = f"{{between: [grain, floor], stiffness: 6669.0, damping: {c_wall!r}{mu}}}"
 print(f"name: {a.problem}-n{n}\ndimension: 3\ntime: {{end: {end!r}, step: {dt!r}}}\ncontact: {law}")
 print(f"neighbor: {{method: verlet-list, skin: {0.1 * d!r}}}")
 print("materials: {grain: {density: 1000.0}}")

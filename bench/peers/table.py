@@ -42,6 +42,14 @@ if fr and l46:
           f"{fr / h1:.2f} x fracdem's Hookean rate")
 if h1 and h2:
     print(f"gas N=97336, 2 threads against 1: {h2 / h1:.2f} x ({h2:.3e} against {h1:.3e})")
+for problem in ("gas", "bed"):
+    f, fm, _ = get("fracdem", problem, 22, 6000, 1, "friction")
+    l, lm, _ = get("lammps", problem, 22, 6000, 1, "friction")
+    h = get("fracdem", problem, 22, 6000)[0]
+    if f and l:
+        print(f"{problem} N=10648 with friction (mu = 0.5): {f:.3e} particle-steps/s = {f / l:.2f} x LAMMPS's "
+              f"gran/hooke/history ({l:.3e}), {f / h:.2f} x fracdem's frictionless rate; "
+              f"memory {fm * 1024 / 10648:.0f} B/particle (LAMMPS {lm * 1024 / 10648:.0f})")
 bigs = [k for k in best if k[5] == "big"]
 if bigs:
     k = bigs[0]

@@ -185,12 +185,14 @@ inline bool acts_on(const ContactRecord& r, double overlap, int q) {
 /// Rot: particles rotate (angular velocities c.w1): friction and torques too, the torques of i's
 /// own contacts into c.own_t; the springs grow by the slip at velocities vs (Verlet: the half
 /// step's, the midpoint rule), or at vr where vs is null.
-/// `reach` bounds how far any particle moved over the step: a pair apart at its end but closer
-/// than R + 2 reach may have touched inside it (the chord between its separations at the step's
-/// start, P.x, and end is checked: a transit).
+/// `reach` bounds how far any particle moved over the step, and `chord` (when given) holds each
+/// particle's displacement over it divided by dt: a pair apart at the step's end but closer than
+/// R + 2 reach may have touched inside it, where the chord of its separation passes within R
+/// (a transit).
 template <class L, bool Rot = false>
 void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x1, const std::vector<Vec3>& vr,
-              double t0, bool trapezoid, const std::vector<Vec3>* vs = nullptr, double reach = 0.0) {
+              double t0, bool trapezoid, const std::vector<Vec3>* vs = nullptr, double reach = 0.0,
+              const std::vector<Vec3>* chord = nullptr) {
   const Particles& P = st.particles;
   Contacts& ct = st.contacts;
   const std::size_t n = P.size(), nw = m.walls.size();
@@ -215,6 +217,8 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
     const Vec3* x = x1.data();
     const Vec3* v = vr.data();
     const Vec3* u = (vs ? *vs : vr).data();
+    const Vec3* ch = chord ? chord->data() : nullptr;
+    const double near = chord ? 2.0 * reach : 0.0;  // 0: no transit is looked for
     const double* radius = P.radius.data();
     Vec3* F = c.F.data();
     const std::size_t end = std::min(n, (b + 1) * kRowsPerBlock);
@@ -245,12 +249,12 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
           const double d2 = dot(d, d);
           if (d2 < R * R) [[unlikely]] {
             out.begins.push_back({static_cast<std::int32_t>(i), j});
-          } else if (d2 < (R + 2.0 * reach) * (R + 2.0 * reach)) [[unlikely]] {
-            // closest approach on the chord from the start's separation d0 to d
-            const Vec3 d0 = box.separation(P.x[i], P.x[j]), chord = d - d0;
-            const double cc = dot(chord, chord), f = cc > 0.0 ? std::clamp(-dot(d0, chord) / cc, 0.0, 1.0) : 0.0;
-            const Vec3 closest = d0 + chord * f;
-            if (dot(d0, d0) >= R * R && dot(closest, closest) < R * R)
+          } else if (d2 < (R + near) * (R + near)) [[unlikely]] {
+            // the chord runs from d - D to d (D the relative displacement): receding at its end,
+            // approaching at its start, and the line's distance from the centre below R
+            const Vec3 D = (ch[j] - ch[i]) * pr.dt;
+            const double a = dot(d, D), DD = dot(D, D);
+            if (a > 0.0 && a < DD && (d2 - R * R) * DD < a * a)
               out.begins.push_back({static_cast<std::int32_t>(i), j, true});
           }
           continue;

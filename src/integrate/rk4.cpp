@@ -128,9 +128,14 @@ void step(const Model& m, State& st, detail::Cache& c) {
   }
   if (!contact::all_finite(m, c.x1, c.v1)) contact::fail_nonfinite(m, st, c, contact::first_nonfinite(c.x1, c.v1), t1);
   c.path_x1 = c.x1, c.path_v1 = c.v1;  // the path is RK4's own, before any correction
-  double reach = 0.0;                  // the largest displacement over the step (pairs that touched only inside it)
-  for (std::size_t i = 0; i < n; ++i) reach = std::max(reach, dot(c.x1[i] - P.x[i], c.x1[i] - P.x[i]));
-  reach = std::sqrt(reach);
+  // each particle's displacement over the step / dt, and the largest (pairs that touched only inside it)
+  c.vp.resize(n);
+  double reach = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    c.vp[i] = (c.x1[i] - P.x[i]) * (1.0 / dt);
+    reach = std::max(reach, dot(c.vp[i], c.vp[i]));
+  }
+  reach = std::sqrt(reach) * dt;
 
   // the list, the fused pass at the step's end (its forces are the State's f), new contacts
   const double limit = 0.25 * c.list.skin * c.list.skin;
@@ -140,7 +145,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
     moved = dot(d, d) > limit;
   }
   if (moved) contact::rebuild(m, st, c, c.x1);
-  contact::classify<L, Rot>(m, st, c, c.x1, c.v1, t0, false, nullptr, reach);
+  contact::classify<L, Rot>(m, st, c, c.x1, c.v1, t0, false, nullptr, reach, &c.vp);
   contact::merge_blocks(m, st, c, t0);
   const std::size_t nb = contact::block_count(n);
   for (std::size_t b = 0; b < nb; ++b)

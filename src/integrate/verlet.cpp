@@ -68,7 +68,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
   }
 
   // the fused pass, then the new contacts
-  contact::classify<L, Rot>(m, st, c, c.x1, vr, t0, true, &c.v1, reach);
+  contact::classify<L, Rot>(m, st, c, c.x1, vr, t0, true, &c.v1, reach, &c.v1);
   contact::merge_blocks(m, st, c, t0);
   for (std::size_t b = 0; b < nb; ++b)
     if (c.blocks[b].unstable >= 0)
