@@ -95,15 +95,17 @@ struct Rolling {
   }
 };
 
-/// Doubles of per-contact state friction adds (after the law's own): the tangential spring xi
-/// (3), the rolling angle theta (3), the pair's kt and kr, and the committed tangential force
-/// and rolling torque (3 + 3, for the work).
-constexpr int kFrictionStateSize = 14;
-enum FrictionSlot : int { kXi = 0, kTheta = 3, kKt = 6, kKr = 7, kFt = 8, kMr = 11 };
+/// Doubles of per-contact state friction adds (after the law's own): the pair's kt and kr, then
+/// two halves (the last committed step's at [parity], the step in progress's at [1 - parity], as
+/// the contact record's overlap and force), each the tangential spring xi (3), the rolling angle
+/// theta (3), the tangential force (3) and the rolling torque (3) (the last two for the work).
+constexpr int kFrictionHalf = 12;
+constexpr int kFrictionStateSize = 2 + 2 * kFrictionHalf;
+enum FrictionSlot : int { kKt = 0, kKr = 1, kHalves = 2, kXi = 0, kTheta = 3, kFt = 6, kMr = 9 };
 
 /// The most per-contact state any law may declare, with friction, in doubles (the contact table
 /// moves states of this size without allocating).
-constexpr int kMaxStateSize = 16;
+constexpr int kMaxStateSize = 32;
 
 /// The per-contact state a law of kind k needs, in doubles.
 constexpr int state_size(Kind k) {

@@ -67,9 +67,10 @@ struct Block {
 };
 
 /// A contact's friction at the step's end (contact/friction.hpp): the tangential force on the
-/// partner, the torques on i and on the partner, the springs to commit and the rolling torque on i.
+/// partner, the torques on i and on the partner, the rolling torque on i (the springs themselves
+/// go into the contact's state, the half of the step in progress).
 struct Tangent {
-  Vec3 F, Ti, Tj, xi, theta, M;
+  Vec3 F, Ti, Tj, M;
 };
 
 struct Cache {

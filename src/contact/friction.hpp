@@ -4,6 +4,7 @@
 // contact's state (committed), are carried into the current tangent plane as the contact turns
 // (their length kept, as LAMMPS does), and grow by the slip over the part of the step the
 // contact acts. Torque arms reach the contact point: R - delta/2 for a pair, R - delta on a wall.
+#include <algorithm>
 #include <cmath>
 
 #include "contact/cache.hpp"
@@ -47,19 +48,34 @@ inline void slip(const Partners& p, const Vec3& e, Vec3& vt, Vec3& wr) {
   wr -= e * dot(wr, e);
 }
 
+/// Contact k's friction state: its half for a parity (the committed one at Contacts::parity).
+inline const double* friction_half(const Model& m, const Contacts& ct, std::size_t k, int parity) {
+  return ct.state(k) + m.friction_offset + laws::kHalves + laws::kFrictionHalf * parity;
+}
+inline double* friction_half(const Model& m, Contacts& ct, std::size_t k, int parity) {
+  return ct.state(k) + m.friction_offset + laws::kHalves + laws::kFrictionHalf * parity;
+}
+inline Vec3 at3(const double* s) { return {s[0], s[1], s[2]}; }
+inline void put3(double* s, const Vec3& v) { s[0] = v.x, s[1] = v.y, s[2] = v.z; }
+
 /// Contact k, touching at the step's end in geometry g with normal force P, acting for the last h
-/// of the step: its springs, tangential force and torques into t. The springs grow by the slip
-/// times h, or by `grown` (the slip and the rolling angle the integrator gave them, RK4). Returns
-/// the work the tangential force and the rolling torque took from the particles over h
-/// (trapezoidal).
+/// of the step: its tangential force, torques and rolling torque into t, its springs into `out`
+/// (the state's half for the step in progress; null: a trial, RK4's stages). The springs grow by
+/// the slip times h, or by `grown` (the slip and the rolling angle the integrator gave them, RK4);
+/// `rates` receives the slip and rolling velocities. Returns the work the tangential force and the
+/// rolling torque took from the particles over h (trapezoidal).
 inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, const Geometry& g, double P,
-                            const Partners& p, double h, detail::Tangent& t, const Vec3* grown = nullptr,
-                            Vec3* rates = nullptr) {
+                            const Partners& p, double h, detail::Tangent& t, double* out,
+                            const Vec3* grown = nullptr, Vec3* rates = nullptr) {
   const Interaction& in = m.interactions[ct.rec[k].law];
   t = detail::Tangent{};
-  if (!in.has_friction()) return 0.0;
-  const double* s = ct.state(k) + m.friction_offset;
-  double kt = s[laws::kKt], kr = s[laws::kKr];
+  const double* s0 = friction_half(m, ct, k, ct.parity);
+  if (!in.has_friction()) {
+    if (out) std::fill_n(out, laws::kFrictionHalf, 0.0);
+    return 0.0;
+  }
+  const double* base = ct.state(k) + m.friction_offset;
+  double kt = base[laws::kKt], kr = base[laws::kKr];
   if (in.kind == laws::Kind::Hertz) {  // Mindlin: k_t grows with the contact radius, sqrt(R delta)
     const double root = std::sqrt(std::max(g.overlap, 0.0));
     kt *= root, kr *= root;
@@ -68,20 +84,29 @@ inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, c
   slip(p, g.e, vt, wr);
   if (rates) rates[0] = vt, rates[1] = wr;
   const Vec3& e = g.e;
+  Vec3 xi, theta;
+  double work = 0.0;
   if (in.friction > 0.0) {
-    t.xi = into_plane(Vec3{s[laws::kXi], s[laws::kXi + 1], s[laws::kXi + 2]}, e) + (grown ? grown[0] : vt * h);
-    t.F = laws::Tangential{in.friction, kt, in.tangential_damping}.force(t.xi, vt, P);
+    xi = into_plane(at3(s0 + laws::kXi), e) + (grown ? grown[0] : vt * h);
+    t.F = laws::Tangential{in.friction, kt, in.tangential_damping}.force(xi, vt, P);
+    work -= 0.5 * h * dot(at3(s0 + laws::kFt) + t.F, vt);
   }
   if (in.rolling_friction > 0.0) {
-    t.theta =
-        into_plane(Vec3{s[laws::kTheta], s[laws::kTheta + 1], s[laws::kTheta + 2]}, e) + (grown ? grown[1] : wr * h);
-    t.M = laws::Rolling{in.rolling_friction, kr, p.r_eff}.torque(t.theta, P);
+    theta = into_plane(at3(s0 + laws::kTheta), e) + (grown ? grown[1] : wr * h);
+    t.M = laws::Rolling{in.rolling_friction, kr, p.r_eff}.torque(theta, P);
+    work -= 0.5 * h * dot(at3(s0 + laws::kMr) + t.M, wr);
   }
   const Vec3 G = cross(e, t.F);  // the torque of F about the contact point's arm, per metre
   t.Ti = t.M - G * p.ai;
   t.Tj = -t.M - G * p.aj;
-  const Vec3 F0{s[laws::kFt], s[laws::kFt + 1], s[laws::kFt + 2]}, M0{s[laws::kMr], s[laws::kMr + 1], s[laws::kMr + 2]};
-  return -0.5 * h * (dot(F0 + t.F, vt) + dot(M0 + t.M, wr));
+  if (out) put3(out + laws::kXi, xi), put3(out + laws::kTheta, theta), put3(out + laws::kFt, t.F), put3(out + laws::kMr, t.M);
+  return work;
+}
+
+/// Contact k acts on no more (released, or never touching this step): no friction, springs at zero.
+inline void tangent_none(detail::Tangent& t, double* out) {
+  t = detail::Tangent{};
+  std::fill_n(out, laws::kFrictionHalf, 0.0);
 }
 
 /// The work over the step of a contact that was touching at its start and is released inside it
@@ -89,11 +114,10 @@ inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, c
 inline double tangent_release_work(const Model& m, const Contacts& ct, std::size_t k, const Geometry& g,
                                    const Partners& p, double dt) {
   if (!m.interactions[ct.rec[k].law].has_friction()) return 0.0;
-  const double* s = ct.state(k) + m.friction_offset;
+  const double* s0 = friction_half(m, ct, k, ct.parity);
   Vec3 vt, wr;
   slip(p, g.e, vt, wr);
-  const Vec3 F0{s[laws::kFt], s[laws::kFt + 1], s[laws::kFt + 2]}, M0{s[laws::kMr], s[laws::kMr + 1], s[laws::kMr + 2]};
-  return -0.5 * dt * (dot(F0, vt) + dot(M0, wr));
+  return -0.5 * dt * (dot(at3(s0 + laws::kFt), vt) + dot(at3(s0 + laws::kMr), wr));
 }
 
 /// Contact k's friction state at its creation: the pair's kt and kr, springs at zero.
@@ -102,16 +126,6 @@ inline void tangent_begin(const Model& m, Contacts& ct, std::size_t k, double m_
   double* s = ct.state(k) + m.friction_offset;
   const auto kk = in.friction_stiffness(m_eff, r_eff);
   s[laws::kKt] = kk[0], s[laws::kKr] = kk[1];
-}
-
-/// Commit contact k's friction state: what the step computed if it touches, else nothing held.
-inline void tangent_commit(const Model& m, Contacts& ct, std::size_t k, const detail::Tangent& t) {
-  double* s = ct.state(k) + m.friction_offset;
-  const bool on = ct.touching(k);
-  const Vec3 z{};
-  const Vec3* v[4] = {on ? &t.xi : &z, on ? &t.theta : &z, on ? &t.F : &z, on ? &t.M : &z};
-  const int at[4] = {laws::kXi, laws::kTheta, laws::kFt, laws::kMr};
-  for (int q = 0; q < 4; ++q) s[at[q]] = v[q]->x, s[at[q] + 1] = v[q]->y, s[at[q] + 2] = v[q]->z;
 }
 
 }  // namespace fracdem::contact

@@ -230,12 +230,13 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
       // friction of contact k (acting on at the step's end) from its end state g
       const auto friction = [&](std::int32_t k, const Geometry& g, const Partners& pp) {
         detail::Tangent& tg = c.tangent[k];
+        double* half = friction_half(m, ct, k, q);
         if (!acts_on(ct.rec[k], g.overlap, q)) {
-          tg = detail::Tangent{};
+          tangent_none(tg, half);
           return;
         }
         const Vec3* grown = trapezoid ? nullptr : c.grown[k].data();  // RK4: the springs grew by its stages
-        const double w = tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, pr.dt, tg, grown);
+        const double w = tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, pr.dt, tg, half, grown);
         if (trapezoid) out.work += w;
         own -= tg.F;
         own_t += tg.Ti;
@@ -345,9 +346,10 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
       // friction from where the contact begins acting (a begin's spring starts there); a release
       // lets go of the force it had at the step's start
       const Partners pp = state_partners(m, st, c, vs ? *vs : vr, t1, k, g);
-      c.tangent[k] = detail::Tangent{};
+      double* half = friction_half(m, ct, k, q);
+      tangent_none(c.tangent[k], half);
       if (on && !ev.cut)
-        ev.work += tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, dt - ev.from, c.tangent[k]);
+        ev.work += tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, dt - ev.from, c.tangent[k], half);
       else if (ev.active0 && release_work)
         ev.work += tangent_release_work(m, ct, k, g, pp, dt);
     }

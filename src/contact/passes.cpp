@@ -336,11 +336,6 @@ void commit(const Model& m, State& st, detail::Cache& c) {
       }
   }
   for (const auto& e : c.events) c.in_event[e.k] = 0;
-  // friction: the springs of the contacts that act on, nothing held by the others
-  if (m.rotation)
-    core::parallel_for(ct.capacity(), m.threads, [&](std::size_t k) {
-      if (ct.is_live(k)) tangent_commit(m, ct, k, c.tangent[k]);
-    });
   ct.parity = q;
   // confirmed ends, in row order (their list slots cleared in parallel: each has its own)
   core::parallel_for(c.removals.size(), m.threads, [&](std::size_t r) { point_slots(m, st, c, c.removals[r], -1); });

@@ -139,8 +139,14 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
     // the last one in already
     w.put(ct.overlap(k)), w.put(ct.force(k)), w.put(ct.t_begin[k]), w.put(ct.t_end[k]), w.put(ct.largest_overlap(k));
     const bool peak = m.interactions[ct.rec[k].law].kind == laws::Kind::WaltonBraun;
-    for (int q = 0; q < ct.state_size; ++q)
-      w.put(peak && q == 0 ? std::max(ct.state(k)[0], ct.overlap(k)) : ct.state(k)[q]);
+    // friction's two halves as the committed one first and zeros (what a fresh table reads at
+    // parity 0), whatever the parity now
+    const int halves = m.rotation ? m.friction_offset + laws::kHalves : ct.state_size;
+    for (int q = 0; q < ct.state_size; ++q) {
+      const int from = q < halves ? q : q + laws::kFrictionHalf * ct.parity;
+      const double v = q >= halves + laws::kFrictionHalf ? 0.0 : ct.state(k)[from];
+      w.put(peak && q == 0 ? std::max(ct.state(k)[0], ct.overlap(k)) : v);
+    }
     // the history: 0 none, 1 a History (an old slot is written as the History it packs), 2 a young
     // slot (its intervals, first length, f0 and values)
     const Memory where = ct.memory_kind(k);
