@@ -14,11 +14,13 @@ set(FRACDEM_ARCH "native" CACHE STRING "Target CPU (-march=...): native for the 
 
 # Code for the CPU at hand. Floating-point contraction (fused multiply-add where the source has
 # none) is off: every copy of a loop body computes the same bits, so results do not depend on the
-# thread count or on which copy the compiler inlined.
+# thread count or on which copy the compiler inlined. Math functions do not set errno (nothing
+# reads it): a square root is then one instruction, with no branch to the library for a negative
+# argument (which gives NaN either way).
 if(FRACDEM_ARCH)
   add_compile_options(-march=${FRACDEM_ARCH})
 endif()
-add_compile_options(-ffp-contract=off)
+add_compile_options(-ffp-contract=off -fno-math-errno)
 
 # Warnings for the project's own targets only.
 add_library(fracdem_warnings INTERFACE)
