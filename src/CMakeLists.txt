@@ -29,6 +29,7 @@ add_library(fracdem STATIC
   io/particles_csv.cpp
   io/files.cpp
   io/vtk.cpp
+  io/forces.cpp
   io/output.cpp
   io/checkpoint.cpp
   io/run.cpp

@@ -1,5 +1,6 @@
 #pragma once
 // The engine's entry points. A step reads (const Model&, State&): the signature says what changes.
+#include <array>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -59,8 +60,23 @@ struct Diagnostics {
   std::int64_t contacts = 0;   // touching now (released contacts excluded)
   std::int64_t clusters = 0;   // groups of two or more particles joined by contacts
   std::int64_t particles = 0;  // in the run now
+  // the packing's mean stress where the domain is bounded: (1/V) sum over touching particle pairs
+  // of the force on j times the branch vector from i to j, symmetric part, compression positive;
+  // xx, yy, zz, yz, xz, xy (Pa; 2-D: N/m; 1-D: N)
+  std::array<double, 6> stress{};
 };
 Diagnostics diagnostics(const Model& model, const State& state);
+
+/// A touching contact as outputs show it: partners by id (j: a wall as -1 - w), the normal force P
+/// (positive repulsive), the tangential force on j (zero without friction), the contact point, and
+/// the partners' centres (j's image next to i; for a wall, the contact point).
+struct ContactForce {
+  std::int64_t i = 0, j = 0;
+  double normal = 0.0;
+  Vec3 tangential, point, xi, xj;
+};
+/// Every touching contact, ordered by (i, j) ids (a particle's walls first).
+std::vector<ContactForce> contact_forces(const Model& model, const State& state);
 
 /// Groups of particles (by id) connected by particle-particle contacts (walls do not join groups),
 /// each sorted, groups ordered by their smallest member. Singletons are omitted.

@@ -166,6 +166,7 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
   for (const auto& e : st.events)
     w.put(e.type), w.put(e.i), w.put(e.j), w.put(e.time), w.put(e.max_overlap), w.put(e.begin);
   w.put(o.frames), w.vec(o.frame_times), w.put(o.trajectory), w.put(o.energy), w.put(o.clusters), w.put(o.contacts);
+  w.put(o.forces);
   w.put(next_checkpoint);
 }
 
@@ -210,8 +211,9 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
     throw bad("not a fracdem checkpoint (wrong magic bytes)");
   std::uint32_t version;
   std::memcpy(&version, bytes.data() + 8, 4);
-  if (version != kCheckpointVersion)
-    throw bad(fmt::format("checkpoint format version {}, this fracdem reads version {}", version, kCheckpointVersion));
+  if (version != kCheckpointVersion && version != 2)  // 2: the same without forces.csv's length
+    throw bad(
+        fmt::format("checkpoint format version {}, this fracdem reads versions 2 and {}", version, kCheckpointVersion));
   std::uint64_t size;
   std::memcpy(&size, bytes.data() + 16, 8);
   if (bytes.size() != 24 + size + 8)
@@ -327,6 +329,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
   o.frames = r.get<std::int64_t>(), o.frame_times = r.vec<double>();
   o.trajectory = r.get<std::uint64_t>(), o.energy = r.get<std::uint64_t>(), o.clusters = r.get<std::uint64_t>();
   o.contacts = r.get<std::uint64_t>();
+  if (version >= 3) o.forces = r.get<std::uint64_t>();
   ck.next_checkpoint = r.get<double>();
   if (r.pos != r.end) r.fail("unexpected bytes at the end");
   st.reindex();

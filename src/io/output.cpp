@@ -5,11 +5,13 @@
 
 #include "fmt/format.h"
 #include "fracdem/simulation.hpp"
+#include "io/forces.hpp"
 #include "io/vtk.hpp"
 
 namespace fracdem::io {
 namespace {
 std::string frame_name(std::int64_t k) { return fmt::format("vtk/frame_{:06d}.vtp", k); }
+std::string chain_name(std::int64_t k) { return fmt::format("vtk/chains_{:06d}.vtp", k); }
 }  // namespace
 
 Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputRecord* resume, bool rotation)
@@ -27,21 +29,23 @@ Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputR
     contacts_.open(path("contacts.csv"), rec_.contacts);
     if (!resume) {
       trajectory_.append(rotation ? "t,id,x,y,z,vx,vy,vz,wx,wy,wz\n" : "t,id,x,y,z,vx,vy,vz\n");
-      energy_.append("t,kinetic,contact_work,external_work,contacts,clusters\n");
+      energy_.append(sc.spec.domain ? "t,kinetic,contact_work,external_work,contacts,clusters,sxx,syy,szz,syz,sxz,sxy\n"
+                                    : "t,kinetic,contact_work,external_work,contacts,clusters\n");
       clusters_.append("t,cluster,members\n");
       contacts_.append("i,j,begin,end,max_overlap\n");
     }
   }
-  if (resume && sc.output.vtk) {
+  if (sc.output.forces) {
+    forces_.open(path("forces.csv"), rec_.forces);
+    if (!resume) forces_.append(kForcesHeader);
+  }
+  if (resume && (sc.output.vtk || sc.output.forces)) {
     // frames written after the checkpoint belong to the abandoned future: drop them
     for (std::int64_t k = rec_.frames;; ++k) {
-      if (!fs::remove(fs::path(dir_) / frame_name(k), ec)) break;
+      const bool a = fs::remove(fs::path(dir_) / frame_name(k), ec), b = fs::remove(fs::path(dir_) / chain_name(k), ec);
+      if (!a && !b) break;
     }
-    std::vector<std::pair<double, std::string>> frames;
-    for (std::size_t k = 0; k < rec_.frame_times.size(); ++k)
-      frames.emplace_back(rec_.frame_times[k], frame_name(static_cast<std::int64_t>(k)));
-    replace_file(path("frames.pvd"), pvd_collection(frames));
-    collection_frames_ = frames.size();
+    write_collection(true);
   }
 }
 
@@ -65,8 +69,10 @@ void Outputs::write_frame(const Model& m, const State& st) {
     }
     trajectory_.append(rows);
     const Diagnostics d = diagnostics(m, st);
-    energy_.append(fmt::format("{:.15g},{:.15g},{:.15g},{:.15g},{},{}\n", st.time, d.kinetic, d.contact_work,
-                               d.external_work, d.contacts, d.clusters));
+    std::string row = fmt::format("{:.15g},{:.15g},{:.15g},{:.15g},{},{}", st.time, d.kinetic, d.contact_work,
+                                  d.external_work, d.contacts, d.clusters);
+    if (m.domain.bounded) row += fmt::format(",{:.15g}", fmt::join(d.stress, ","));
+    energy_.append(row + "\n");
     std::string groups;
     const auto cl = clusters(m, st);
     for (std::size_t g = 0; g < cl.size(); ++g)
@@ -74,9 +80,14 @@ void Outputs::write_frame(const Model& m, const State& st) {
     clusters_.append(groups);
     rec_.trajectory = trajectory_.size(), rec_.energy = energy_.size(), rec_.clusters = clusters_.size();
   }
-  if (sc_.output.vtk) {
+  if (sc_.output.forces) {
+    forces_.append(forces_rows(m, st));
+    rec_.forces = forces_.size();
+  }
+  if (sc_.output.vtk || sc_.output.forces) {
     namespace fs = std::filesystem;
-    replace_file((fs::path(dir_) / frame_name(rec_.frames)).string(), vtp_frame(m, st));
+    if (sc_.output.vtk) replace_file((fs::path(dir_) / frame_name(rec_.frames)).string(), vtp_frame(m, st));
+    if (sc_.output.forces) replace_file((fs::path(dir_) / chain_name(rec_.frames)).string(), chains_vtp(m, st));
     rec_.frame_times.push_back(st.time);
   }
   ++rec_.frames;
@@ -84,13 +95,16 @@ void Outputs::write_frame(const Model& m, const State& st) {
 }
 
 void Outputs::write_collection(bool force) {
-  if (!sc_.output.vtk || (!force && collection_frames_ == rec_.frame_times.size())) return;
+  if (!(sc_.output.vtk || sc_.output.forces) || (!force && collection_frames_ == rec_.frame_times.size())) return;
   const auto now = std::chrono::steady_clock::now();
   if (!force && collection_frames_ > 0 && now - collection_written_ < std::chrono::seconds(1)) return;
-  std::vector<std::pair<double, std::string>> frames;
-  for (std::size_t k = 0; k < rec_.frame_times.size(); ++k)
+  std::vector<std::pair<double, std::string>> frames, chains;
+  for (std::size_t k = 0; k < rec_.frame_times.size(); ++k) {
     frames.emplace_back(rec_.frame_times[k], frame_name(static_cast<std::int64_t>(k)));
-  replace_file((std::filesystem::path(dir_) / "frames.pvd").string(), pvd_collection(frames));
+    chains.emplace_back(rec_.frame_times[k], chain_name(static_cast<std::int64_t>(k)));
+  }
+  if (sc_.output.vtk) replace_file((std::filesystem::path(dir_) / "frames.pvd").string(), pvd_collection(frames));
+  if (sc_.output.forces) replace_file((std::filesystem::path(dir_) / "chains.pvd").string(), pvd_collection(chains));
   collection_written_ = now;
   collection_frames_ = rec_.frame_times.size();
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The output directory (docs/scenario.md): trajectory.csv, contacts.csv, energy.csv, clusters.csv,
-// frames.pvd + vtk/frame_NNNNNN.vtp. Every file is complete and parseable at any moment: CSV
-// records go out a frame at a time in one write, VTK frames and the collection by rename.
+// frames.pvd + vtk/frame_NNNNNN.vtp; with `forces`, forces.csv and chains.pvd + vtk/chains_NNNNNN.vtp. Every file is
+// complete and parseable at any moment: CSV records go out a frame at a time in one write, VTK frames and the
+// collection by rename.
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -18,7 +19,7 @@ namespace fracdem::io {
 struct OutputRecord {
   std::int64_t frames = 0;          // frames written
   std::vector<double> frame_times;  // of the VTK frames written, for the collection
-  std::uint64_t trajectory = 0, energy = 0, clusters = 0, contacts = 0;  // bytes of each CSV
+  std::uint64_t trajectory = 0, energy = 0, clusters = 0, contacts = 0, forces = 0;  // bytes of each CSV
 };
 
 class Outputs {
@@ -45,7 +46,7 @@ class Outputs {
   const Scenario& sc_;
   std::string dir_;
   OutputRecord rec_;
-  AppendFile trajectory_, energy_, clusters_, contacts_;
+  AppendFile trajectory_, energy_, clusters_, contacts_, forces_;
   std::chrono::steady_clock::time_point collection_written_{};
   std::size_t collection_frames_ = 0;
   std::string partner(const Model& m, std::int64_t j) const;

@@ -320,12 +320,13 @@ void Parser::parse(const YAML::Node& root) {
         note("output.formats", f);
         sc.output.csv = sc.output.vtk = false;
         if (!f.IsSequence())
-          error(f, "output.formats must be a list of csv, vtk");
+          error(f, "output.formats must be a list of csv, vtk, forces");
         else
           for (std::size_t q = 0; q < f.size(); ++q) {
-            const auto which = choice<int>(f[q], "output.formats", {{"csv", 0}, {"vtk", 1}});
+            const auto which = choice<int>(f[q], "output.formats", {{"csv", 0}, {"vtk", 1}, {"forces", 2}});
             if (which == 0) sc.output.csv = true;
             if (which == 1) sc.output.vtk = true;
+            if (which == 2) sc.output.forces = true;
           }
       }
     }

@@ -14,6 +14,7 @@ struct OutputSpec {
   std::string directory = "out";
   double every = 0.0;             // s between frames; 0: a hundredth of the run
   bool csv = true, vtk = true;    // formats
+  bool forces = false;            // forces.csv and the force chains (vtk/chains_NNNNNN.vtp, chains.pvd)
   double checkpoint_every = 0.0;  // s; 0: only at the end
 };
 

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <numeric>
 
+#include "contact/friction.hpp"
 #include "fracdem/simulation.hpp"
+#include "neighbor/box.hpp"
 
 namespace fracdem {
 
@@ -50,8 +52,62 @@ Diagnostics diagnostics(const Model& model, const State& state) {
                    state.inserted_kinetic;
   const Contacts& ct = state.contacts;
   for (std::size_t k = 0; k < ct.capacity(); ++k) d.contacts += ct.is_live(k) && ct.touching(k);
+  if (model.domain.bounded) {
+    const neighbor::Box box = neighbor::Box::of(model);
+    double volume = 1.0;
+    for (int a = 0; a < model.dim; ++a) volume *= model.domain.length()[a];
+    double s[3][3] = {};
+    for (std::size_t k = 0; k < ct.capacity(); ++k) {
+      if (!ct.is_live(k) || !ct.touching(k) || ct.j[k] < 0) continue;
+      const Vec3 l = box.separation(P.x[ct.i[k]], P.x[ct.j[k]]);
+      const double len = norm(l);
+      Vec3 f = len > 0.0 ? l * (ct.force(k) / len) : Vec3{};
+      if (model.rotation) f += contact::at3(contact::friction_half(model, ct, k, ct.parity) + laws::kFt);
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) s[a][b] += 0.5 * (f[a] * l[b] + f[b] * l[a]) / volume;
+    }
+    d.stress = {s[0][0], s[1][1], s[2][2], s[1][2], s[0][2], s[0][1]};
+  }
   d.clusters = static_cast<std::int64_t>(clusters(model, state).size());
   return d;
+}
+
+std::vector<ContactForce> contact_forces(const Model& m, const State& st) {
+  const Contacts& ct = st.contacts;
+  const Particles& P = st.particles;
+  const neighbor::Box box = neighbor::Box::of(m);
+  std::vector<ContactForce> out;
+  for (const auto k : ct.ordered()) {
+    if (!ct.touching(k)) continue;
+    const std::int32_t i = ct.i[k], j = ct.j[k];
+    ContactForce f;
+    f.i = P.id[i];
+    f.normal = ct.force(k);
+    f.xi = P.x[i];
+    const double d = ct.overlap(k);
+    if (j >= 0) {
+      f.j = P.id[j];
+      const Vec3 sep = box.separation(P.x[i], P.x[j]);
+      const double len = norm(sep);
+      const Vec3 e = len > 0.0 ? sep * (1.0 / len) : Vec3{1.0, 0.0, 0.0};
+      f.point = P.x[i] + e * (P.radius[i] - 0.5 * d);
+      f.xj = P.x[i] + sep;  // the partner's image next to i
+    } else {
+      f.j = j;
+      const Wall& w = m.walls[wall_of(j)];
+      f.point = P.x[i] - w.normal * (P.radius[i] - d);
+      f.xj = f.point;
+    }
+    if (m.rotation) f.tangential = contact::at3(contact::friction_half(m, ct, k, ct.parity) + laws::kFt);
+    if (j >= 0 && f.i > f.j) {  // ordered by id: the force on the other partner
+      std::swap(f.i, f.j), std::swap(f.xi, f.xj);
+      f.tangential = -f.tangential;
+    }
+    out.push_back(f);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const auto& a, const auto& b) { return std::pair(a.i, a.j) < std::pair(b.i, b.j); });
+  return out;
 }
 
 }  // namespace fracdem

@@ -275,7 +275,7 @@ def case_checkpoint_errors():
     want = {
         "corrupt": "checksum mismatch",
         "truncated": "truncated",
-        "version": "checkpoint format version 9, this fracdem reads version 2",
+        "version": "checkpoint format version 9, this fracdem reads versions 2 and 3",
         "empty": "not a fracdem checkpoint",
     }
     for name, data in damaged.items():
@@ -519,6 +519,39 @@ def case_friction():
     for q, i in enumerate(ids):
         if abs(w[q][2] - spins[int(i)]) > 1e-12 * (1 + abs(spins[int(i)])) or w[q][0] != 0 or w[q][1] != 0:
             fail(f"particle {i}: VTK spin {w[q]} vs CSV {spins[int(i)]}")
+    # forces.csv, the chains (VTK's reader) and the stress columns, frame by frame
+    forces = read_csv(os.path.join(full, "forces.csv"))
+    if forces[0] != ["t", "i", "j", "normal", "ftx", "fty", "ftz", "cx", "cy", "cz"]:
+        fail(f"forces.csv header {forces[0]}")
+    energy = read_csv(os.path.join(full, "energy.csv"))
+    if energy[0][6:] != ["sxx", "syy", "szz", "syz", "sxz", "sxy"]:
+        fail(f"energy.csv header {energy[0]}")
+    chains = ET.parse(os.path.join(full, "chains.pvd")).getroot().find("Collection").findall("DataSet")
+    if len(chains) != len(sets):
+        fail(f"{len(chains)} chain frames, {len(sets)} frames")
+    slipping = 0
+    for row, ds in zip(energy[1:], chains):
+        t = row[0]
+        here = [f for f in forces[1:] if f[0] == t]
+        if len(here) != int(row[4]):
+            fail(f"t = {t}: {len(here)} rows in forces.csv, {row[4]} contacts in energy.csv")
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(full, ds.get("file")))
+        reader.Update()
+        poly = reader.GetOutput()
+        if poly.GetNumberOfLines() != len(here):
+            fail(f"t = {t}: {poly.GetNumberOfLines()} chain lines, {len(here)} contacts")
+        if here:
+            fn = vtk_to_numpy(poly.GetCellData().GetArray("normal_force"))
+            for q, f in enumerate(here):
+                if abs(fn[q] - float(f[3])) > 1e-12 * abs(float(f[3])):
+                    fail(f"t = {t}: chain {q} normal force {fn[q]} vs {f[3]}")
+        # the stress's trace from the rows: sum over pairs of P |l| / V (+ tangential parts)
+        if not all(math.isfinite(float(v)) for v in row[6:]):
+            fail(f"t = {t}: stress {row[6:]}")
+        slipping += sum(1 for f in here if math.hypot(float(f[4]), float(f[5])) > 0.0)
+    if slipping == 0:
+        fail("no contact has a tangential force")
     summary = json.load(open(os.path.join(full, "summary.json")))
     if abs(summary["energy_balance_error_relative"]) > 1e-3:
         fail(f"energy balance {summary['energy_balance_error_relative']}")

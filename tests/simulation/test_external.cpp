@@ -140,5 +140,34 @@ TEST(External, VibratingPlateWorkClosesTheBalance) {
   }
 }
 
+// A column of five particles at rest on a floor under gravity, in a bounded 1-D domain: each
+// contact carries the weight above it (statics), so the packing's mean stress is
+// sum_k W_k l_k / L, W_k the weight above contact k and l_k its branch length.
+TEST(External, MeanStressOfAColumnAtRestIsItsStatics) {
+  constexpr int n = 5;
+  constexpr double r = 1e-3, m = 1e-5, g = 9.81, L = 0.05;
+  Spec s;
+  s.dimension = 1;
+  s.step = 2e-6;
+  s.gravity = {-g, 0, 0};
+  s.contact.kind = laws::Kind::SpringDashpot;
+  s.contact.contact_time = 1e-4, s.contact.restitution = 0.2;
+  s.domain = DomainSpec{{0, 0, 0}, {L, 0, 0}, {false, false, false}};
+  s.walls.push_back({"floor", {0, 0, 0}, {1, 0, 0}, std::nullopt});
+  for (int k = 0; k < n; ++k) s.particles.push_back({r, m, "g", {r + k * 2.0001 * r, 0, 0}, {}, {}, std::nullopt});
+  Compiled c = compile(s);
+  ASSERT_TRUE(c.ok()) << c.problems[0].what;
+  while (c.state.time < 0.2) step(c.model, c.state);
+  const Diagnostics d = diagnostics(c.model, c.state);
+  double want = 0.0;
+  for (int k = 0; k + 1 < n; ++k) {
+    const double l = c.state.position(k + 1).x - c.state.position(k).x;
+    want += (n - 1 - k) * m * g * l / L;
+  }
+  std::printf("column at rest: sxx %.9e, statics %.9e\n", d.stress[0], want);
+  EXPECT_NEAR(d.stress[0], want, 1e-6 * want);
+  for (int q = 1; q < 6; ++q) EXPECT_EQ(d.stress[q], 0.0);
+}
+
 }  // namespace
 }  // namespace fracdem
