@@ -5,6 +5,7 @@
 // resistance decelerates a rolling sphere at 5/7 mu_r g.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -197,6 +198,72 @@ TEST(Friction, ObliqueImpactInGrossSlidingIsExact) {
       EXPECT_NEAR(out[0].w.y, wy, 1e-3 * wy) << "a = " << a;
       EXPECT_NEAR(out[0].w.x, 0.0, 1e-12) << "a = " << a;
       EXPECT_LT(std::abs(d.energy_error), 1e-3 * lost) << "a = " << a;
+    }
+}
+
+// Tangential restitution against the impact's obliquity, through sticking, stick-slip and gross
+// sliding: a sphere hits a wall (spring-dashpot normal, e = 0.8; tangential spring 2/7 k, Coulomb
+// mu = 0.3), and the contact point's tangential velocity ratio e_t = -u'/u is compared with an
+// independent integration of the same piecewise model: the exact normal motion (a damped
+// oscillator) and the contact point's tangential dynamics, integrated by RK4 at t_c / 20000 with
+// the Coulomb limit applied after every step. e_t runs from +0.99 while the contact sticks (the
+// spring gives the slip back: k_t = 2/7 k makes the tangential period the normal one) to the gross
+// sliding -(1 - 7/2 mu (1 + e) v_n / u).
+double reference_et(double m, double R, double k, double c, double mu, double vn, double u0) {
+  const double I = 0.4 * m * R * R, kt = 2.0 / 7.0 * k;
+  const double w0 = std::sqrt(k / m), z = c / (2.0 * std::sqrt(k * m)), wd = w0 * std::sqrt(1.0 - z * z);
+  const auto delta = [&](double t) { return vn / wd * std::exp(-z * w0 * t) * std::sin(wd * t); };
+  const auto rate = [&](double t) {
+    return vn * std::exp(-z * w0 * t) * (std::cos(wd * t) - z * w0 / wd * std::sin(wd * t));
+  };
+  const double tc = std::numbers::pi / wd, h = tc / 20000;
+  // state: v (tangential velocity), w (spin, sign such that the contact point moves at v - a w), xi
+  double v = u0, w = 0.0, xi = 0.0;
+  const auto deriv = [&](double t, double v_, double w_, double xi_, double out[3]) {
+    const double a = R - delta(t), f = kt * xi_;  // force on the particle along x
+    out[0] = f / m, out[1] = -a * f / I, out[2] = a * w_ - v_;
+  };
+  for (double t = 0.0; t < tc - 0.5 * h; t += h) {
+    double k1[3], k2[3], k3[3], k4[3];
+    deriv(t, v, w, xi, k1);
+    deriv(t + h / 2, v + h / 2 * k1[0], w + h / 2 * k1[1], xi + h / 2 * k1[2], k2);
+    deriv(t + h / 2, v + h / 2 * k2[0], w + h / 2 * k2[1], xi + h / 2 * k2[2], k3);
+    deriv(t + h, v + h * k3[0], w + h * k3[1], xi + h * k3[2], k4);
+    v += h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]);
+    w += h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]);
+    xi += h / 6 * (k1[2] + 2 * k2[2] + 2 * k3[2] + k4[2]);
+    const double P = k * delta(t + h) + c * rate(t + h), limit = mu * std::max(P, 0.0) / kt;
+    xi = std::clamp(xi, -limit, limit);
+  }
+  return -(v - R * w) / u0;
+}
+
+TEST(Friction, TangentialRestitutionThroughStickAndSlip) {
+  constexpr double m = 1.35e-5, R = 1.4e-3, tc = 1e-4, E = 0.8, vn = 0.2, mu = 0.3;
+  const double pi = std::numbers::pi, le = std::log(E);
+  const double k = m * (pi * pi + le * le) / (tc * tc), c = -2.0 * m * le / tc;
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
+    for (double ratio : {0.05, 0.3, 0.6, 1.0, 1.5, 3.0, 8.0}) {  // u / v_n: stick to gross sliding
+      const double u0 = ratio * vn;
+      Spec s;
+      s.dimension = 3;
+      s.integrator = integ;
+      s.step = tc / 1000;
+      s.contact.kind = laws::Kind::SpringDashpot;
+      s.contact.stiffness = k, s.contact.damping = c, s.contact.friction = mu;
+      s.walls.push_back({"plate", Vec3{}, {0, 0, 1}, std::nullopt});
+      ParticleSpec p;
+      p.radius = R, p.mass = m;
+      p.position = {0, 0, R + vn * s.step * 10.37};
+      p.velocity = {u0, 0, -vn};
+      s.particles.push_back(p);
+      const auto out = run(s, {2.0 * tc});
+      // the particle's contact point moves at v_x - R w_y (w_y > 0 turns the bottom backwards)
+      const double et = -(out[0].v.x - R * out[0].w.y) / u0, want = reference_et(m, R, k, c, mu, vn, u0);
+      const double slide = -(1.0 - 3.5 * mu * (1.0 + E) * vn / u0);
+      std::printf("%s u/v_n = %.2f: e_t %.5f, reference %.5f (gross sliding would give %.4f)\n", name(integ), ratio, et,
+                  want, slide);
+      EXPECT_NEAR(et, want, 1e-3) << name(integ) << " u/v_n = " << ratio;
     }
 }
 
