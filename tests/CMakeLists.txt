@@ -64,6 +64,16 @@ endforeach()
 add_library(public_headers_alone OBJECT ${header_units})
 target_include_directories(public_headers_alone PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(public_headers_alone PRIVATE fracdem_warnings)
+# Beside LAMMPS on a frictional problem (tests/cli/test_lammps.py), where LAMMPS is installed
+# (Debian's lammps package; CI installs it).
+find_program(FRACDEM_LMP lmp)
+if(FRACDEM_LMP)
+  add_test(NAME crosscheck.lammps_friction
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_lammps.py --fracdem $<TARGET_FILE:fracdem_cli>
+                   --lmp ${FRACDEM_LMP})
+  set_tests_properties(crosscheck.lammps_friction PROPERTIES TIMEOUT 600)
+endif()
+
 add_test(NAME example.api COMMAND api-example)
 add_test(NAME architecture.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/test_layers.py
                                           ${PROJECT_SOURCE_DIR})
