@@ -201,6 +201,49 @@ TEST(Friction, ObliqueImpactInGrossSlidingIsExact) {
     }
 }
 
+// The same oblique impact under the classical laws that never attract: elastic Hertz (friction's
+// stiffness then Mindlin's, k_t proportional to sqrt(delta)) and Walton-Braun. In gross sliding the
+// tangential impulse is mu times the whole normal impulse m (1 + e) v_n, with e = 1 (Hertz) and
+// sqrt(k1 / k2) (Walton-Braun) exactly.
+TEST(Friction, ObliqueImpactUnderHertzAndWaltonBraun) {
+  constexpr double m = 1.35e-5, R = 1.4e-3, vn = 0.2, vt = 0.5, mu = 0.1;
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
+    for (auto law : {laws::Kind::Hertz, laws::Kind::WaltonBraun}) {
+      Spec s;
+      s.dimension = 3;
+      s.integrator = integ;
+      s.contact.kind = law;
+      double e = 1.0, tc = 0.0;
+      if (law == laws::Kind::Hertz) {
+        s.contact.stiffness = 1e9, s.contact.damping = 0.0;
+        const double dmax = std::pow(5.0 * m * vn * vn / (4.0 * 1e9), 0.4);
+        tc = 0.8 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9) * dmax / vn;
+      } else {
+        s.contact.stiffness = 5e3, s.contact.unloading_stiffness = 8e3;
+        e = std::sqrt(5.0 / 8.0);
+        tc = 0.5 * std::numbers::pi * (std::sqrt(m / 5e3) + std::sqrt(m / 8e3));
+      }
+      s.step = tc / 400;
+      s.walls.push_back({"plate", Vec3{}, {0, 0, 1}, std::nullopt});
+      ParticleSpec p;
+      p.radius = R, p.mass = m;
+      p.position = {0, 0, R + vn * s.step * 10.37};
+      p.velocity = {vt, 0, -vn};
+      s.contact.friction = mu;
+      s.particles.push_back(p);
+      const auto out = run(s, {3.0 * tc});
+      const double J = m * (1.0 + e) * vn, vx = vt - mu * J / m, spin = mu * R * J / (0.4 * m * R * R);
+      std::printf("%s %s: v_n' %.6f (exact %.6f), v_t' %.6f (exact %.6f), spin %.3f (R J mu / I %.3f)\n", name(integ),
+                  law == laws::Kind::Hertz ? "hertz" : "walton-braun", out[0].v.z, e * vn, out[0].v.x, vx, out[0].w.y,
+                  spin);
+      EXPECT_NEAR(out[0].v.z, e * vn, 1e-3 * vn);
+      EXPECT_NEAR(out[0].v.x, vx, 1e-3 * (vt - vx));
+      // the arm is R - delta: the spin falls short of mu R J / I by about delta_max / R
+      EXPECT_NEAR(out[0].w.y, spin, 2e-2 * spin);
+      EXPECT_LT(out[0].w.y, spin);
+    }
+}
+
 // Tangential restitution against the impact's obliquity, through sticking, stick-slip and gross
 // sliding: a sphere hits a wall (spring-dashpot normal, e = 0.8; tangential spring 2/7 k, Coulomb
 // mu = 0.3), and the contact point's tangential velocity ratio e_t = -u'/u is compared with an
