@@ -95,13 +95,14 @@ struct Rolling {
   }
 };
 
-/// Doubles of per-contact state friction adds (after the law's own): the pair's kt and kr, then
-/// two halves (the last committed step's at [parity], the step in progress's at [1 - parity], as
-/// the contact record's overlap and force), each the tangential spring xi (3), the rolling angle
-/// theta (3), the tangential force (3) and the rolling torque (3) (the last two for the work).
-constexpr int kFrictionHalf = 12;
-constexpr int kFrictionStateSize = 2 + 2 * kFrictionHalf;
-enum FrictionSlot : int { kKt = 0, kKr = 1, kHalves = 2, kXi = 0, kTheta = 3, kFt = 6, kMr = 9 };
+/// Per-contact state friction adds (after the law's own): the pair's kt and kr, then two halves
+/// (the last committed step's at [parity], the step in progress's at [1 - parity], as the contact
+/// record's overlap and force), each the tangential spring xi (3) and force (3, for the work), and
+/// where some law has rolling resistance the rolling angle theta (3) and torque (3): a half is
+/// kFrictionHalf or kRollingHalf doubles (Model::friction_half).
+constexpr int kFrictionHalf = 6, kRollingHalf = 12;
+constexpr int friction_state_size(int half) { return 2 + 2 * half; }
+enum FrictionSlot : int { kKt = 0, kKr = 1, kHalves = 2, kXi = 0, kFt = 3, kTheta = 6, kMr = 9 };
 
 /// The most per-contact state any law may declare, with friction, in doubles (the contact table
 /// moves states of this size without allocating).

@@ -243,10 +243,12 @@ struct Model {
   std::vector<Inserter> inserters;
   std::vector<Remover> removers;
   int contact_state_size = 0;          // doubles of law state per contact: the largest a law declares,
-                                       // plus laws::kFrictionStateSize where particles rotate
+                                       // plus laws::friction_state_size(friction_half) where particles rotate
   bool rotation = false;               // some interaction has friction: particles carry angular velocity
   bool damped = false;                 // some law's force depends on the overlap's rate (a dashpot)
   int friction_offset = 0;             // where the friction state starts in a contact's state
+  int friction_half = 0;               // doubles of one half of it: laws::kFrictionHalf, or
+                                       // kRollingHalf where some law has rolling resistance
   std::uint64_t particles_digest = 0;  // of the initial particles (checkpoints belong to one set)
   // execution, not physics: results are the same bits for every value of threads; sort_every
   // changes the order of sums, not the physics (neither is in the fingerprint)

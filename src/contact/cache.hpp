@@ -67,10 +67,10 @@ struct Block {
 };
 
 /// A contact's friction at the step's end (contact/friction.hpp): the tangential force on the
-/// partner, the torques on i and on the partner, the rolling torque on i (the springs themselves
-/// go into the contact's state, the half of the step in progress).
+/// partner and the torques on i and on the partner (the springs themselves, the rolling torque
+/// included, go into the contact's state, the half of the step in progress).
 struct Tangent {
-  Vec3 F, Ti, Tj, M;
+  Vec3 F, Ti, Tj;
 };
 
 struct Cache {

@@ -50,10 +50,10 @@ inline void slip(const Partners& p, const Vec3& e, Vec3& vt, Vec3& wr) {
 
 /// Contact k's friction state: its half for a parity (the committed one at Contacts::parity).
 inline const double* friction_half(const Model& m, const Contacts& ct, std::size_t k, int parity) {
-  return ct.state(k) + m.friction_offset + laws::kHalves + laws::kFrictionHalf * parity;
+  return ct.state(k) + m.friction_offset + laws::kHalves + m.friction_half * parity;
 }
 inline double* friction_half(const Model& m, Contacts& ct, std::size_t k, int parity) {
-  return ct.state(k) + m.friction_offset + laws::kHalves + laws::kFrictionHalf * parity;
+  return ct.state(k) + m.friction_offset + laws::kHalves + m.friction_half * parity;
 }
 inline Vec3 at3(const double* s) { return {s[0], s[1], s[2]}; }
 inline void put3(double* s, const Vec3& v) { s[0] = v.x, s[1] = v.y, s[2] = v.z; }
@@ -62,16 +62,17 @@ inline void put3(double* s, const Vec3& v) { s[0] = v.x, s[1] = v.y, s[2] = v.z;
 /// of the step: its tangential force, torques and rolling torque into t, its springs into `out`
 /// (the state's half for the step in progress; null: a trial, RK4's stages). The springs grow by
 /// the slip times h, or by `grown` (the slip and the rolling angle the integrator gave them, RK4);
-/// `rates` receives the slip and rolling velocities. Returns the work the tangential force and the
-/// rolling torque took from the particles over h (trapezoidal).
+/// `rates` receives the slip and rolling velocities, and the power friction takes from the
+/// particles now (rates[2].x). Returns the work the tangential force and the rolling torque took
+/// from the particles over h (trapezoidal).
 inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, const Geometry& g, double P,
-                            const Partners& p, double h, detail::Tangent& t, double* out,
-                            const Vec3* grown = nullptr, Vec3* rates = nullptr) {
+                            const Partners& p, double h, detail::Tangent& t, double* out, const Vec3* grown = nullptr,
+                            Vec3* rates = nullptr) {
   const Interaction& in = m.interactions[ct.rec[k].law];
   t = detail::Tangent{};
   const double* s0 = friction_half(m, ct, k, ct.parity);
   if (!in.has_friction()) {
-    if (out) std::fill_n(out, laws::kFrictionHalf, 0.0);
+    if (out) std::fill_n(out, m.friction_half, 0.0);
     return 0.0;
   }
   const double* base = ct.state(k) + m.friction_offset;
@@ -84,7 +85,7 @@ inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, c
   slip(p, g.e, vt, wr);
   if (rates) rates[0] = vt, rates[1] = wr;
   const Vec3& e = g.e;
-  Vec3 xi, theta;
+  Vec3 xi, theta, M;
   double work = 0.0;
   if (in.friction > 0.0) {
     xi = into_plane(at3(s0 + laws::kXi), e) + (grown ? grown[0] : vt * h);
@@ -93,20 +94,24 @@ inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, c
   }
   if (in.rolling_friction > 0.0) {
     theta = into_plane(at3(s0 + laws::kTheta), e) + (grown ? grown[1] : wr * h);
-    t.M = laws::Rolling{in.rolling_friction, kr, p.r_eff}.torque(theta, P);
-    work -= 0.5 * h * dot(at3(s0 + laws::kMr) + t.M, wr);
+    M = laws::Rolling{in.rolling_friction, kr, p.r_eff}.torque(theta, P);
+    work -= 0.5 * h * dot(at3(s0 + laws::kMr) + M, wr);
   }
   const Vec3 G = cross(e, t.F);  // the torque of F about the contact point's arm, per metre
-  t.Ti = t.M - G * p.ai;
-  t.Tj = -t.M - G * p.aj;
-  if (out) put3(out + laws::kXi, xi), put3(out + laws::kTheta, theta), put3(out + laws::kFt, t.F), put3(out + laws::kMr, t.M);
+  t.Ti = M - G * p.ai;
+  t.Tj = -M - G * p.aj;
+  if (rates) rates[2].x = -(dot(t.F, vt) + dot(M, wr));
+  if (out) {
+    put3(out + laws::kXi, xi), put3(out + laws::kFt, t.F);
+    if (m.friction_half == laws::kRollingHalf) put3(out + laws::kTheta, theta), put3(out + laws::kMr, M);
+  }
   return work;
 }
 
 /// Contact k acts on no more (released, or never touching this step): no friction, springs at zero.
-inline void tangent_none(detail::Tangent& t, double* out) {
+inline void tangent_none(const Model& m, detail::Tangent& t, double* out) {
   t = detail::Tangent{};
-  std::fill_n(out, laws::kFrictionHalf, 0.0);
+  std::fill_n(out, m.friction_half, 0.0);
 }
 
 /// The work over the step of a contact that was touching at its start and is released inside it
@@ -117,7 +122,8 @@ inline double tangent_release_work(const Model& m, const Contacts& ct, std::size
   const double* s0 = friction_half(m, ct, k, ct.parity);
   Vec3 vt, wr;
   slip(p, g.e, vt, wr);
-  return -0.5 * dt * (dot(at3(s0 + laws::kFt), vt) + dot(at3(s0 + laws::kMr), wr));
+  const double rolling = m.friction_half == laws::kRollingHalf ? dot(at3(s0 + laws::kMr), wr) : 0.0;
+  return -0.5 * dt * (dot(at3(s0 + laws::kFt), vt) + rolling);
 }
 
 /// Contact k's friction state at its creation: the pair's kt and kr, springs at zero.

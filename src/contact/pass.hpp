@@ -232,7 +232,7 @@ void classify(const Model& m, State& st, detail::Cache& c, const std::vector<Vec
         detail::Tangent& tg = c.tangent[k];
         double* half = friction_half(m, ct, k, q);
         if (!acts_on(ct.rec[k], g.overlap, q)) {
-          tangent_none(tg, half);
+          tangent_none(m, tg, half);
           return;
         }
         const Vec3* grown = trapezoid ? nullptr : c.grown[k].data();  // RK4: the springs grew by its stages
@@ -347,7 +347,7 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
       // lets go of the force it had at the step's start
       const Partners pp = state_partners(m, st, c, vs ? *vs : vr, t1, k, g);
       double* half = friction_half(m, ct, k, q);
-      tangent_none(c.tangent[k], half);
+      tangent_none(m, c.tangent[k], half);
       if (on && !ev.cut)
         ev.work += tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, dt - ev.from, c.tangent[k], half);
       else if (ev.active0 && release_work)

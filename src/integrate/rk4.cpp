@@ -48,13 +48,13 @@ double stage(const Model& m, State& st, detail::Cache& c, int s, double t0) {
       if (!(g.overlap > 0.0)) return;
       const auto& prev = c.stage_rates[k];
       const Vec3 grown[2] = {prev[0] * h, prev[1] * h};
-      Vec3 rates[2];
+      Vec3 rates[3];
       detail::Tangent& t = c.tangent[k];
       contact::tangent_state(m, ct, k, g, F, contact::state_partners(m, st, c, c.V, tau, k, g), h, t, nullptr, grown,
                              rates);
       c.stage_rates[k] = {rates[0], rates[1]};
       c.grown[k][0] += rates[0] * w6, c.grown[k][1] += rates[1] * w6;
-      c.friction_work[k] -= w6 * (dot(t.F, rates[0]) + dot(t.M, rates[1]));
+      c.friction_work[k] += w6 * rates[2].x;
     }
   });
   contact::gather(m, st, c, c.fe0, c.A, Rot ? &c.AW : nullptr);

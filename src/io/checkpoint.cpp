@@ -143,8 +143,8 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
     // parity 0), whatever the parity now
     const int halves = m.rotation ? m.friction_offset + laws::kHalves : ct.state_size;
     for (int q = 0; q < ct.state_size; ++q) {
-      const int from = q < halves ? q : q + laws::kFrictionHalf * ct.parity;
-      const double v = q >= halves + laws::kFrictionHalf ? 0.0 : ct.state(k)[from];
+      const int from = q < halves ? q : q + m.friction_half * ct.parity;
+      const double v = q >= halves + m.friction_half ? 0.0 : ct.state(k)[from];
       w.put(peak && q == 0 ? std::max(ct.state(k)[0], ct.overlap(k)) : v);
     }
     // the history: 0 none, 1 a History (an old slot is written as the History it packs), 2 a young

@@ -545,7 +545,10 @@ Built build(const Spec& spec) {
   for (const auto& p : spec.particles) m.rotation = m.rotation || !(p.angular_velocity == Vec3{}) || p.inertia;
   if (m.rotation) {
     m.friction_offset = m.contact_state_size;
-    m.contact_state_size += laws::kFrictionStateSize;
+    bool rolling = false;
+    for (const auto& in : m.interactions) rolling = rolling || in.rolling_friction > 0.0;
+    m.friction_half = rolling ? laws::kRollingHalf : laws::kFrictionHalf;
+    m.contact_state_size += laws::friction_state_size(m.friction_half);
     ps.rotating = true;
     ps.w.resize(np), ps.torque.assign(np, Vec3{}), ps.inv_inertia.resize(np);
     for (std::size_t i = 0; i < np; ++i) {
