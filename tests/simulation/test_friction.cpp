@@ -115,6 +115,28 @@ TEST(Friction, SphereSlidesWhenFrictionCannotHold) {
     }
 }
 
+// A plate shaken along itself under a resting sphere that friction holds: the contact point moves
+// with the plate and the sphere rolls, its centre following at I / (I + m a^2) of the plate's
+// velocity (2/7 for a solid sphere, a = R - delta). The plate moves by -A cos(w t) (it starts at
+// rest), slowly beside the tangential spring.
+TEST(Friction, AShakenPlateRollsTheSphereOnIt) {
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+    Incline in;
+    in.integ = integ, in.theta = 0.0, in.mu = 0.8, in.gt = 10.0;
+    Spec s = in.spec();
+    const double A = 1e-3, f = 5.0;  // peak acceleration 1 m/s^2: the limit mu g holds it
+    s.walls[0].vibration = VibrationSpec{A, f, -0.5 * std::numbers::pi, Vec3{1, 0, 0}};
+    const auto out = run(s, {0.02, 0.05, 0.08, 0.11});
+    const double arm = in.R - in.rest_overlap(), I = 0.4 * in.m * in.R * in.R, ratio = I / (I + in.m * arm * arm);
+    for (const auto& o : out) {
+      const double u = A * 2.0 * std::numbers::pi * f * std::sin(2.0 * std::numbers::pi * f * o.t);
+      std::printf("%s t = %.2f: sphere %.6f m/s, plate %.6f m/s, ratio %.5f (I / (I + m a^2) = %.5f)\n", name(integ),
+                  o.t, o.v.x, u, o.v.x / u, ratio);
+      EXPECT_NEAR(o.v.x, ratio * u, 2e-3 * std::abs(u)) << name(integ) << " t = " << o.t;
+    }
+  }
+}
+
 // A rolling sphere on a level plane under rolling resistance: the torque mu_r R P with P = m g
 // decelerates it at mu_r g / (1 + I / (m R^2)) = 5/7 mu_r g, and it stops at v0^2 / (2 a).
 TEST(Friction, RollingResistanceStopsARollingSphere) {
