@@ -8,23 +8,15 @@
 
 #include "fmt/format.h"
 #include "fracdem/simulation.hpp"
+#include "io/vtk.hpp"
 
 namespace fracdem::io {
-namespace {
-
-template <class T>
-void block(std::string& out, const std::vector<T>& data) {
-  const std::uint64_t bytes = data.size() * sizeof(T);
-  out.append(reinterpret_cast<const char*>(&bytes), sizeof(bytes));
-  out.append(reinterpret_cast<const char*>(data.data()), bytes);
-}
-
-}  // namespace
 
 std::string forces_rows(const Model& m, const State& st) {
   std::string rows;
   for (const auto& f : contact_forces(m, st)) {
-    const std::string j = f.j >= 0 ? std::to_string(f.j) : "wall:" + m.walls[wall_of(static_cast<std::int32_t>(f.j))].name;
+    const std::string j =
+        f.j >= 0 ? std::to_string(f.j) : "wall:" + m.walls[wall_of(static_cast<std::int32_t>(f.j))].name;
     fmt::format_to(std::back_inserter(rows), "{:.15g},{},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}\n",
                    st.time, f.i, j, f.normal, f.tangential.x, f.tangential.y, f.tangential.z, f.point.x, f.point.y,
                    f.point.z);
@@ -45,44 +37,41 @@ std::string chains_vtp(const Model& m, const State& st) {
     normal.push_back(f.normal);
     tangential.push_back(norm(f.tangential));
     ids_i.push_back(f.i), ids_j.push_back(f.j);
-    connectivity.push_back(static_cast<std::int64_t>(2 * q)), connectivity.push_back(static_cast<std::int64_t>(2 * q + 1));
+    connectivity.push_back(static_cast<std::int64_t>(2 * q)),
+        connectivity.push_back(static_cast<std::int64_t>(2 * q + 1));
     offsets.push_back(static_cast<std::int64_t>(2 * q + 2));
   }
   std::string data;
   std::vector<std::size_t> at;
   const auto add = [&](const auto& v) {
     at.push_back(data.size());
-    block(data, v);
+    append_block(data, v);
   };
   add(normal), add(tangential), add(ids_i), add(ids_j), add(points), add(connectivity), add(offsets);
-  std::string xml = fmt::format(
-      "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-      "  <PolyData>\n"
-      "    <FieldData>\n"
-      "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">{:.17g}</DataArray>\n"
-      "    </FieldData>\n"
-      "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"{}\" NumberOfStrips=\"0\" "
-      "NumberOfPolys=\"0\">\n"
-      "      <CellData Scalars=\"normal_force\">\n"
-      "        <DataArray type=\"Float64\" Name=\"normal_force\" format=\"appended\" offset=\"{}\"/>\n"
-      "        <DataArray type=\"Float64\" Name=\"tangential_force\" format=\"appended\" offset=\"{}\"/>\n"
-      "        <DataArray type=\"Int64\" Name=\"i\" format=\"appended\" offset=\"{}\"/>\n"
-      "        <DataArray type=\"Int64\" Name=\"j\" format=\"appended\" offset=\"{}\"/>\n"
-      "      </CellData>\n"
-      "      <Points>\n"
-      "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n"
-      "      </Points>\n"
-      "      <Lines>\n"
-      "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n"
-      "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n"
-      "      </Lines>\n"
-      "    </Piece>\n"
-      "  </PolyData>\n"
-      "  <AppendedData encoding=\"raw\">\n_",
-      st.time, 2 * nl, nl, at[0], at[1], at[2], at[3], at[4], at[5], at[6]);
+  std::string xml =
+      polydata_head(st.time) +
+      fmt::format(
+          "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"{}\" NumberOfStrips=\"0\" "
+          "NumberOfPolys=\"0\">\n"
+          "      <CellData Scalars=\"normal_force\">\n"
+          "        <DataArray type=\"Float64\" Name=\"normal_force\" format=\"appended\" offset=\"{}\"/>\n"
+          "        <DataArray type=\"Float64\" Name=\"tangential_force\" format=\"appended\" offset=\"{}\"/>\n"
+          "        <DataArray type=\"Int64\" Name=\"i\" format=\"appended\" offset=\"{}\"/>\n"
+          "        <DataArray type=\"Int64\" Name=\"j\" format=\"appended\" offset=\"{}\"/>\n"
+          "      </CellData>\n"
+          "      <Points>\n"
+          "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n"
+          "      </Points>\n"
+          "      <Lines>\n"
+          "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n"
+          "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n"
+          "      </Lines>\n"
+          "    </Piece>\n"
+          "  </PolyData>\n"
+          "  <AppendedData encoding=\"raw\">\n_",
+          2 * nl, nl, at[0], at[1], at[2], at[3], at[4], at[5], at[6]);
   xml += data;
-  xml += "\n  </AppendedData>\n</VTKFile>\n";
+  xml += kPolydataTail;
   return xml;
 }
 

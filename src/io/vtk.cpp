@@ -9,20 +9,19 @@
 #include "fmt/format.h"
 
 namespace fracdem::io {
-namespace {
-
-// appended blocks: a UInt64 byte count, then the little-endian data
-template <class T>
-void block(std::string& out, const std::vector<T>& data) {
-  const std::uint64_t bytes = data.size() * sizeof(T);
-  out.append(reinterpret_cast<const char*>(&bytes), sizeof(bytes));
-  out.append(reinterpret_cast<const char*>(data.data()), bytes);
+std::string polydata_head(double time) {
+  static_assert(std::endian::native == std::endian::little, "the VTK writer assumes a little-endian machine");
+  return fmt::format(
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      "  <PolyData>\n"
+      "    <FieldData>\n"
+      "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">{:.17g}</DataArray>\n"
+      "    </FieldData>\n",
+      time);
 }
 
-}  // namespace
-
 std::string vtp_frame(const Model& /*m*/, const State& st) {
-  static_assert(std::endian::native == std::endian::little, "the VTK writer assumes a little-endian machine");
   // points in id order (a frame lists the particles alive now; ids never change)
   const Particles& P = st.particles;
   const std::size_t n = P.size();
@@ -55,45 +54,42 @@ std::string vtp_frame(const Model& /*m*/, const State& st) {
   std::vector<std::size_t> offset;
   const auto add = [&](const auto& v) {
     offset.push_back(data.size());
-    block(data, v);
+    append_block(data, v);
   };
   add(id), add(radius), add(velocity), add(contacts), add(points), add(connectivity), add(offsets);
   if (P.rotating) add(spin);
-  std::string xml = fmt::format(
-      "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-      "  <PolyData>\n"
-      "    <FieldData>\n"
-      "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">{:.17g}</DataArray>\n"
-      "    </FieldData>\n"
-      "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
-      "NumberOfPolys=\"0\">\n"
-      "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n"
-      "        <DataArray type=\"Int64\" Name=\"id\" format=\"appended\" offset=\"{}\"/>\n"
-      "        <DataArray type=\"Float64\" Name=\"radius\" format=\"appended\" offset=\"{}\"/>\n"
-      "        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"appended\" "
-      "offset=\"{}\"/>\n"
-      "        <DataArray type=\"Int32\" Name=\"contacts\" format=\"appended\" offset=\"{}\"/>\n"
-      "{}"
-      "      </PointData>\n"
-      "      <Points>\n"
-      "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n"
-      "      </Points>\n"
-      "      <Verts>\n"
-      "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n"
-      "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n"
-      "      </Verts>\n"
-      "    </Piece>\n"
-      "  </PolyData>\n"
-      "  <AppendedData encoding=\"raw\">\n_",
-      st.time, n, n, offset[0], offset[1], offset[2], offset[3],
-      P.rotating ? fmt::format("        <DataArray type=\"Float64\" Name=\"angular_velocity\" NumberOfComponents=\"3\" "
-                               "format=\"appended\" offset=\"{}\"/>\n",
-                               offset[7])
-                 : std::string(),
-      offset[4], offset[5], offset[6]);
+  std::string xml =
+      polydata_head(st.time) +
+      fmt::format(
+          "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
+          "NumberOfPolys=\"0\">\n"
+          "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n"
+          "        <DataArray type=\"Int64\" Name=\"id\" format=\"appended\" offset=\"{}\"/>\n"
+          "        <DataArray type=\"Float64\" Name=\"radius\" format=\"appended\" offset=\"{}\"/>\n"
+          "        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"appended\" "
+          "offset=\"{}\"/>\n"
+          "        <DataArray type=\"Int32\" Name=\"contacts\" format=\"appended\" offset=\"{}\"/>\n"
+          "{}"
+          "      </PointData>\n"
+          "      <Points>\n"
+          "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n"
+          "      </Points>\n"
+          "      <Verts>\n"
+          "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n"
+          "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n"
+          "      </Verts>\n"
+          "    </Piece>\n"
+          "  </PolyData>\n"
+          "  <AppendedData encoding=\"raw\">\n_",
+          n, n, offset[0], offset[1], offset[2], offset[3],
+          P.rotating
+              ? fmt::format("        <DataArray type=\"Float64\" Name=\"angular_velocity\" NumberOfComponents=\"3\" "
+                            "format=\"appended\" offset=\"{}\"/>\n",
+                            offset[7])
+              : std::string(),
+          offset[4], offset[5], offset[6]);
   xml += data;
-  xml += "\n  </AppendedData>\n</VTKFile>\n";
+  xml += kPolydataTail;
   return xml;
 }
 

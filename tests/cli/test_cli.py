@@ -147,6 +147,21 @@ def outputs_identical(a, b):
     return len(names)
 
 
+def resumed_identical(src, full, part, t_mid, tmp):
+    """Run src to t_mid into part, resume it from that checkpoint to the end: the outputs must be
+    those of the uninterrupted run in full (their number is returned)."""
+    short = os.path.join(tmp, "short.yaml")
+    with_end(src, short, t_mid)
+    if run(["run", short, "-o", part, "--quiet"]).returncode != 0:
+        fail("the short run failed")
+    ck = os.path.join(tmp, f"at-{t_mid}.fdc")
+    shutil.copy(os.path.join(part, "checkpoint.fdc"), ck)
+    r = run(["run", src, "-o", part, "--resume", ck, "--quiet"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    return outputs_identical(full, part)
+
+
 def case_resume():
     """A run stopped at 0.013 s and resumed to 0.03 s gives the same bytes as one run to 0.03 s."""
     tmp = tempfile.mkdtemp()
@@ -155,17 +170,7 @@ def case_resume():
     r = run(["run", src, "-o", full, "--quiet"])
     if r.returncode != 0:
         fail(r.stderr)
-    short = os.path.join(tmp, "short.yaml")
-    with_end(src, short, 0.013)
-    r = run(["run", short, "-o", part, "--quiet"])
-    if r.returncode != 0:
-        fail(r.stderr)
-    ck = os.path.join(tmp, "at-0.013.fdc")
-    shutil.copy(os.path.join(part, "checkpoint.fdc"), ck)
-    r = run(["run", src, "-o", part, "--resume", ck, "--quiet"])
-    if r.returncode != 0:
-        fail(r.stderr)
-    n = outputs_identical(full, part)
+    n = resumed_identical(src, full, part, 0.013, tmp)
     summary = json.load(open(os.path.join(full, "summary.json")))
     if summary["steps"] != 15000 or summary["contacts_open"] == 0:
         fail(f"unexpected run: {summary}")
@@ -244,16 +249,7 @@ def case_pour():
         ids = list(vtk_to_numpy(reader.GetOutput().GetPointData().GetArray("id")))
         if ids != frames[times[k]]:
             fail(f"VTK frame {k} holds other particles than trajectory.csv")
-    short = os.path.join(tmp, "short.yaml")
-    with_end(src, short, 0.011)
-    if run(["run", short, "-o", part, "--quiet"]).returncode != 0:
-        fail("the short run failed")
-    ck = os.path.join(tmp, "mid.fdc")
-    shutil.copy(os.path.join(part, "checkpoint.fdc"), ck)
-    r = run(["run", src, "-o", part, "--resume", ck, "--quiet"])
-    if r.returncode != 0:
-        fail(r.stderr)
-    n = outputs_identical(full, part)
+    n = resumed_identical(src, full, part, 0.011, tmp)
     print(f"poured 150, {summary['particles_removed']} drained, ids stable over {len(times)} frames; "
           f"resumed mid-pour identical ({n} outputs)")
 
@@ -555,16 +551,7 @@ def case_friction():
     summary = json.load(open(os.path.join(full, "summary.json")))
     if abs(summary["energy_balance_error_relative"]) > 1e-3:
         fail(f"energy balance {summary['energy_balance_error_relative']}")
-    short = os.path.join(tmp, "short.yaml")
-    with_end(src, short, 0.01)
-    if run(["run", short, "-o", part, "--quiet"]).returncode != 0:
-        fail("short run failed")
-    ck = os.path.join(tmp, "at-0.01.fdc")
-    shutil.copy(os.path.join(part, "checkpoint.fdc"), ck)
-    r = run(["run", src, "-o", part, "--resume", ck, "--quiet"])
-    if r.returncode != 0:
-        fail(r.stderr)
-    n = outputs_identical(full, part)
+    n = resumed_identical(src, full, part, 0.01, tmp)
     print(f"spin in CSV and VTK, energy balance {summary['energy_balance_error_relative']:.1e}, "
           f"resumed run identical ({n} outputs)")
 

@@ -77,6 +77,22 @@ std::vector<Sample> run(const Spec& spec, std::initializer_list<double> times, C
   return out;
 }
 
+// A sphere of radius R, mass m dropping onto the plate z = 0 at v_n while moving along it at v_t,
+// its contact beginning 0.37 of a step into the 11th step; the caller gives the law.
+Spec oblique_impact(IntegratorKind integ, double dt, double R, double m, double vn, double vt) {
+  Spec s;
+  s.dimension = 3;
+  s.integrator = integ;
+  s.step = dt;
+  s.walls.push_back({"plate", Vec3{}, {0, 0, 1}, std::nullopt});
+  ParticleSpec p;
+  p.radius = R, p.mass = m;
+  p.position = {0, 0, R + vn * dt * 10.37};
+  p.velocity = {vt, 0, -vn};
+  s.particles.push_back(p);
+  return s;
+}
+
 const char* name(IntegratorKind k) { return k == IntegratorKind::Verlet ? "verlet" : "rk4"; }
 
 TEST(Friction, SphereRollsDownAnInclineAtFiveSevenths) {
@@ -173,18 +189,9 @@ TEST(Friction, ObliqueImpactInGrossSlidingIsExact) {
   const double k = m * (pi * pi + le * le) / (tc * tc), c = -2.0 * m * le / tc;
   for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
     for (double a : {0.0, 0.1, 0.3}) {
-      Spec s;
-      s.dimension = 3;
-      s.integrator = integ;
-      s.step = tc / 400;
+      Spec s = oblique_impact(integ, tc / 400, R, m, vn, vt);
       s.contact.kind = laws::Kind::Fractional;
       s.contact.alpha = a, s.contact.stiffness = k, s.contact.damping = c, s.contact.friction = mu;
-      s.walls.push_back({"plate", Vec3{}, {0, 0, 1}, std::nullopt});
-      ParticleSpec p;
-      p.radius = R, p.mass = m;
-      p.position = {0, 0, R + vn * s.step * 10.37};
-      p.velocity = {vt, 0, -vn};
-      s.particles.push_back(p);
       const double K = std::pow(c, a) * std::pow(k, 1.0 - a);
       const testing::ExactImpact exact{a, K / m, vn};
       const double duration = *exact.duration(1.0), e = exact.restitution(duration);
@@ -231,28 +238,23 @@ TEST(Friction, ObliqueImpactUnderHertzAndWaltonBraun) {
   constexpr double m = 1.35e-5, R = 1.4e-3, vn = 0.2, vt = 0.5, mu = 0.1;
   for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
     for (auto law : {laws::Kind::Hertz, laws::Kind::WaltonBraun}) {
-      Spec s;
-      s.dimension = 3;
-      s.integrator = integ;
-      s.contact.kind = law;
+      // the contact time sets the step: elastic Hertz's (HertzElasticPeakForceAndContactTime), or
+      // Walton-Braun's two quarter periods
       double e = 1.0, tc = 0.0;
       if (law == laws::Kind::Hertz) {
-        s.contact.stiffness = 1e9, s.contact.damping = 0.0;
         const double dmax = std::pow(5.0 * m * vn * vn / (4.0 * 1e9), 0.4);
         tc = 0.8 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9) * dmax / vn;
       } else {
-        s.contact.stiffness = 5e3, s.contact.unloading_stiffness = 8e3;
         e = std::sqrt(5.0 / 8.0);
         tc = 0.5 * std::numbers::pi * (std::sqrt(m / 5e3) + std::sqrt(m / 8e3));
       }
-      s.step = tc / 400;
-      s.walls.push_back({"plate", Vec3{}, {0, 0, 1}, std::nullopt});
-      ParticleSpec p;
-      p.radius = R, p.mass = m;
-      p.position = {0, 0, R + vn * s.step * 10.37};
-      p.velocity = {vt, 0, -vn};
+      Spec s = oblique_impact(integ, tc / 400, R, m, vn, vt);
+      s.contact.kind = law;
+      if (law == laws::Kind::Hertz)
+        s.contact.stiffness = 1e9, s.contact.damping = 0.0;
+      else
+        s.contact.stiffness = 5e3, s.contact.unloading_stiffness = 8e3;
       s.contact.friction = mu;
-      s.particles.push_back(p);
       const auto out = run(s, {3.0 * tc});
       const double J = m * (1.0 + e) * vn, vx = vt - mu * J / m, spin = mu * R * J / (0.4 * m * R * R);
       std::printf("%s %s: v_n' %.6f (exact %.6f), v_t' %.6f (exact %.6f), spin %.3f (R J mu / I %.3f)\n", name(integ),
@@ -310,18 +312,9 @@ TEST(Friction, TangentialRestitutionThroughStickAndSlip) {
   for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4})
     for (double ratio : {0.05, 0.3, 0.6, 1.0, 1.5, 3.0, 8.0}) {  // u / v_n: stick to gross sliding
       const double u0 = ratio * vn;
-      Spec s;
-      s.dimension = 3;
-      s.integrator = integ;
-      s.step = tc / 1000;
+      Spec s = oblique_impact(integ, tc / 1000, R, m, vn, u0);
       s.contact.kind = laws::Kind::SpringDashpot;
       s.contact.stiffness = k, s.contact.damping = c, s.contact.friction = mu;
-      s.walls.push_back({"plate", Vec3{}, {0, 0, 1}, std::nullopt});
-      ParticleSpec p;
-      p.radius = R, p.mass = m;
-      p.position = {0, 0, R + vn * s.step * 10.37};
-      p.velocity = {u0, 0, -vn};
-      s.particles.push_back(p);
       const auto out = run(s, {2.0 * tc});
       // the particle's contact point moves at v_x - R w_y (w_y > 0 turns the bottom backwards)
       const double et = -(out[0].v.x - R * out[0].w.y) / u0, want = reference_et(m, R, k, c, mu, vn, u0);
