@@ -1,5 +1,6 @@
-# A poured 3-D heap: 2000 glass-like spheres (r = 1.0-1.2 mm) fall from a narrow funnel region
-# onto a rough floor (its rolling resistance keeps grains where they land) and build a cone whose slope is held by friction and rolling resistance.
+# A poured 3-D heap: 1000 glass-like spheres (r = 1.0-1.2 mm) fall from a narrow funnel region
+# onto a rough floor (its rolling resistance keeps grains where they land) and build a cone whose
+# slope is held by friction and rolling resistance (16 degrees here; about 25 s on one core).
 # examples/heap/repose.py measures the angle of repose from trajectory.csv and draws the heap.
 name: heap
 dimension: 3
@@ -11,15 +12,14 @@ interactions:
 materials:
   grain: {density: 2500.0}
 domain: {lower: [-0.06, -0.06, -0.01], upper: [0.06, 0.06, 0.08]}
-neighbor: {method: linked-cells}
 walls:
   - {name: floor, point: [0.0, 0.0, 0.0], normal: [0.0, 0.0, 1.0]}
 insert:
-  - region: {lower: [-0.003, -0.003, 0.035], upper: [0.003, 0.003, 0.05]}
+  - region: {lower: [-0.005, -0.005, 0.035], upper: [0.005, 0.005, 0.05]}
     particle: {material: grain, radius: {uniform: [0.0010, 0.0012]}}
     velocity: [0.0, 0.0, 0.0]
-    rate: 2500.0
-    count: 2000
+    rate: 1250.0
+    count: 1000
     seed: 3
 remove:
   - {point: [0.0, 0.0, -0.005], normal: [0.0, 0.0, 1.0]}
