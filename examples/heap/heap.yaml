@@ -1,6 +1,6 @@
 # A poured 3-D heap: 1000 glass-like spheres (r = 1.0-1.2 mm) fall from a narrow funnel region
 # onto a rough floor (its rolling resistance keeps grains where they land) and build a cone whose
-# slope is held by friction and rolling resistance (16 degrees here; about 25 s on one core).
+# slope is held by friction and rolling resistance (15.6 degrees here; about 25 s on one core).
 # examples/heap/repose.py measures the angle of repose from trajectory.csv and draws the heap.
 name: heap
 dimension: 3

@@ -3,7 +3,7 @@
 
 Only spheres at rest count (slower than 5 cm/s: not the ones still falling). The surface height
 h(r) is the highest sphere top in 1 mm rings around the heap's axis (the resting spheres' centre
-in x, y); the heap's radius R is where h first falls below three sphere radii (its foot); the
+in x, y); the heap's radius R is the outermost ring where h still reaches three sphere radii; the
 angle is that of a straight-line fit of h against r over the flank, the rings between 25% and 75%
 of R (where the cone is straight: the top is rounded and the foot spreads).
 
@@ -46,8 +46,8 @@ def main():
             rc.append(lo + 0.0005)
             hc.append(top[m].max())
     rc, hc = np.array(rc), np.array(hc)
-    low = np.nonzero(hc < 3 * a.radius)[0]
-    R = rc[low[0]] if len(low) else rc[-1]
+    high = np.nonzero(hc >= 3 * a.radius)[0]
+    R = rc[high[-1]] + 0.0005 if len(high) else rc[-1]
     flank = (rc > 0.25 * R) & (rc < 0.75 * R)
     slope, icpt = np.polyfit(rc[flank], hc[flank], 1)
     angle = math.degrees(math.atan(-slope))
