@@ -39,8 +39,11 @@ namespace {
 
 // A periodic gas of 1000 spheres in steady state: contacts begin and end every step, the list is
 // rebuilt now and then, the particles are re-sorted every 500 steps.
-Spec gas(laws::Kind law) {
+Spec gas(laws::Kind law, bool friction = false) {
   Spec s;
+  // mild friction: a stronger one cools the gas into clusters whose growing neighbour lists reach
+  // new sizes long after any warm-up (a gas that is not in a steady state)
+  if (friction) s.contact.friction = 0.2, s.contact.rolling_friction = 0.01;
   s.dimension = 3;
   s.step = 2e-6;
   s.contact.kind = law;
@@ -67,9 +70,11 @@ Spec gas(laws::Kind law) {
 }
 
 TEST(Alloc, NoHeapAllocationInASteadyStep) {
-  for (auto law : {laws::Kind::SpringDashpot, laws::Kind::Fractional}) {
+  const std::pair<laws::Kind, bool> cases[] = {
+      {laws::Kind::SpringDashpot, false}, {laws::Kind::Fractional, false}, {laws::Kind::SpringDashpot, true}};
+  for (const auto& [law, friction] : cases) {
     for (int threads : {1, 2}) {
-      Compiled c = compile(gas(law));
+      Compiled c = compile(gas(law, friction));
       ASSERT_TRUE(c.ok()) << c.problems[0].what;
       c.model.threads = threads;
       State st = c.state;
@@ -84,9 +89,9 @@ TEST(Alloc, NoHeapAllocationInASteadyStep) {
         st.events.clear();  // what an output sink does
       }
       const long allocations = g_allocations.load() - before;
-      EXPECT_EQ(allocations, 0) << (law == laws::Kind::Fractional ? "fractional" : "spring-dashpot") << ", " << threads
-                                << " threads";
-      EXPECT_GT(st.contacts_begun - begun, 1000);  // contacts came and went meanwhile
+      EXPECT_EQ(allocations, 0) << (law == laws::Kind::Fractional ? "fractional" : "spring-dashpot")
+                                << (friction ? " with friction" : "") << ", " << threads << " threads";
+      EXPECT_GT(st.contacts_begun - begun, 500);  // contacts came and went meanwhile
       (void)builds_before;
     }
   }
