@@ -108,7 +108,7 @@ struct Cache {
   // to over the step (the springs' growth), and friction's work; stage angular velocities
   std::vector<std::array<Vec3, 2>> stage_rates, grown;
   std::vector<double> friction_work;
-  std::vector<Vec3> W, AW, sumW, sumAW;
+  std::vector<Vec3> W, AW, sumAW;
   std::vector<Vec3> X, V, A, sumV, sumA, path_x1, path_v1;
   // re-sorting and the particle set's changes
   neighbor::Grid grid;

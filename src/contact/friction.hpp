@@ -33,7 +33,7 @@ struct Partners {
 };
 
 inline Partners pair_partners(double ri, double rj, double overlap, const Vec3& vrel, const Vec3& wi, const Vec3& wj) {
-  return {ri - 0.5 * overlap, rj - 0.5 * overlap, vrel, wi, wj, ri * rj / (ri + rj)};
+  return {ri - 0.5 * overlap, rj - 0.5 * overlap, vrel, wi, wj, effective_radius(ri, rj)};
 }
 inline Partners wall_partners(const Wall& w, double t, double ri, double overlap, const Vec3& vi, const Vec3& wi) {
   return {ri - overlap, 0.0, w.velocity(t) - vi, wi, Vec3{}, ri};

@@ -39,5 +39,7 @@ inline double wall_overlap(const Wall& w, double t, double ri, const Vec3& x) {
 
 /// m_eff of contact partners (inverse masses; a wall has infinite mass: inv_j = 0).
 inline double effective_mass(double inv_i, double inv_j) { return 1.0 / (inv_i + inv_j); }
+/// R_eff of a pair (a wall, of infinite radius, leaves r_i).
+inline double effective_radius(double ri, double rj) { return ri * rj / (ri + rj); }
 
 }  // namespace fracdem::contact

@@ -174,14 +174,14 @@ template <class L>
   return Vec3{};
 }
 
-/// The fused pass at the step's end: positions x1, rate velocities vr (Verlet: the half-step
-/// velocity, as in LAMMPS), time t0 + dt. Each particle's row of upper slots and its walls; its
-/// own contacts' force on it goes to c.own.
 /// Whether contact k, given its end state, acts on at the step's end (not an event, not released).
 inline bool acts_on(const ContactRecord& r, double overlap, int q) {
   return r.status == ContactStatus::Touching && overlap > 0.0 && !(r.force[q] <= 0.0 && r.no_tension);
 }
 
+/// The fused pass at the step's end: positions x1, rate velocities vr (Verlet with a dashpot: the
+/// velocity predicted at the step's end; else the half step's), time t0 + dt. Each particle's row
+/// of upper slots and its walls; its own contacts' force on it goes to c.own.
 /// Rot: particles rotate (angular velocities c.w1): friction and torques too, the torques of i's
 /// own contacts into c.own_t; the springs grow by the slip at velocities vs (Verlet: the half
 /// step's, the midpoint rule), or at vr where vs is null.
@@ -301,21 +301,21 @@ inline double smaller_radius(const State& st, std::size_t k) {
   return ct.j[k] >= 0 ? std::min(r[ct.i[k]], r[ct.j[k]]) : r[ct.i[k]];
 }
 
+/// Friction's view of contact k in geometry g at velocities v, angular velocities w, time t.
+inline Partners state_partners(const Model& m, const State& st, const std::vector<Vec3>& v, const std::vector<Vec3>& w,
+                               double t, std::size_t k, const Geometry& g) {
+  const Contacts& ct = st.contacts;
+  const Particles& P = st.particles;
+  const std::int32_t i = ct.i[k], j = ct.j[k];
+  if (j < 0) return wall_partners(m.walls[wall_of(j)], t, P.radius[i], g.overlap, v[i], w[i]);
+  return pair_partners(P.radius[i], P.radius[j], g.overlap, v[j] - v[i], w[i], w[j]);
+}
+
 /// The end state of the event contacts at the corrected positions x1 (rate velocities vr): their
 /// overlap, and their force (zero once released; a begin or re-touch whose force is not positive
 /// under the no-tension rule is released at the step's end). The other contacts of the particles
 /// an event moved keep the state classify gave them: the correction is O(dt^2 P/m), and what it
 /// would change of their force O(dt^3) per event (docs/model.md measures it).
-/// Friction's view of contact k in geometry g at velocities v, angular velocities c.w1, time t.
-inline Partners state_partners(const Model& m, const State& st, const detail::Cache& c, const std::vector<Vec3>& v,
-                               double t, std::size_t k, const Geometry& g) {
-  const Contacts& ct = st.contacts;
-  const Particles& P = st.particles;
-  const std::int32_t i = ct.i[k], j = ct.j[k];
-  if (j < 0) return wall_partners(m.walls[wall_of(j)], t, P.radius[i], g.overlap, v[i], c.w1[i]);
-  return pair_partners(P.radius[i], P.radius[j], g.overlap, v[j] - v[i], c.w1[i], c.w1[j]);
-}
-
 /// Rot: friction of the event contacts too (a begin's springs from where it begins; `release_work`:
 /// the work of a released one's start force, when the integrator does not sample it itself).
 template <class L, bool Rot = false>
@@ -345,7 +345,7 @@ void refresh(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3
     if constexpr (Rot) {
       // friction from where the contact begins acting (a begin's spring starts there); a release
       // lets go of the force it had at the step's start
-      const Partners pp = state_partners(m, st, c, vs ? *vs : vr, t1, k, g);
+      const Partners pp = state_partners(m, st, vs ? *vs : vr, c.w1, t1, k, g);
       double* half = friction_half(m, ct, k, q);
       tangent_none(m, c.tangent[k], half);
       if (on && !ev.cut)

@@ -107,7 +107,7 @@ void merge_blocks(const Model& m, State& st, detail::Cache& c, double /*t0*/) {
       ct.rec[k].no_tension = in.no_tension;
       if (m.rotation)
         tangent_begin(m, ct, k, effective_mass(P.inv_mass[i], j >= 0 ? P.inv_mass[j] : 0.0),
-                      j >= 0 ? P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]) : P.radius[i]);
+                      j >= 0 ? effective_radius(P.radius[i], P.radius[j]) : P.radius[i]);
       point_slots(m, st, c, k, k);
       detail::Event& e = c.events[first + c.offsets[b] + q];
       e = detail::Event{};

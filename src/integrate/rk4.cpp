@@ -50,7 +50,7 @@ double stage(const Model& m, State& st, detail::Cache& c, int s, double t0) {
       const Vec3 grown[2] = {prev[0] * h, prev[1] * h};
       Vec3 rates[3];
       detail::Tangent& t = c.tangent[k];
-      contact::tangent_state(m, ct, k, g, F, contact::state_partners(m, st, c, c.V, tau, k, g), h, t, nullptr, grown,
+      contact::tangent_state(m, ct, k, g, F, contact::state_partners(m, st, c.V, c.W, tau, k, g), h, t, nullptr, grown,
                              rates);
       c.stage_rates[k] = {rates[0], rates[1]};
       c.grown[k][0] += rates[0] * w6, c.grown[k][1] += rates[1] * w6;
@@ -94,7 +94,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
     c.friction_work.resize(std::max(c.friction_work.size(), cap));
     c.W = P.w;
     c.AW.resize(n);
-    c.sumW.assign(n, Vec3{}), c.sumAW.assign(n, Vec3{});
+    c.sumAW.assign(n, Vec3{});
   }
   c.X = P.x, c.V = P.v;
   c.A.resize(n);
@@ -109,9 +109,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
         if constexpr (Rot) c.W[i] = P.w[i] + c.AW[i] * h;
       });
     }
-    if constexpr (Rot) c.w1.swap(c.W);  // the stage's angular velocities, where friction looks for them
     ext += kStageWeight[s] * stage<L, Rot>(m, st, c, s, t0);
-    if constexpr (Rot) c.w1.swap(c.W);
     core::parallel_for(n, m.threads, [&](std::size_t i) {
       c.sumV[i] += c.V[i] * kStageWeight[s];
       c.sumA[i] += c.A[i] * kStageWeight[s];

@@ -12,14 +12,16 @@
 
 namespace fracdem::io {
 
+std::string partner_name(const Model& m, std::int64_t j) {
+  return j >= 0 ? std::to_string(j) : "wall:" + m.walls[wall_of(j)].name;
+}
+
 std::string forces_rows(const Model& m, const State& st) {
   std::string rows;
   for (const auto& f : contact_forces(m, st)) {
-    const std::string j =
-        f.j >= 0 ? std::to_string(f.j) : "wall:" + m.walls[wall_of(static_cast<std::int32_t>(f.j))].name;
     fmt::format_to(std::back_inserter(rows), "{:.15g},{},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}\n",
-                   st.time, f.i, j, f.normal, f.tangential.x, f.tangential.y, f.tangential.z, f.point.x, f.point.y,
-                   f.point.z);
+                   st.time, f.i, partner_name(m, f.j), f.normal, f.tangential.x, f.tangential.y, f.tangential.z,
+                   f.point.x, f.point.y, f.point.z);
   }
   return rows;
 }

@@ -9,6 +9,9 @@
 
 namespace fracdem::io {
 
+/// A contact's partner j as the outputs name it: a particle id, or wall:NAME.
+std::string partner_name(const Model& m, std::int64_t j);
+
 /// forces.csv rows of one frame: t,i,j,normal,ftx,fty,ftz,cx,cy,cz (j a particle id or wall:NAME).
 std::string forces_rows(const Model& m, const State& st);
 inline constexpr const char* kForcesHeader = "t,i,j,normal,ftx,fty,ftz,cx,cy,cz\n";

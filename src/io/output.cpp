@@ -109,17 +109,13 @@ void Outputs::write_collection(bool force) {
   collection_frames_ = rec_.frame_times.size();
 }
 
-std::string Outputs::partner(const Model& m, std::int64_t j) const {
-  return j >= 0 ? std::to_string(j) : "wall:" + m.walls[wall_of(j)].name;
-}
-
 void Outputs::write_events(const Model& m, State& st) {
   if (sc_.output.csv) {
     std::string rows;
     for (const auto& ev : st.events)
       if (ev.type == ContactEvent::Type::End)
-        fmt::format_to(std::back_inserter(rows), "{},{},{:.15g},{:.15g},{:.15g}\n", ev.i, partner(m, ev.j), ev.begin,
-                       ev.time, ev.max_overlap);
+        fmt::format_to(std::back_inserter(rows), "{},{},{:.15g},{:.15g},{:.15g}\n", ev.i, partner_name(m, ev.j),
+                       ev.begin, ev.time, ev.max_overlap);
     contacts_.append(rows);
     rec_.contacts = contacts_.size();
   }
@@ -151,7 +147,7 @@ void Outputs::write_open_contacts(const Model& m, const State& st) {
   });
   std::string rows;
   for (const auto& r : open)
-    fmt::format_to(std::back_inserter(rows), "{},{},{:.15g},{},{:.15g}\n", r.i, partner(m, r.j), ct.t_begin[r.k],
+    fmt::format_to(std::back_inserter(rows), "{},{},{:.15g},{},{:.15g}\n", r.i, partner_name(m, r.j), ct.t_begin[r.k],
                    ct.touching(r.k) ? std::string() : fmt::format("{:.15g}", ct.t_end[r.k]), ct.largest_overlap(r.k));
   contacts_.append(rows);
 }

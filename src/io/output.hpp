@@ -49,7 +49,6 @@ class Outputs {
   AppendFile trajectory_, energy_, clusters_, contacts_, forces_;
   std::chrono::steady_clock::time_point collection_written_{};
   std::size_t collection_frames_ = 0;
-  std::string partner(const Model& m, std::int64_t j) const;
 };
 
 }  // namespace fracdem::io
