@@ -1,6 +1,6 @@
 # The fracdem library: everything but the CLI. Sources are listed by folder (docs/architecture.md), each
 # folder depending only on the ones above it: core, fractional, model, neighbor, contact,
-# integrate, simulation, io.
+# integrate and eventdriven, simulation, io.
 add_library(fracdem STATIC
   fractional/mittag_leffler.cpp
   fractional/soe_kernel.cpp
@@ -19,6 +19,7 @@ add_library(fracdem STATIC
   contact/passes.cpp
   integrate/verlet.cpp
   integrate/rk4.cpp
+  eventdriven/step.cpp
   simulation/state.cpp
   simulation/step.cpp
   simulation/population.cpp

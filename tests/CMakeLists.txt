@@ -29,6 +29,11 @@ fracdem_test(test_simulation
   simulation/test_friction.cpp
 )
 
+fracdem_test(test_eventdriven
+  eventdriven/test_collision.cpp
+  eventdriven/test_hard_spheres.cpp
+)
+
 # heap allocations are counted by replacing operator new: its own executable
 fracdem_test(test_alloc simulation/test_alloc.cpp)
 

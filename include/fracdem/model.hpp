@@ -21,7 +21,9 @@ namespace fractional {
 class Caputo;  // the Caputo operator of one fractional interaction (built by compile)
 }
 
-enum class IntegratorKind : std::uint8_t { Verlet, RK4 };
+// EventDriven: hard spheres with instantaneous collisions of constant restitution (the reference the
+// soft laws are compared with; docs/model.md)
+enum class IntegratorKind : std::uint8_t { Verlet, RK4, EventDriven };
 enum class NeighborKind : std::uint8_t { LinkedCells, VerletList };
 
 /// A problem found in a Spec: `where` names the field ("particles[3].radius", "contact.alpha"),

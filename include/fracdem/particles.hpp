@@ -3,6 +3,7 @@
 // index i in [0, size()). Indices change when particles are re-sorted in memory, inserted or
 // removed; `id` is the particle's stable name for its whole life (never reused).
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "fracdem/vec.hpp"
@@ -23,6 +24,10 @@ struct Particles {
   std::vector<Vec3> w;              // angular velocity, rad/s (2-D: about z)
   std::vector<Vec3> torque;         // total torque at the State's time, N m
   std::vector<double> inv_inertia;  // 1/(kg m^2)
+  // hard spheres (the event-driven integrator): when each last collided, for the TC rule
+  // (docs/model.md); otherwise empty
+  bool hard = false;
+  std::vector<double> collided;  // s; -infinity: not yet
 
   std::size_t size() const { return x.size(); }
   /// Kinetic energy of particle i, translation and rotation, J.
@@ -37,6 +42,7 @@ struct Particles {
     radius.push_back(r), mass.push_back(m), inv_mass.push_back(1.0 / m);
     material.push_back(mat), id.push_back(particle_id);
     if (rotating) w.push_back(Vec3{}), torque.push_back(Vec3{}), inv_inertia.push_back(0.0);  // set by the caller
+    if (hard) collided.push_back(-std::numeric_limits<double>::infinity());
     return static_cast<std::int32_t>(x.size()) - 1;
   }
   /// Apply a permutation: the particle now at index k was at index from[k] (every field).

@@ -73,6 +73,17 @@ struct Tangent {
   Vec3 F, Ti, Tj;
 };
 
+/// A collision the event-driven step predicts (eventdriven/step.cpp): at s (from the step's start),
+/// of particle i with particle j (>= 0) or wall -1 - j, valid while both still have the collision
+/// counts they had when it was predicted.
+struct Predicted {
+  double s;
+  std::int32_t i, j;
+  std::uint32_t ci, cj;
+  // the earliest first, ties in a fixed order: the same sequence on every run
+  bool operator>(const Predicted& o) const { return s != o.s ? s > o.s : (i != o.i ? i > o.i : j > o.j); }
+};
+
 struct Cache {
   bool ready = false;  // box, list and wall slots describe the State
   neighbor::Box box;
@@ -119,6 +130,11 @@ struct Cache {
   std::vector<std::int32_t> tmp_int;
   std::vector<std::int64_t> tmp_id;
   std::vector<std::uint8_t> flags;
+  // event-driven: each particle's own time in the step (s from its start), its collisions in the
+  // step, and the predicted collisions (a heap)
+  std::vector<double> local_time;
+  std::vector<std::uint32_t> collisions;
+  std::vector<Predicted> heap;
 };
 
 }  // namespace fracdem::detail

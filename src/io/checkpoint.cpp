@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -127,6 +128,7 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
   w.put(st.step), w.put(st.time), w.put(st.next_id);
   w.vec(P.x), w.vec(P.v), w.vec(P.f), w.vec(P.radius), w.vec(P.mass), w.vec(P.inv_mass), w.vec(P.material), w.vec(P.id);
   if (m.rotation) w.vec(P.w), w.vec(P.torque), w.vec(P.inv_inertia);
+  if (m.integrator == IntegratorKind::EventDriven) w.vec(P.collided);
   w.put(st.contact_work), w.put(st.external_work), w.put(st.initial_kinetic), w.put(st.removed_kinetic),
       w.put(st.inserted_kinetic);
   w.put(st.contacts_begun), w.put(st.contacts_ended), w.put(st.particles_removed);
@@ -248,6 +250,14 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
     P.w = r.vec<Vec3>(), P.torque = r.vec<Vec3>(), P.inv_inertia = r.vec<double>();
     if (P.w.size() != n || P.torque.size() != n || P.inv_inertia.size() != n)
       r.fail("the particle arrays differ in length");
+  }
+  if (m.integrator == IntegratorKind::EventDriven) {
+    P.hard = true;
+    P.collided = r.vec<double>();
+    if (P.collided.size() != n) r.fail("the particle arrays differ in length");
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isnan(P.collided[i]) || P.collided[i] == std::numeric_limits<double>::infinity())
+        r.fail(fmt::format("particle {} has an unusable time of its last collision", P.id[i]));
   }
   if (st.next_id < 0 || st.next_id > (std::int64_t{1} << 40)) r.fail("the next particle id is out of range");
   // ids unique and below the next one (sorted, not a table of next_id flags: that could be huge)

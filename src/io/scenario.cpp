@@ -97,7 +97,9 @@ void Parser::parse(const YAML::Node& root) {
   }
   if (root["integrator"])
     s.integrator = choice<IntegratorKind>(root["integrator"], "integrator",
-                                          {{"verlet", IntegratorKind::Verlet}, {"rk4", IntegratorKind::RK4}})
+                                          {{"verlet", IntegratorKind::Verlet},
+                                           {"rk4", IntegratorKind::RK4},
+                                           {"event-driven", IntegratorKind::EventDriven}})
                        .value_or(IntegratorKind::Verlet);
   if (root["gravity"]) s.gravity = vector(root["gravity"], "gravity").value_or(Vec3{});
   if (root["event_tolerance"]) s.event_tolerance = number(root["event_tolerance"], "event_tolerance");

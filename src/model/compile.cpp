@@ -150,6 +150,32 @@ struct Checker {
   }
 };
 
+// The event-driven integrator's hard spheres: what of the model they can keep (each interaction's
+// restitution, and its contact time as the TC rule's), and what they cannot.
+void hard_spheres(Checker& ck, const Spec& spec, const Model& m, Particles& ps) {
+  for (std::size_t k = 0; k < m.interactions.size(); ++k) {
+    const Interaction& in = m.interactions[k];
+    const std::string where = k == 0 ? "contact" : fmt::format("interactions[{}]", k - 1);
+    if (!in.by_contact_time)
+      ck.bad(where,
+             "the event-driven integrator takes each interaction's restitution (the collisions') and "
+             "contact_time (the TC rule's: a collision within it of the particle's last one is elastic): give "
+             "both, not stiffness and damping");
+    if (in.has_friction())
+      ck.bad(where, "the event-driven integrator's collisions are frictionless: remove friction and rolling_friction");
+  }
+  if (m.rotation)
+    ck.bad("particles", "the event-driven integrator's particles do not rotate: remove angular_velocity and inertia");
+  for (std::size_t w = 0; w < m.walls.size(); ++w)
+    if (m.walls[w].amplitude > 0.0 && m.walls[w].omega > 0.0)
+      ck.bad(fmt::format("walls[{}].vibration", w),
+             "the event-driven integrator's walls stand still: remove vibration");
+  if (!spec.body_forces.empty())
+    ck.bad("body_forces", "the event-driven integrator takes gravity only: remove body_forces");
+  ps.hard = true;
+  ps.collided.assign(ps.size(), -std::numeric_limits<double>::infinity());
+}
+
 }  // namespace
 
 Built build(const Spec& spec) {
@@ -507,7 +533,8 @@ Built build(const Spec& spec) {
               fmt::format("the step {} s is above a fiftieth of the contact time {} s ({}); accuracy suffers", m.dt, tc,
                           between));
   };
-  for (std::size_t a = 0; a < nm; ++a) {
+  // (hard spheres collide in no time: their step is only how often the particles are gathered)
+  for (std::size_t a = 0; a < nm && m.integrator != IntegratorKind::EventDriven; ++a) {
     if (!std::isfinite(mat_min_mass[a])) continue;
     for (std::size_t b = a; b < nm; ++b) {
       if (!std::isfinite(mat_min_mass[b]) || (a == b && np < 2 && m.inserters.empty())) continue;
@@ -553,6 +580,8 @@ Built build(const Spec& spec) {
       ps.inv_inertia[i] = 1.0 / (p.inertia ? *p.inertia : solid_inertia(dim, ps.mass[i], ps.radius[i]));
     }
   }
+
+  if (m.integrator == IntegratorKind::EventDriven) hard_spheres(ck, spec, m, ps);
 
   // a checkpoint resumes only with the particles it started from
   core::ByteWriter w;

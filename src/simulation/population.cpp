@@ -39,6 +39,7 @@ void permute(State& st, detail::Cache& c, const std::vector<std::int32_t>& from)
     Particles::permute(P.torque, from, c.tmp_vec);
     Particles::permute(P.inv_inertia, from, c.tmp_double);
   }
+  if (P.hard) Particles::permute(P.collided, from, c.tmp_double);
 }
 
 // contacts follow their particles: where[old] is the new index; pairs keep i < j

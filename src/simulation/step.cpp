@@ -1,4 +1,5 @@
 // One step: the integrator, then the changes to the particle set (population.hpp).
+#include "eventdriven/step.hpp"
 #include "fracdem/simulation.hpp"
 #include "integrate/integrators.hpp"
 #include "simulation/population.hpp"
@@ -14,6 +15,9 @@ void step(const Model& model, State& state) {
       break;
     case IntegratorKind::RK4:
       integrate::rk4_step(model, state, c);
+      break;
+    case IntegratorKind::EventDriven:
+      eventdriven::step(model, state, c);
       break;
   }
   population::after_step(model, state, c);
