@@ -123,7 +123,13 @@ void print_interactions(const fracdem::Model& m, const fracdem::State& st) {
   for (std::size_t i = 0; i < st.particles.size(); ++i)
     mass_sum[st.particles.material[i]] += st.particles.mass[i], ++count[st.particles.material[i]];
   const auto mean = [&](std::size_t a) { return count[a] ? mass_sum[a] / count[a] : 0.0; };
+  const bool hard = m.integrator == fracdem::IntegratorKind::EventDriven;
   const auto line = [&](const std::string& who, const fracdem::Interaction& in, double m_eff) {
+    if (hard) {
+      fmt::print("  {:<24} restitution {:.4f}, elastic within {:.4e} s of a particle's last collision (the TC rule)\n",
+                 who, in.restitution, in.contact_time);
+      return;
+    }
     std::string what;
     const bool any_mass = in.by_contact_time;
     if (!any_mass && !(m_eff > 0.0)) {
@@ -146,7 +152,8 @@ void print_interactions(const fracdem::Model& m, const fracdem::State& st) {
     if (!any_mass && m_eff > 0.0) how += fmt::format(" for m_eff = {:.4g} kg", m_eff);
     fmt::print("  {:<24} {:<15} {}{}\n", who, fracdem::laws::name(in.kind), what, how);
   };
-  fmt::print("binary contacts (head-on, from the laws' exact solutions):\n");
+  fmt::print("{}\n", hard ? "collisions (hard spheres, instantaneous):"
+                          : "binary contacts (head-on, from the laws' exact solutions):");
   for (std::size_t a = 0; a < nm; ++a)
     for (std::size_t b = a; b < nm; ++b) {
       const double ma = mean(a), mb = mean(b);
@@ -167,7 +174,9 @@ int cmd_check(const std::string& scenario) {
   fmt::print("{}: ok: {} particles, {} walls, dimension {}, step {} s to {} s ({} steps), {} integrator\n", scenario,
              l.compiled.state.particles.size(), m.walls.size(), m.dim, m.dt, l.scenario.end_time,
              static_cast<long long>(std::llround((l.scenario.end_time - m.start_time) / m.dt)),
-             m.integrator == fracdem::IntegratorKind::Verlet ? "verlet" : "rk4");
+             m.integrator == fracdem::IntegratorKind::Verlet ? "verlet"
+             : m.integrator == fracdem::IntegratorKind::RK4  ? "rk4"
+                                                             : "event-driven");
   print_interactions(m, l.compiled.state);
   return 0;
 }

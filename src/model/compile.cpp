@@ -164,7 +164,9 @@ void hard_spheres(Checker& ck, const Spec& spec, const Model& m, Particles& ps) 
     if (in.has_friction())
       ck.bad(where, "the event-driven integrator's collisions are frictionless: remove friction and rolling_friction");
   }
-  if (m.rotation)
+  bool friction = false;
+  for (const auto& in : m.interactions) friction = friction || in.has_friction();
+  if (m.rotation && !friction)  // (rotation that friction asks for is named with the friction)
     ck.bad("particles", "the event-driven integrator's particles do not rotate: remove angular_velocity and inertia");
   for (std::size_t w = 0; w < m.walls.size(); ++w)
     if (m.walls[w].amplitude > 0.0 && m.walls[w].omega > 0.0)
