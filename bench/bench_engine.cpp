@@ -1,6 +1,7 @@
 // The engine: accuracy per unit cost of the two integrators on the exact one-particle case (the
 // measurement behind the default integrator, docs/model.md), and a 2-D box of 500 cohesive
-// particles whose time per step must stay flat as its contacts grow old.
+// particles whose time per step must stay flat as its contacts grow old, and the event-driven
+// integrator's cost per collision in a 3-D hard-sphere gas, dilute and dense.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -125,11 +126,58 @@ void BM_CohesiveBox2D(benchmark::State& state) {
   }
 }
 
+// args: particles, 100 x packing fraction. A periodic cube of hard spheres at e = 0.9 (the TC rule
+// at 1e-4 s), Maxwellian speeds of 1 m/s per axis; one step is about one collision per particle.
+void BM_HardSphereGas(benchmark::State& state) {
+  const auto n = static_cast<int>(state.range(0));
+  const double phi = 0.01 * static_cast<double>(state.range(1)), r = 1e-3;
+  const double L = std::cbrt(n * 4.0 / 3.0 * std::numbers::pi * r * r * r / phi);
+  const int side = static_cast<int>(std::ceil(std::cbrt(n)));
+  // a collision per particle takes about a mean free time, 1 / (4 n sigma^2 chi sqrt(pi T / m))
+  const double density = n / (L * L * L), chi = (1 - phi / 2) / std::pow(1 - phi, 3);
+  Spec s;
+  s.dimension = 3;
+  s.step = 1.0 / (4 * density * 4 * r * r * chi * std::sqrt(std::numbers::pi));
+  s.integrator = IntegratorKind::EventDriven;
+  s.contact.kind = laws::Kind::SpringDashpot;
+  s.contact.contact_time = 1e-4;
+  s.contact.restitution = 0.9;
+  s.domain = DomainSpec{{0, 0, 0}, {L, L, L}, {true, true, true}};
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int k = 0; k < n; ++k)
+    s.particles.push_back(
+        {r,
+         1e-5,
+         "a",
+         {(k % side + 0.5) * L / side, (k / side % side + 0.5) * L / side, (k / side / side + 0.5) * L / side},
+         {g(rng), g(rng), g(rng)},
+         {},
+         std::nullopt});
+  const Compiled comp = compile(s);
+  if (!comp.ok()) {
+    state.SkipWithError(comp.problems[0].what.c_str());
+    return;
+  }
+  State st = comp.state;
+  for (int k = 0; k < 3; ++k) step(comp.model, st), st.events.clear();  // forget the lattice
+  const std::int64_t before = st.contacts_ended;
+  for (auto _ : state) {
+    step(comp.model, st);
+    st.events.clear();
+  }
+  state.counters["collisions_per_s"] =
+      benchmark::Counter(static_cast<double>(st.contacts_ended - before), benchmark::Counter::kIsRate);
+  state.counters["collisions_per_particle_step"] =
+      static_cast<double>(st.contacts_ended - before) / n / static_cast<double>(state.iterations());
+}
+
 }  // namespace
 
 BENCHMARK(BM_WallImpactAccuracy)
     ->ArgsProduct({{0, 1}, {0, 10, 35}, {25, 50, 100, 200, 400}})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CohesiveBox2D)->Arg(100'000)->Arg(1'000'000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_HardSphereGas)->ArgsProduct({{4096, 32768}, {5, 30}})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
