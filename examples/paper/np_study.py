@@ -9,7 +9,10 @@ paper's K from (t_c, e). For each np the alpha whose kinetic-energy decay is clo
 event-driven one (the RMS of ln E_frac - ln E_ed over the frames) is the best; the exponent is the
 slope of ln alpha_best against ln np. The number of collisions per particle is the cross-check.
 
-    /usr/bin/python3 examples/paper/np_study.py FRACDEM WORKDIR OUT.png OUT.csv [--jobs N]
+    /usr/bin/python3 examples/paper/np_study.py FRACDEM WORKDIR OUT.png OUT.csv [--jobs N] [--seed S]
+
+--seed draws another initial state (the velocities; the lattice is the same): the exponent's
+spread between initial states, beside its standard error within one.
 """
 import argparse
 import concurrent.futures
@@ -27,7 +30,7 @@ ALPHAS = [0.02, 0.035, 0.05, 0.065, 0.08, 0.1, 0.15, 0.2, 0.3, 0.45]
 END, STEP, EVERY = 3.0, 2.0e-6, 0.01  # the step of Fig. 4: a fiftieth of the contact time
 
 
-def scenario(side, alpha, out):
+def scenario(side, alpha, out, seed):
     """The box with side x side particles; alpha None: the event-driven reference."""
     s = 0.1 / side
     if alpha is None:
@@ -51,19 +54,19 @@ walls:
 generate:
   - lattice: {{kind: cubic, spacing: {s!r}, counts: [{side}, {side}], origin: [{s / 2!r}, {s / 2!r}]}}
     particle: {{material: grain, radius: 0.0014, mass: 1.35e-5}}
-    velocity: {{uniform: [-0.3, 0.3], seed: 2024}}
+    velocity: {{uniform: [-0.3, 0.3], seed: {seed}}}
 output: {{directory: {out}, every: {EVERY}, formats: [csv]}}
 """
 
 
-def run(fracdem, work, side, alpha):
+def run(fracdem, work, side, alpha, seed):
     tag = f"np{side * side}-" + ("ed" if alpha is None else f"a{alpha}")
     out = os.path.join(work, tag)
     if os.path.exists(os.path.join(out, "summary.json")):
         return tag, 0.0  # done by an earlier call
     path = os.path.join(work, tag + ".yaml")
     with open(path, "w") as f:
-        f.write(scenario(side, alpha, out))
+        f.write(scenario(side, alpha, out, seed))
     t0 = time.time()
     subprocess.run([fracdem, "run", path, "--quiet"], check=True)
     return tag, time.time() - t0
@@ -94,12 +97,13 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("fracdem"), ap.add_argument("work"), ap.add_argument("png"), ap.add_argument("table")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--seed", type=int, default=2024)
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     jobs = [(s, None) for s in SIDES] + [(s, a) for s in reversed(SIDES) for a in ALPHAS]  # the longest first
     started = time.time()
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-        futures = [pool.submit(run, args.fracdem, args.work, s, a) for s, a in jobs]
+        futures = [pool.submit(run, args.fracdem, args.work, s, a, args.seed) for s, a in jobs]
         for k, f in enumerate(concurrent.futures.as_completed(futures)):
             tag, seconds = f.result()
             print(f"np study: {k + 1}/{len(jobs)} {tag} ({seconds:.0f} s; {time.time() - started:.0f} s in all)",
@@ -172,8 +176,8 @@ def main():
         tf, ef = energy(os.path.join(args.work, f"np{n}-a{a}"))
         ax[2].semilogy(tf[1:], ef[1:] / e[0], "--", color=colour, lw=1)
     ax[2].set_xlabel("t (s)"), ax[2].set_ylabel("E / E(0.01 s)")
-    ax[2].set_title("kinetic energy: event-driven (solid), fractional at the nearest grid alpha (dashed)",
-                    fontsize=9)
+    ax[2].set_title("kinetic energy: event-driven (solid),\nfractional at the grid alpha nearest the best (dashed)",
+                    fontsize=10)
     fig.tight_layout()
     fig.savefig(args.png, dpi=110)
     print(f"np study: wrote {args.png} and {args.table}")

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -266,7 +267,7 @@ TEST(HardSpheres, ResumedFromACheckpointIsTheSameBits) {
   for (int w = 0; w < 4; ++w) {
     const Vec3 n = w == 0 ? Vec3{1, 0, 0} : w == 1 ? Vec3{-1, 0, 0} : w == 2 ? Vec3{0, 1, 0} : Vec3{0, -1, 0};
     const Vec3 p = w == 1 ? Vec3{0.05, 0, 0} : w == 3 ? Vec3{0, 0.05, 0} : Vec3{};
-    s.walls.push_back({"w" + std::to_string(w), p, n, std::nullopt});
+    s.walls.push_back({std::array{"left", "right", "bottom", "top"}[w], p, n, std::nullopt});
   }
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
