@@ -73,9 +73,9 @@ struct Tangent {
   Vec3 F, Ti, Tj;
 };
 
-/// A collision the event-driven step predicts (eventdriven/step.cpp): at s (from the step's start),
-/// of particle i with particle j (>= 0) or wall -1 - j, valid while both still have the collision
-/// counts they had when it was predicted.
+/// An event the event-driven step predicts (eventdriven/step.cpp): at s (from the step's start),
+/// particle i meets particle j (>= 0) or wall -1 - j, or reaches the edge of its bounding sphere;
+/// valid while both still have the versions they had when it was predicted.
 struct Predicted {
   double s;
   std::int32_t i, j;
@@ -130,10 +130,14 @@ struct Cache {
   std::vector<std::int32_t> tmp_int;
   std::vector<std::int64_t> tmp_id;
   std::vector<std::uint8_t> flags;
-  // event-driven: each particle's own time in the step (s from its start), its collisions in the
-  // step, and the predicted collisions (a heap)
+  // event-driven: each particle's own time in the step (s from its start), its version (what its
+  // predictions were made with), its bounding sphere's centre and cell, its partners (sorted), the
+  // particles of each cell by their centres, and the predicted events (a heap)
   std::vector<double> local_time;
-  std::vector<std::uint32_t> collisions;
+  std::vector<std::uint32_t> version;
+  std::vector<Vec3> ref;
+  std::vector<std::int32_t> ref_cell, fresh;
+  std::vector<std::vector<std::int32_t>> partners, members;
   std::vector<Predicted> heap;
 };
 

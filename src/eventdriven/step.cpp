@@ -1,18 +1,22 @@
 // The event-driven step (docs/model.md, "Event-driven reference"): hard spheres fly freely under
 // gravity and collide instantaneously, one collision at a time in time order. Each particle keeps
-// its own time (it is moved only when it collides, or at a gathering); predicted collisions wait
-// in a heap and go stale when either partner collides first (its collision count changed).
+// its own time (it is moved only when something happens to it); predicted events wait in a heap
+// and go stale when either partner's version changes (a collision, a new partner list).
 //
-// Partners come from a neighbour list built at each gathering with a skin that no pair can close in
-// the interval it covers: in the frame falling with gravity every particle flies straight, at no
-// more than the bound W of the gathering, so no pair closes by more than 2 W h in an interval h. A
-// collision that throws a particle beyond W ends the interval there: the particles are gathered
-// again with a new bound. Results do not depend on the thread count (one thread).
+// Partners come from bounding spheres (Donev, Torquato and Stillinger 2005): in the frame falling
+// with gravity every particle flies straight, and each keeps a reference point it stays within
+// skin / 2 of. Two particles whose reference points are more than r_i + r_j + skin apart cannot
+// touch, so each lists the others and only those. When a particle reaches its sphere's edge (an
+// event like a collision), it takes its position as its new reference and its list is made again
+// from the cells around it, the partners' lists with it: the work is local, and no speed bound or
+// gathering of all the particles is needed. The lists are built afresh at each step's start, where
+// the falling frame starts again. Results do not depend on the thread count (one thread).
 #include "eventdriven/step.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "eventdriven/collision.hpp"
 #include "fmt/format.h"
@@ -23,8 +27,8 @@ namespace {
 
 using detail::Predicted;
 
-// a bound a little above the fastest particle, so that a collision rarely exceeds it
-constexpr double kBoundMargin = 1.25;
+// the partner code of a particle reaching the edge of its bounding sphere
+constexpr std::int32_t kRelist = std::numeric_limits<std::int32_t>::min();
 // a step that takes more collisions than this per particle is stopped: an inelastic collapse
 // that the TC rule's time is too short to prevent
 constexpr double kMaxCollisionsPerParticle = 1e5;
@@ -34,10 +38,8 @@ struct Stepper {
   State& st;
   detail::Cache& c;
   Particles& P = st.particles;
-  double t0 = st.time;        // the step's start, s
-  double s0 = 0.0, s1 = 0.0;  // the interval since the last gathering, s from t0
-  double bound = 0.0;         // W, m/s
-  double skin_target = 0.0;   // m
+  double t0 = st.time;  // the step's start, s
+  double skin = 0.0;    // m
   std::int64_t collisions = 0;
 
   // particle i moved along its parabola to s (from t0); gravity's work with it
@@ -54,16 +56,19 @@ struct Stepper {
     const double h = s - c.local_time[j];
     return P.x[j] + P.v[j] * h + m.gravity * (0.5 * h * h);
   }
+  // the frame falling with gravity from rest at the step's start: positions and velocities in it
+  Vec3 frame(double s) const { return m.gravity * (0.5 * s * s); }
+  Vec3 falling_velocity(std::size_t i) const { return P.v[i] - m.gravity * c.local_time[i]; }
 
   void push(double s, std::int32_t i, std::int32_t j) {
-    if (!(s <= s1)) return;
-    c.heap.push_back({s, i, j, c.collisions[i], j >= 0 ? c.collisions[j] : 0u});
+    if (!(s <= m.dt)) return;
+    c.heap.push_back({s, i, j, c.version[i], j >= 0 ? c.version[j] : 0u});
     std::push_heap(c.heap.begin(), c.heap.end(), std::greater<>{});
   }
   void predict_pair(std::int32_t i, std::int32_t j, double s) {
     const Vec3 xi = position_at(i, s), xj = position_at(j, s);
-    const Vec3 vi = P.v[i] + m.gravity * (s - c.local_time[i]), vj = P.v[j] + m.gravity * (s - c.local_time[j]);
-    const double dt = pair_time(c.box.separation(xi, xj), vj - vi, P.radius[i] + P.radius[j]);
+    const double dt =
+        pair_time(c.box.separation(xi, xj), falling_velocity(j) - falling_velocity(i), P.radius[i] + P.radius[j]);
     push(s + dt, std::min(i, j), std::max(i, j));
   }
   void predict_walls(std::int32_t i, double s) {
@@ -75,10 +80,71 @@ struct Stepper {
            wall_partner(static_cast<std::int32_t>(w)));
     }
   }
-  // every collision of i from s on, with its listed partners and the walls
+  // when i, flying straight in the falling frame, reaches skin / 2 from its reference point
+  void predict_relist(std::int32_t i, double s) {
+    const Vec3 d = c.box.separation(c.ref[i], position_at(i, s) - frame(s));
+    const Vec3 w = falling_velocity(i);
+    const double a = dot(w, w);
+    if (!(a > 0.0)) return;
+    const double b = dot(d, w), cc = dot(d, d) - 0.25 * skin * skin;
+    push(s + std::max(0.0, (-b + std::sqrt(std::max(0.0, b * b - a * cc))) / a), i, kRelist);
+  }
+  // everything that can happen to i from s on
   void predict(std::int32_t i, double s) {
-    for (std::int32_t q = c.list.row_begin(i); q < c.list.row_end(i); ++q) predict_pair(i, c.list.partner[q], s);
+    for (const std::int32_t j : c.partners[i]) predict_pair(i, j, s);
     predict_walls(i, s);
+    predict_relist(i, s);
+  }
+
+  std::int64_t cell_of(const Vec3& y) const {
+    const auto n = c.grid.dims();
+    return (static_cast<std::int64_t>(c.grid.coord(y, 2)) * n[1] + c.grid.coord(y, 1)) * n[0] + c.grid.coord(y, 0);
+  }
+  bool near(std::int32_t i, std::int32_t j) const {
+    const Vec3 d = c.box.separation(c.ref[i], c.ref[j]);
+    const double r = P.radius[i] + P.radius[j] + skin;
+    return dot(d, d) < r * r;
+  }
+
+  // i at the edge of its bounding sphere at s: a new reference point there, new partners
+  void relist(std::int32_t i, double s) {
+    advance(i, s);
+    P.x[i] = c.box.wrap(P.x[i]);
+    c.ref[i] = P.x[i] - frame(s);
+    const auto cell = static_cast<std::int32_t>(cell_of(c.ref[i]));
+    if (cell != c.ref_cell[i]) {
+      auto& from = c.members[c.ref_cell[i]];
+      from.erase(std::find(from.begin(), from.end(), i));
+      c.members[cell].push_back(i);
+      c.ref_cell[i] = cell;
+    }
+    const auto n = c.grid.dims();
+    const int c0[3] = {cell % n[0], cell / n[0] % n[1], cell / n[0] / n[1]};
+    std::int32_t cells[27];
+    const int nc = c.grid.stencil(c0, cells);
+    std::vector<std::int32_t>& fresh = c.fresh;
+    fresh.clear();
+    for (int q = 0; q < nc; ++q)
+      for (const std::int32_t j : c.members[cells[q]])
+        if (j != i && near(i, j)) fresh.push_back(j);
+    std::sort(fresh.begin(), fresh.end());
+    // the partners' lists follow (old and new are sorted: a merge)
+    std::vector<std::int32_t>& old = c.partners[i];
+    std::size_t a = 0, b = 0;
+    while (a < old.size() || b < fresh.size()) {
+      if (b == fresh.size() || (a < old.size() && old[a] < fresh[b])) {
+        auto& l = c.partners[old[a++]];
+        l.erase(std::lower_bound(l.begin(), l.end(), i));
+      } else if (a == old.size() || fresh[b] < old[a]) {
+        auto& l = c.partners[fresh[b++]];
+        l.insert(std::lower_bound(l.begin(), l.end(), i), i);
+      } else {
+        ++a, ++b;
+      }
+    }
+    old.swap(fresh);
+    ++c.version[i];  // its predictions are made again, with the new partners
+    predict(i, s);
   }
 
   // the restitution of a collision at absolute time t: the interaction's, or 1 under the TC rule
@@ -89,37 +155,7 @@ struct Stepper {
     return recent ? 1.0 : in.restitution;
   }
 
-  // gather every particle at s, bound their speeds, list the pairs that can meet before s1
-  void gather(double s) {
-    const std::size_t n = P.size();
-    double vmax = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      advance(i, s);
-      P.x[i] = c.box.wrap(P.x[i]);
-      vmax = std::max(vmax, norm(P.v[i]));
-    }
-    s0 = s;
-    bound = kBoundMargin * vmax;
-    s1 = bound > 0.0 ? std::min(m.dt, s + skin_target / (2.0 * bound)) : m.dt;
-    const double skin = 2.0 * bound * (s1 - s0) * (1.0 + 1e-9);
-    c.list.build(c.box, P.x, P.radius, skin, 1);
-    c.list.valid = false;  // (not the soft engine's list: it rebuilds its own)
-    c.heap.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto ii = static_cast<std::int32_t>(i);
-      for (std::int32_t q = c.list.row_upper(i); q < c.list.row_end(i); ++q) predict_pair(ii, c.list.partner[q], s);
-      predict_walls(ii, s);
-    }
-  }
-
-  // the velocity of i in the frame falling with gravity since the gathering is within the bound
-  bool within_bound(std::int32_t i, double s) const {
-    const Vec3 w = P.v[i] - m.gravity * (s - s0);
-    return dot(w, w) <= bound * bound;
-  }
-
-  // one collision; false if it ends the interval (a partner left the bound)
-  bool collide_at(const Predicted& e) {
+  void collide_at(const Predicted& e) {
     const double t = t0 + e.s;
     advance(e.i, e.s);
     double lost = 0.0;
@@ -128,36 +164,34 @@ struct Stepper {
       advance(e.j, e.s);
       const Vec3 d = c.box.separation(P.x[e.i], P.x[e.j]);
       const double dn = norm(d);
-      if (!(dn > 0.0)) return true;  // coincident centres: no normal (cannot arise from a valid start)
+      if (!(dn > 0.0)) return;  // coincident centres: no normal (cannot arise from a valid start)
       const Vec3 nrm = d * (1.0 / dn);
-      if (!(dot(P.v[e.j] - P.v[e.i], nrm) < 0.0)) return true;  // grazing, found receding (rounding): no collision
+      if (!(dot(P.v[e.j] - P.v[e.i], nrm) < 0.0)) return;  // grazing, found receding (rounding): no collision
       law = m.law_between(P.material[e.i], P.material[e.j]);
       lost = collide(P.v[e.i], P.v[e.j], P.mass[e.i], P.mass[e.j], nrm, restitution(law, t, e.i, e.j));
     } else {
       const Vec3& nrm = m.walls[wall_of(e.j)].normal;
-      if (!(dot(P.v[e.i], nrm) < 0.0)) return true;
+      if (!(dot(P.v[e.i], nrm) < 0.0)) return;
       law = m.law_with_wall(P.material[e.i], wall_of(e.j));
       lost = collide_wall(P.v[e.i], P.mass[e.i], nrm, restitution(law, t, e.i, -1));
     }
-    ++c.collisions[e.i];
+    ++c.version[e.i];
     P.collided[e.i] = t;
     std::int64_t a = P.id[e.i];
     std::int64_t b = e.j;
-    if (e.j >= 0) ++c.collisions[e.j], P.collided[e.j] = t, b = P.id[e.j];
+    if (e.j >= 0) ++c.version[e.j], P.collided[e.j] = t, b = P.id[e.j];
     if (b >= 0 && b < a) std::swap(a, b);
     st.contact_work += lost;
     st.events.push_back({ContactEvent::Type::Begin, a, b, t, 0.0, t});
     st.events.push_back({ContactEvent::Type::End, a, b, t, 0.0, t});
     ++st.contacts_begun, ++st.contacts_ended, ++collisions;
-    if (!within_bound(e.i, e.s) || (e.j >= 0 && !within_bound(e.j, e.s))) return false;
     predict(e.i, e.s);
     if (e.j >= 0) predict(e.j, e.s);
-    return true;
   }
 
-  // the skin: half the mean spacing of the particles (a few partners each, at any density), at
-  // least the largest radius
-  void choose_skin() {
+  // the skin: 0.3 of the particles' mean spacing, at least the largest radius (the fastest of 0.3,
+  // 0.5 and 0.75 in bench-engine's hard-sphere gases, dilute and dense); returns the largest radius
+  double choose_skin() {
     const std::size_t n = P.size();
     double rmax = 0.0;
     Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
@@ -169,38 +203,59 @@ struct Stepper {
     for (int k = 0; k < m.dim; ++k)
       volume *= m.domain.bounded ? m.domain.upper[k] - m.domain.lower[k] : hi[k] - lo[k] + 2.0 * rmax;
     const double spacing = std::pow(volume / static_cast<double>(std::max<std::size_t>(n, 1)), 1.0 / m.dim);
-    skin_target = std::max(rmax, 0.5 * spacing);
+    skin = std::max(rmax, 0.3 * spacing);
+    return rmax;
+  }
+
+  // every particle's reference point where it is, its cell and partners; every prediction
+  void start() {
+    const std::size_t n = P.size();
+    c.local_time.assign(n, 0.0);
+    c.version.assign(n, 0u);
+    const double rmax = choose_skin();
+    c.ref = P.x;
+    c.grid.build(c.box, c.ref, 2.0 * rmax + skin);
+    const auto cells = static_cast<std::size_t>(c.grid.cells());
+    if (c.members.size() < cells) c.members.resize(cells);
+    for (std::size_t q = 0; q < cells; ++q) c.members[q].clear();
+    c.ref_cell.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      c.ref_cell[i] = static_cast<std::int32_t>(cell_of(c.ref[i]));
+      c.members[c.ref_cell[i]].push_back(static_cast<std::int32_t>(i));
+    }
+    c.list.build(c.box, c.ref, P.radius, skin, 1);
+    c.list.valid = false;  // (not the soft engine's list: it rebuilds its own)
+    if (c.partners.size() < n) c.partners.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      c.partners[i].assign(c.list.partner.begin() + c.list.row_begin(i), c.list.partner.begin() + c.list.row_end(i));
+    c.heap.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto ii = static_cast<std::int32_t>(i);
+      for (std::int32_t q = c.list.row_upper(i); q < c.list.row_end(i); ++q) predict_pair(ii, c.list.partner[q], 0.0);
+      predict_walls(ii, 0.0);
+      predict_relist(ii, 0.0);
+    }
   }
 
   void run() {
     const std::size_t n = P.size();
-    c.local_time.assign(n, 0.0);
-    c.collisions.assign(n, 0u);
-    choose_skin();
+    start();
     const double limit = kMaxCollisionsPerParticle * static_cast<double>(std::max<std::size_t>(n, 1));
-    double s = 0.0;
-    while (true) {
-      gather(s);
-      bool whole = true;
-      while (!c.heap.empty()) {
-        std::pop_heap(c.heap.begin(), c.heap.end(), std::greater<>{});
-        const Predicted e = c.heap.back();
-        c.heap.pop_back();
-        if (c.collisions[e.i] != e.ci || (e.j >= 0 && c.collisions[e.j] != e.cj)) continue;  // stale
-        if (!collide_at(e)) {
-          whole = false, s = e.s;
-          break;
-        }
-        if (static_cast<double>(collisions) > limit)
-          throw UnstableError(fmt::format(
-              "more than {:g} collisions per particle in the step from t = {} s (at t = {} s): an inelastic collapse. "
-              "A longer contact_time (the TC rule's) or a larger restitution prevents it",
-              kMaxCollisionsPerParticle, t0, t0 + e.s));
+    while (!c.heap.empty()) {
+      std::pop_heap(c.heap.begin(), c.heap.end(), std::greater<>{});
+      const Predicted e = c.heap.back();
+      c.heap.pop_back();
+      if (c.version[e.i] != e.ci || (e.j >= 0 && c.version[e.j] != e.cj)) continue;  // stale
+      if (e.j == kRelist) {
+        relist(e.i, e.s);
+        continue;
       }
-      if (whole) {
-        if (s1 >= m.dt) break;
-        s = s1;
-      }
+      collide_at(e);
+      if (static_cast<double>(collisions) > limit)
+        throw UnstableError(fmt::format(
+            "more than {:g} collisions per particle in the step from t = {} s (at t = {} s): an inelastic collapse. "
+            "A longer contact_time (the TC rule's) or a larger restitution prevents it",
+            kMaxCollisionsPerParticle, t0, t0 + e.s));
     }
     for (std::size_t i = 0; i < n; ++i) {
       advance(i, m.dt);
