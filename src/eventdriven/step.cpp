@@ -9,8 +9,9 @@
 // touch, so each lists the others and only those. When a particle reaches its sphere's edge (an
 // event like a collision), it takes its position as its new reference and its list is made again
 // from the cells around it, the partners' lists with it: the work is local, and no speed bound or
-// gathering of all the particles is needed. The lists are built afresh at each step's start, where
-// the falling frame starts again. Results do not depend on the thread count (one thread).
+// gathering of all the particles is needed. The lists and predictions are built afresh at each
+// step's start, where the falling frame starts again: a step depends on the State alone, so a
+// resumed run is the same bits. Results do not depend on the thread count (one thread).
 #include "eventdriven/step.hpp"
 
 #include <algorithm>
