@@ -66,7 +66,7 @@ clean:
 	@rm -rf $(BUILD_DIR) build-debug build-asan build-fuzz
 
 # the paper's figures from fracdem runs, into examples/paper/figures/ (docs/paper.md), with progress;
-# about 25 minutes on 2 cores (the alpha-against-np study is most of it)
+# about 20 minutes on 2 cores (the alpha-against-np study is most of it)
 FIG2_ALPHAS := 0.012 0.1 0.3 0.5 0.7 0.89
 figures: build
 	@mkdir -p examples/paper/figures
@@ -82,7 +82,7 @@ figures: build
 	  $(BUILD_DIR)/bin/fracdem run examples/paper/fig4-a$$a.yaml || exit 1; done
 	@/usr/bin/python3 examples/paper/plot_fig4.py examples/paper/figures/fig4.png out/paper/fig4-a0.1 out/paper/fig4-a0.7
 	@/usr/bin/python3 examples/paper/plot_restitution.py $(BUILD_DIR)/bin/fracdem examples/paper/figures/restitution.png
-	@echo "fracdem: alpha against np, 77 runs (about 20 minutes on 2 cores)"
+	@echo "fracdem: alpha against np, 77 runs (about 17 minutes on 2 cores)"
 	@rm -rf out/paper/np_study
 	@/usr/bin/python3 examples/paper/np_study.py $(BUILD_DIR)/bin/fracdem out/paper/np_study \
 	  examples/paper/figures/np_study.png examples/paper/np_study.csv --jobs $(JOBS)
