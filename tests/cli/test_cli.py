@@ -824,6 +824,33 @@ def case_paper_fig4_event_driven():
           f"{worst:.1e} s); energy balance {summary['energy_balance_error_relative']:.1e}")
 
 
+def case_np_study():
+    """examples/paper/np_study.py on a small study (np = 16, 36, 64, six alphas, 1 s): for each np
+    the alpha whose cooling agrees best with the event-driven reference lies within 15% of the
+    alpha whose binary contact has the reference's restitution 0.9 (fracdem calibrate's), and the
+    fitted exponent is far from the paper's 0.47."""
+    tmp = tempfile.mkdtemp()
+    target = json.loads(run(["calibrate", "--restitution", "0.9", "--contact-time", "1e-4", "--mass", "6.75e-6",
+                             "--json"]).stdout)["alpha"]
+    table = os.path.join(tmp, "np.csv")
+    p = subprocess.run(["/usr/bin/python3", os.path.join(ARGS.root, "examples", "paper", "np_study.py"), ARGS.fracdem,
+                        os.path.join(tmp, "work"), os.path.join(tmp, "np.png"), table, "--jobs", "2",
+                        "--sides", "4,6,8", "--alphas", "0.02,0.035,0.05,0.065,0.08,0.1", "--end", "1.0"],
+                       capture_output=True, text=True, timeout=600)
+    if p.returncode != 0 or not os.path.exists(os.path.join(tmp, "np.png")):
+        fail(f"np_study.py failed: {p.stderr[-2000:]}")
+    lines = open(table).read().splitlines()
+    rows = list(csv.DictReader([l for l in lines if not l.startswith("#")]))
+    exponent = float(lines[-1].split()[2])
+    for r in rows:
+        if abs(float(r["alpha_best"]) - target) > 0.15 * target or r["at_grid_edge"] != "False":
+            fail(f"np = {r['np']}: best alpha {r['alpha_best']}, the binary restitution's {target:.4f}")
+    if abs(exponent) > 0.2:
+        fail(f"exponent {exponent}")
+    print(f"np study (small): best alpha {', '.join(r['alpha_best'] for r in rows)} for np = "
+          f"{', '.join(r['np'] for r in rows)}, against {target:.4f}; exponent {exponent:.3f}")
+
+
 def main():
     global ARGS
     ap = argparse.ArgumentParser()
