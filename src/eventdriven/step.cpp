@@ -115,7 +115,7 @@ struct Stepper {
     const auto cell = static_cast<std::int32_t>(cell_of(c.ref[i]));
     if (cell != c.ref_cell[i]) {
       auto& from = c.members[c.ref_cell[i]];
-      from.erase(std::find(from.begin(), from.end(), i));
+      if (const auto at = std::find(from.begin(), from.end(), i); at != from.end()) from.erase(at);
       c.members[cell].push_back(i);
       c.ref_cell[i] = cell;
     }
@@ -134,10 +134,13 @@ struct Stepper {
     std::size_t a = 0, b = 0;
     while (a < old.size() || b < fresh.size()) {
       if (b == fresh.size() || (a < old.size() && old[a] < fresh[b])) {
-        auto& l = c.partners[old[a++]];
-        l.erase(std::lower_bound(l.begin(), l.end(), i));
+        auto& l = c.partners[old[a]];
+        ++a;
+        const auto at = std::lower_bound(l.begin(), l.end(), i);
+        if (at != l.end() && *at == i) l.erase(at);  // (always there: the lists are symmetric)
       } else if (a == old.size() || fresh[b] < old[a]) {
-        auto& l = c.partners[fresh[b++]];
+        auto& l = c.partners[fresh[b]];
+        ++b;
         l.insert(std::lower_bound(l.begin(), l.end(), i), i);
       } else {
         ++a, ++b;
