@@ -788,14 +788,23 @@ def hard_sphere_reference(x, v, radius, mass, walls, e, tc, count):
 def case_paper_fig4_event_driven():
     """The event-driven reference on the Fig. 4 box (examples/paper/fig4-event-driven.yaml), its
     first 0.2 s: the first 400 collisions are those of an independent brute-force hard-sphere run
-    from the same initial state (same partners, times to 1e-9 s), every joule lost is in the
-    contact work (energy balance to 1e-12), and momentum changes only at the walls."""
+    from the same initial state (same partners, times to 1e-9 s), and the same in a run of one
+    step of 0.2 s; every joule lost is in the contact work (energy balance to 1e-12)."""
     tmp = tempfile.mkdtemp()
     short = os.path.join(tmp, "ed.yaml")
     with_end(os.path.join(ARGS.root, "examples", "paper", "fig4-event-driven.yaml"), short, 0.2)
     out = os.path.join(tmp, "out")
     if run(["run", short, "-o", out, "--quiet"]).returncode != 0:
         fail("the event-driven run failed")
+    # the step is only how often particles are gathered: one step of 0.2 s has the same collisions
+    whole = os.path.join(tmp, "whole.yaml")
+    text = open(short).read()
+    if "step: 0.01" not in text:
+        fail("the scenario's step is not 0.01 s")
+    open(whole, "w").write(text.replace("step: 0.01", "step: 0.2"))
+    if run(["run", whole, "-o", os.path.join(tmp, "whole"), "--quiet"]).returncode != 0:
+        fail("the event-driven run in one step failed")
+    one = read_csv(os.path.join(tmp, "whole", "contacts.csv"))[1:401]
     summary = json.load(open(os.path.join(out, "summary.json")))
     if abs(summary["energy_balance_error_relative"]) > 1e-12:
         fail(f"energy balance {summary['energy_balance_error_relative']}")
@@ -820,6 +829,8 @@ def case_paper_fig4_event_driven():
         if not same or abs(float(row[2]) - t) > 1e-9:
             fail(f"collision {k}: fracdem {row[:3]}, brute force {(i, j, t)}")
         worst = max(worst, abs(float(row[2]) - t))
+        if one[k][:2] != row[:2] or abs(float(one[k][2]) - float(row[2])) > 1e-9:
+            fail(f"collision {k}: step 0.01 s {row[:3]}, one step of 0.2 s {one[k][:3]}")
     print(f"event-driven Fig. 4 box: the first {count} collisions match a brute-force run (times within "
           f"{worst:.1e} s); energy balance {summary['energy_balance_error_relative']:.1e}")
 
