@@ -156,15 +156,23 @@ void Parser::parse(const YAML::Node& root) {
     else
       for (std::size_t k = 0; k < list.size(); ++k) {
         const std::string path = fmt::format("interactions[{}]", k);
+        if (!list[k].IsMap()) {
+          error(list[k], fmt::format("{} must be a map: {{between: [a, b], ...law keys}}", path), path);
+          note(path, list[k]);
+          s.interactions.emplace_back();
+          continue;
+        }
         Keys allowed = kLawKeys;
         allowed.push_back("between");
         InteractionSpec is;
         is.law = law(list[k], path, allowed);
         const YAML::Node b = list[k]["between"];
         note(path + ".between", b ? b : list[k]);
+        // (an entry in error stays in the list, so that the others keep their indices, and is flagged:
+        // the Spec's checks have nothing to add about it)
         if (!b || !b.IsSequence() || b.size() != 2)
           error(b ? b : list[k],
-                fmt::format("{} needs between: [NAME, NAME] (two materials, or a material and a wall)", path));
+                fmt::format("{} needs between: [NAME, NAME] (two materials, or a material and a wall)", path), path);
         else
           is.between = {text(b[0], path + ".between").value_or(""), text(b[1], path + ".between").value_or("")};
         note(path + ".between", b ? b : list[k]);
