@@ -2,8 +2,8 @@
 # compared with. The same 225 particles, walls and initial state as fig4-a0.1.yaml and fig4-a0.7.yaml;
 # every collision, with a wall too, has the restitution 0.9 the paper's contacts are given, and a
 # collision within the contact time 1e-4 s of a particle's last one is elastic (the TC rule, which
-# keeps a dense cluster from an inelastic collapse). The step is only how often the particles are
-# gathered: collisions happen at their exact times inside it.
+# keeps a dense cluster from an inelastic collapse). The step is only how often frames can be written
+# and partner lists are renewed: collisions happen at their exact times inside it.
 name: fig4-event-driven
 dimension: 2
 time: {end: 6.0, step: 0.01}

@@ -38,7 +38,7 @@ def scenario(side, alpha, out, seed, end):
     if alpha is None:
         head = ("integrator: event-driven\n"
                 "contact: {law: spring-dashpot, contact_time: 1.0e-4, restitution: 0.9}\n")
-        step = 0.01  # (only how often the particles are gathered)
+        step = 0.01  # (only how often frames can be written and partner lists renewed)
     else:
         head = f"contact: {{law: fractional, alpha: {alpha}, contact_time: 1.0e-4, restitution: 0.9, history: fast}}\n"
         step = STEP

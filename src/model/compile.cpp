@@ -153,8 +153,10 @@ struct Checker {
 // The event-driven integrator's hard spheres: what of the model they can keep (each interaction's
 // restitution, and its contact time as the TC rule's), and what they cannot.
 void hard_spheres(Checker& ck, const Spec& spec, const Model& m, Particles& ps) {
+  bool friction = false;
   for (std::size_t k = 0; k < m.interactions.size(); ++k) {
     const Interaction& in = m.interactions[k];
+    friction = friction || in.has_friction();
     const std::string where = k == 0 ? "contact" : fmt::format("interactions[{}]", k - 1);
     if (!in.by_contact_time)
       ck.bad(where,
@@ -164,8 +166,6 @@ void hard_spheres(Checker& ck, const Spec& spec, const Model& m, Particles& ps) 
     if (in.has_friction())
       ck.bad(where, "the event-driven integrator's collisions are frictionless: remove friction and rolling_friction");
   }
-  bool friction = false;
-  for (const auto& in : m.interactions) friction = friction || in.has_friction();
   if (m.rotation && !friction)  // (rotation that friction asks for is named with the friction)
     ck.bad("particles", "the event-driven integrator's particles do not rotate: remove angular_velocity and inertia");
   for (std::size_t w = 0; w < m.walls.size(); ++w)
@@ -535,7 +535,7 @@ Built build(const Spec& spec) {
               fmt::format("the step {} s is above a fiftieth of the contact time {} s ({}); accuracy suffers", m.dt, tc,
                           between));
   };
-  // (hard spheres collide in no time: their step is only how often the particles are gathered)
+  // (hard spheres collide in no time: their step is only how often frames are written and partner lists renewed)
   for (std::size_t a = 0; a < nm && m.integrator != IntegratorKind::EventDriven; ++a) {
     if (!std::isfinite(mat_min_mass[a])) continue;
     for (std::size_t b = a; b < nm; ++b) {

@@ -796,7 +796,8 @@ def case_paper_fig4_event_driven():
     out = os.path.join(tmp, "out")
     if run(["run", short, "-o", out, "--quiet"]).returncode != 0:
         fail("the event-driven run failed")
-    # the step is only how often particles are gathered: one step of 0.2 s has the same collisions
+    # the step is only how often frames are written and partner lists renewed: one step of 0.2 s has the
+    # same collisions
     whole = os.path.join(tmp, "whole.yaml")
     text = open(short).read()
     if "step: 0.01" not in text:

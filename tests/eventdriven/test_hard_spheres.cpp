@@ -56,7 +56,7 @@ double kinetic(const State& st) {
 TEST(HardSpheres, HeadOnPairMeetsAtTheGapOverTheSpeedAndLeavesWithTheExactVelocities) {
   // r 1 and 2 mm, m 1e-5 and 3e-5 kg, 10 mm apart, at +1 and -0.5 m/s, e = 0.8: they meet after
   // a 7 mm gap closes at 1.5 m/s; by hand, v1' = 1 - 1.8 (3/4) 1.5 = -1.025, v2' = -0.5 + 1.8 (1/4) 1.5 =
-  // 0.175 m/s. The step (only how often particles are gathered) changes nothing but rounding.
+  // 0.175 m/s. The step (only how often partner lists are renewed) changes nothing but rounding.
   for (const double step : {1e-3, 7e-4, 0.007 / 1.5}) {
     Spec s = hard(1, 0.8, 1e-9, step);
     s.particles.push_back({1e-3, 1e-5, "a", {0.0, 0, 0}, {1.0, 0, 0}, {}, std::nullopt});
