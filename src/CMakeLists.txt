@@ -30,6 +30,7 @@ add_library(fracdem STATIC
   io/generate.cpp
   io/particles_csv.cpp
   io/files.cpp
+  io/buffered_writer.cpp
   io/vtk.cpp
   io/forces.cpp
   io/output.cpp

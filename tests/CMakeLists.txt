@@ -45,6 +45,8 @@ fracdem_test(test_engine
 fracdem_test(test_io
   io/test_scenario.cpp
   io/test_checkpoint.cpp
+  io/test_checkpoint_sizes.cpp
+  io/test_buffered_writer.cpp
   model/test_calibrate.cpp
 )
 
@@ -65,6 +67,14 @@ foreach(case resume_every resume_branch resume_backwards sigterm left_domain loc
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_robust.py ${case}
                    --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
   set_tests_properties(robust.${case} PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Checkpoints at sizes and in situations the small runs do not reach (tests/cli/test_checkpoints.py).
+foreach(case big_resume not_a_file second_signal)
+  add_test(NAME checkpoint.${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoints.py ${case}
+                   --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
+  set_tests_properties(checkpoint.${case} PROPERTIES TIMEOUT 600)
 endforeach()
 
 # Fuzz targets (tests/fuzz/README.md): the stored corpus replays through each target in make test;

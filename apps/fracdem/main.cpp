@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "fracdem/version.hpp"
+#include "io/files.hpp"
 #include "io/run.hpp"
 #include "model/calibrate.hpp"
 
@@ -25,8 +26,12 @@ std::atomic<bool> g_interrupt{false};
 volatile std::sig_atomic_t g_signal = 0;
 
 // the run checkpoints and stops at the end of the step in progress; a second signal does not wait
+// (and takes the file it interrupts the writing of with it: the one before stays whole)
 extern "C" void on_signal(int s) {
-  if (g_interrupt.exchange(true)) _exit(128 + s);
+  if (g_interrupt.exchange(true)) {
+    fracdem::io::remove_temporary_file();
+    _exit(128 + s);
+  }
   g_signal = s;
 }
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
@@ -13,6 +13,7 @@
 #include "fmt/core.h"
 #include "fracdem/simulation.hpp"
 #include "fractional/caputo.hpp"
+#include "io/buffered_writer.hpp"
 #include "io/diagnostic.hpp"
 #include "io/files.hpp"
 
@@ -86,39 +87,6 @@ std::uint64_t model_fingerprint(const Model& m) {
 }
 
 namespace {
-
-// The checkpoint's body straight into its file through a small buffer, checksummed on the way (a
-// large State is never held twice).
-struct FileWriter {
-  std::FILE* file;
-  std::string buffer;
-  std::uint64_t hash = 1469598103934665603ull, size = 0;
-  bool ok = true;
-  void raw(const char* data, std::size_t n) {
-    hash = core::fnv1a(data, n, hash);
-    size += n;
-    if (buffer.size() + n > (1u << 20)) flush();
-    if (n > (1u << 19)) {
-      ok = ok && std::fwrite(data, 1, n, file) == n;
-      return;
-    }
-    buffer.append(data, n);
-  }
-  void flush() {
-    ok = ok && std::fwrite(buffer.data(), 1, buffer.size(), file) == buffer.size();
-    buffer.clear();
-  }
-  template <class T>
-  void put(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    raw(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) {
-    put<std::uint64_t>(v.size());
-    raw(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-  }
-};
 
 template <class W>
 void encode_body(const Model& m, const State& st, const OutputRecord& o, double next_checkpoint, W& w) {
@@ -201,11 +169,11 @@ void write_checkpoint(const std::string& path, const Model& m, const State& st, 
     std::uint64_t zero = 0;
     bool ok = std::fwrite(kMagic, 1, 8, f) == 8 && std::fwrite(&kCheckpointVersion, 4, 1, f) == 1 &&
               std::fwrite(&zero, 4, 1, f) == 1 && std::fwrite(&zero, 8, 1, f) == 1;
-    FileWriter w{f, {}};
+    BufferedWriter w(f);
     encode_body(m, st, output, next_checkpoint, w);
-    w.flush();
-    ok = ok && w.ok && std::fwrite(&w.hash, 8, 1, f) == 1 && std::fseek(f, 16, SEEK_SET) == 0 &&
-         std::fwrite(&w.size, 8, 1, f) == 1;
+    const std::uint64_t sum = w.checksum(), size = w.size();
+    ok = w.flush() && ok && std::fwrite(&sum, 8, 1, f) == 1 && std::fseek(f, 16, SEEK_SET) == 0 &&
+         std::fwrite(&size, 8, 1, f) == 1;
     return ok;
   });
 }
@@ -361,11 +329,24 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
 }
 
 Checkpoint read_checkpoint(const std::string& path, const Model& m) {
+  // a pipe or a device would block or never end: a checkpoint is a file fracdem wrote
+  std::error_code ec;
+  const auto type = std::filesystem::status(path, ec).type();
+  if (type == std::filesystem::file_type::not_found || ec)
+    throw input_error({path, 0, 0}, "cannot read the checkpoint (does it exist?)");
+  if (type != std::filesystem::file_type::regular)
+    throw input_error({path, 0, 0},
+                      fmt::format("this is {}, not a checkpoint file (give the checkpoint.fdc a run wrote)",
+                                  type == std::filesystem::file_type::directory ? "a directory"
+                                  : type == std::filesystem::file_type::fifo    ? "a named pipe"
+                                                                                : "not a regular file"));
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw input_error({path, 0, 0}, "cannot read the checkpoint (does it exist?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return decode_checkpoint(ss.str(), path, m);
+  if (!in) throw input_error({path, 0, 0}, "cannot read the checkpoint (is it readable?)");
+  std::string bytes(static_cast<std::size_t>(std::filesystem::file_size(path, ec)), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (ec || in.gcount() != static_cast<std::streamsize>(bytes.size()) || in.peek() != EOF)
+    throw input_error({path, 0, 0}, "the checkpoint changed while it was read (is a run writing it?)");
+  return decode_checkpoint(bytes, path, m);
 }
 
 }  // namespace fracdem::io

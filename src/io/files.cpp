@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -19,8 +20,27 @@ void replace_file(const std::string& path, const std::string& data) {
   replace_file_with(path, [&](std::FILE* f) { return std::fwrite(data.data(), 1, data.size(), f) == data.size(); });
 }
 
+namespace {
+// The temporary file being written, for remove_temporary_file(): the one thing a signal handler
+// must reach, so process-wide by necessity. Named before the file is created and cleared after it
+// is renamed or removed (an unlink of a name that is gone does nothing).
+std::atomic<const char*> g_temporary{nullptr};
+
+struct TemporaryName {
+  explicit TemporaryName(const std::string& name) { g_temporary.store(name.c_str()); }
+  ~TemporaryName() { g_temporary.store(nullptr); }
+  TemporaryName(const TemporaryName&) = delete;
+  TemporaryName& operator=(const TemporaryName&) = delete;
+};
+}  // namespace
+
+void remove_temporary_file() noexcept {
+  if (const char* name = g_temporary.load()) ::unlink(name);
+}
+
 void replace_file_with(const std::string& path, const std::function<bool(std::FILE*)>& write) {
   const std::string tmp = path + ".tmp";
+  const TemporaryName named(tmp);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp, std::strerror(errno)));
   errno = 0;

@@ -8,10 +8,15 @@
 namespace fracdem::io {
 
 /// Write `data` to `path` through a temporary file renamed over it: readers see the old file or
-/// the new one, never a part. Throws std::runtime_error naming the file on failure.
+/// the new one, never a part. Throws std::runtime_error naming the file on failure. While the
+/// temporary file exists its name is known to remove_temporary_file().
 void replace_file(const std::string& path, const std::string& data);
 /// The same, the temporary file written by `write` (which returns false on a failed write).
 void replace_file_with(const std::string& path, const std::function<bool(std::FILE*)>& write);
+
+/// Remove the temporary file a replace_file in progress is writing, if any: for a signal handler
+/// about to end the process at once (it calls only unlink, which is async-signal-safe).
+void remove_temporary_file() noexcept;
 
 /// An exclusive lock on an output directory (an advisory flock on DIR/.fracdem.lock, which holds
 /// the holder's pid), held while the object lives: a second run into the same directory is

@@ -1,0 +1,171 @@
+#!/usr/bin/python3
+"""Checkpoints on the command line at sizes and in situations the small runs do not reach, run by
+ctest one case at a time:
+
+    test_checkpoints.py CASE --fracdem BUILD/bin/fracdem --root SOURCE_DIR
+
+Cases: big_resume (a run of 54872 particles with friction and fractional histories, resumed from
+its own checkpoint, gives the uninterrupted run's bytes), not_a_file (a named pipe, a directory
+or a device given to --resume is refused at once, exit 2), second_signal (a second SIGTERM while
+the checkpoint is being written leaves no temporary file, and the checkpoint before it resumes).
+"""
+import argparse
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+ARGS = None
+
+# a periodic cube of spheres on a lattice with gaps of 20 um and random velocities: contacts
+# begin in the first steps, fractional (calibrated) with friction
+CUBE = """name: cube
+dimension: 3
+time: {{end: {end}, step: 1.0e-6}}
+domain: {{lower: [0, 0, 0], upper: [{side}, {side}, {side}], periodic: [true, true, true]}}
+contact: {{law: fractional, contact_time: 1.0e-4, restitution: 0.8, friction: 0.3}}
+generate:
+  - lattice: {{kind: cubic, spacing: 0.00202, counts: [{n}, {n}, {n}], origin: [0.001, 0.001, 0.001]}}
+    particle: {{radius: 0.001, mass: 1.0e-5}}
+    velocity: {{uniform: [-0.2, 0.2], seed: 3}}
+output: {{every: {every}, formats: [{formats}]{extra}}}
+"""
+
+
+def fail(msg):
+    print("FAIL:", msg)
+    sys.exit(1)
+
+
+def run(args, timeout=600, **kw):
+    return subprocess.run([ARGS.fracdem] + args, capture_output=True, text=True, timeout=timeout, **kw)
+
+
+def ok(r, what):
+    if r.returncode != 0:
+        fail(f"{what}: exit {r.returncode}: {r.stderr}")
+
+
+def cube(folder, name, n, end, every, formats="csv, vtk", extra=""):
+    path = os.path.join(folder, name)
+    open(path, "w").write(CUBE.format(end=end, side=n * 0.00202, n=n, every=every, formats=formats, extra=extra))
+    return path
+
+
+def snapshot(folder):
+    out = {}
+    for base, _, files in os.walk(folder):
+        for f in files:
+            if f == ".fracdem.lock" or f == "summary.json":  # (the summary holds timings)
+                continue
+            p = os.path.join(base, f)
+            out[os.path.relpath(p, folder)] = open(p, "rb").read()
+    return out
+
+
+# ------------------------------------------------------------------------------------------------
+def case_big_resume():
+    """38^3 = 54872 particles (the checkpoint about 9 MB): 20 steps in one run, and 10 steps then 10
+    more resumed from the first run's own checkpoint; every output file the same bytes."""
+    tmp = tempfile.mkdtemp()
+    first = cube(tmp, "first.yaml", 38, 1.0e-5, 1.0e-5)
+    whole = cube(tmp, "whole.yaml", 38, 2.0e-5, 1.0e-5)
+    ok(run(["run", whole, "-o", os.path.join(tmp, "whole"), "--quiet"]), "the uninterrupted run")
+    part = os.path.join(tmp, "part")
+    ok(run(["run", first, "-o", part, "--quiet"]), "the first half")
+    ck = os.path.join(part, "checkpoint.fdc")
+    size = os.path.getsize(ck)
+    if size < (1 << 20):
+        fail(f"the checkpoint is {size} bytes: too small to test the sizes it is meant to")
+    r = run(["run", whole, "-o", part, "--resume", ck, "--quiet"])
+    ok(r, "the resume from the run's own checkpoint")
+    a, b = snapshot(os.path.join(tmp, "whole")), snapshot(part)
+    if a.keys() != b.keys():
+        fail(f"different files: {sorted(a.keys() ^ b.keys())}")
+    for name in a:
+        if a[name] != b[name]:
+            fail(f"{name} differs from the uninterrupted run's")
+    rows = a["trajectory.csv"].count(b"\n") - 1
+    print(f"54872 particles: a {size / 1e6:.1f} MB checkpoint resumes to the uninterrupted run's bytes "
+          f"({len(a)} files, {rows} trajectory rows)")
+
+
+def case_not_a_file():
+    """--resume given a named pipe with no writer (it blocked for ever), a directory or a device:
+    exit 2 at once, naming what it is."""
+    tmp = tempfile.mkdtemp()
+    src = cube(tmp, "s.yaml", 4, 1.0e-5, 1.0e-5)
+    pipe = os.path.join(tmp, "pipe.fdc")
+    os.mkfifo(pipe)
+    for target, want in ((pipe, "a named pipe"), (tmp, "a directory"), ("/dev/null", "not a regular file")):
+        t0 = time.monotonic()
+        r = run(["run", src, "-o", os.path.join(tmp, "out"), "--resume", target], timeout=20)
+        took = time.monotonic() - t0
+        if r.returncode != 2 or want not in r.stderr or took > 5:
+            fail(f"{target}: exit {r.returncode} after {took:.1f} s: {r.stderr!r}")
+    if os.path.exists(os.path.join(tmp, "out")):
+        fail("a refused resume created the output directory")
+    print("a named pipe, a directory and a device refused as checkpoints, exit 2 at once")
+
+
+def case_second_signal():
+    """SIGTERM, then a second SIGTERM the moment checkpoint.fdc.tmp appears (the run exits at once):
+    no temporary file is left, and the checkpoint the run wrote before (every 20 steps) resumes it. Repeated; the
+    temporary file is seen on most tries (a 9 MB checkpoint takes milliseconds to write)."""
+    tmp = tempfile.mkdtemp()
+    src = cube(tmp, "long.yaml", 38, 1.0, 1.0, formats="csv", extra=", checkpoint_every: 2.0e-5")
+    hits = 0
+    for attempt in range(6):
+        out = os.path.join(tmp, f"out-{attempt}")
+        p = subprocess.Popen([ARGS.fracdem, "run", src, "-o", out, "--quiet"], stderr=subprocess.PIPE, text=True)
+        err = []
+        reader = threading.Thread(target=lambda: err.append(p.stderr.read()))
+        reader.start()
+        time.sleep(1.0 + 0.2 * attempt)  # well into the run
+        p.send_signal(signal.SIGTERM)
+        tmpfile = os.path.join(out, "checkpoint.fdc.tmp")
+        deadline = time.monotonic() + 30
+        seen = False
+        while p.poll() is None and time.monotonic() < deadline:
+            if os.path.exists(tmpfile):
+                p.send_signal(signal.SIGTERM)
+                seen = True
+                break
+        p.wait(timeout=60)
+        reader.join()
+        hits += seen
+        left = [f for f in os.listdir(out) if f.endswith(".tmp")]
+        if left:
+            fail(f"try {attempt}: {left} left behind (exit {p.returncode}, {err})")
+        if p.returncode != 128 + signal.SIGTERM:
+            fail(f"try {attempt}: exit {p.returncode}: {err}")
+        # the checkpoint before the interrupted one is whole: a run resumes from it (and is stopped)
+        q = subprocess.Popen([ARGS.fracdem, "run", src, "-o", os.path.join(tmp, f"again-{attempt}"), "--quiet",
+                              "--resume", os.path.join(out, "checkpoint.fdc")], stderr=subprocess.PIPE, text=True)
+        time.sleep(1.0)
+        q.send_signal(signal.SIGTERM)
+        again = q.communicate(timeout=60)[1]
+        if q.returncode != 128 + signal.SIGTERM or "resume with --resume" not in again:
+            fail(f"try {attempt}: the checkpoint left does not resume: exit {q.returncode}, {again!r}")
+    if hits == 0:
+        fail("the temporary checkpoint was never seen: the test did not test the second signal")
+    print(f"a second SIGTERM during the checkpoint's write ({hits} of 6 tries): no temporary file left")
+
+
+def main():
+    global ARGS
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case")
+    ap.add_argument("--fracdem", required=True)
+    ap.add_argument("--root", required=True)
+    ARGS = ap.parse_args()
+    ARGS.fracdem, ARGS.root = os.path.abspath(ARGS.fracdem), os.path.abspath(ARGS.root)
+    globals()["case_" + ARGS.case]()
+
+
+if __name__ == "__main__":
+    main()
