@@ -70,7 +70,7 @@ foreach(case resume_every resume_branch resume_backwards sigterm left_domain loc
 endforeach()
 
 # Checkpoints at sizes and in situations the small runs do not reach (tests/cli/test_checkpoints.py).
-foreach(case big_resume not_a_file second_signal)
+foreach(case big_resume not_a_file second_signal output_sizes)
   add_test(NAME checkpoint.${case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoints.py ${case}
                    --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})

@@ -7,7 +7,9 @@ ctest one case at a time:
 Cases: big_resume (a run of 54872 particles with friction and fractional histories, resumed from
 its own checkpoint, gives the uninterrupted run's bytes), not_a_file (a named pipe, a directory
 or a device given to --resume is refused at once, exit 2), second_signal (a second SIGTERM while
-the checkpoint is being written leaves no temporary file, and the checkpoint before it resumes).
+the checkpoint is being written leaves no temporary file, and the checkpoint before it resumes),
+output_sizes (every output file of runs from 1 to 103823 particles read back whole: the CSV files
+row by row, the frames and the force chains with VTK's own reader).
 """
 import argparse
 import os
@@ -154,6 +156,51 @@ def case_second_signal():
     if hits == 0:
         fail("the temporary checkpoint was never seen: the test did not test the second signal")
     print(f"a second SIGTERM during the checkpoint's write ({hits} of 6 tries): no temporary file left")
+
+
+def case_output_sizes():
+    """The other writers across the same sizes as the checkpoint's: n^3 particles for n = 1, 3, 10,
+    28 (21952: a 512 KiB array of positions), 36 (46656: 1 MiB) and 47 (103823), two frames with
+    csv, vtk and forces. Each frame read back with VTK lists every particle by id at the CSV's
+    position and velocity (to the last digit the CSV holds), and each chains file has one line per
+    row of forces.csv at that frame."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from test_cli import vtk_module
+    import numpy as np
+    vtk = vtk_module()
+    tmp = tempfile.mkdtemp()
+    for n in (1, 3, 10, 28, 36, 47):
+        src = cube(tmp, f"n{n}.yaml", max(n, 6), 2.0e-6, 1.0e-6, formats="csv, vtk, forces")
+        text = open(src).read().replace(f"counts: [{max(n, 6)}, {max(n, 6)}, {max(n, 6)}]", f"counts: [{n}, {n}, {n}]")
+        open(src, "w").write(text)
+        out = os.path.join(tmp, f"out{n}")
+        ok(run(["run", src, "-o", out, "--quiet"]), f"{n}^3 particles")
+        traj = np.loadtxt(os.path.join(out, "trajectory.csv"), delimiter=",", skiprows=1, ndmin=2)
+        forces = open(os.path.join(out, "forces.csv")).read().splitlines()[1:]
+        if traj.shape != (3 * n ** 3, 11):
+            fail(f"{n}^3: trajectory.csv has {traj.shape} values, not 3 frames of {n ** 3} rows of 11")
+        for k, t in enumerate((0.0, 1.0e-6, 2.0e-6)):
+            rows = traj[np.abs(traj[:, 0] - t) < 1e-12]
+            reader = vtk.vtkXMLPolyDataReader()
+            reader.SetFileName(os.path.join(out, "vtk", f"frame_{k:06d}.vtp"))
+            reader.Update()
+            poly = reader.GetOutput()
+            ids = vtk.vtk_to_numpy(poly.GetPointData().GetArray("id"))
+            pts = vtk.vtk_to_numpy(poly.GetPoints().GetData())
+            vel = vtk.vtk_to_numpy(poly.GetPointData().GetArray("velocity"))
+            if poly.GetNumberOfPoints() != n ** 3 or poly.GetNumberOfVerts() != n ** 3 or \
+                    not np.array_equal(ids, rows[:, 1].astype(np.int64)):
+                fail(f"{n}^3, frame {k}: {poly.GetNumberOfPoints()} points, ids not the CSV's")
+            if np.max(np.abs(pts - rows[:, 2:5])) > 1e-15 or np.max(np.abs(vel - rows[:, 5:8])) > 1e-13:
+                fail(f"{n}^3, frame {k}: positions or velocities differ from the CSV's")
+            reader = vtk.vtkXMLPolyDataReader()
+            reader.SetFileName(os.path.join(out, "vtk", f"chains_{k:06d}.vtp"))
+            reader.Update()
+            lines = reader.GetOutput().GetNumberOfLines()
+            want = sum(1 for r in forces if abs(float(r.split(",", 1)[0]) - t) < 1e-12)
+            if lines != want:
+                fail(f"{n}^3, frame {k}: {lines} force chains, {want} rows of forces.csv")
+    print("every output read back whole from 1 to 103823 particles (CSV, VTK frames, force chains)")
 
 
 def main():
