@@ -11,6 +11,8 @@ add_library(fracdem STATIC
   core/nearest.cpp
   model/interaction.cpp
   model/compile.cpp
+  model/check_law.cpp
+  model/check_step.cpp
   model/calibrate.cpp
   neighbor/grid.cpp
   neighbor/list.cpp

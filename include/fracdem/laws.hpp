@@ -29,6 +29,33 @@ constexpr const char* name(Kind k) {
   return "?";
 }
 
+/// The parameters of a law beyond the ones every law takes (`law`, `no_tension` and friction's):
+/// a scenario may give a law these and no others, and an interaction that changes the law does not
+/// inherit the default law's others.
+enum Param : unsigned {
+  kAlpha = 1u << 0,
+  kStiffness = 1u << 1,
+  kDamping = 1u << 2,
+  kUnloadingStiffness = 1u << 3,
+  kContactTime = 1u << 4,
+  kRestitution = 1u << 5,
+  kHistory = 1u << 6,
+  kHistoryTolerance = 1u << 7,
+};
+constexpr unsigned params(Kind k) {
+  switch (k) {
+    case Kind::Fractional:
+      return kAlpha | kStiffness | kDamping | kContactTime | kRestitution | kHistory | kHistoryTolerance;
+    case Kind::SpringDashpot:
+      return kStiffness | kDamping | kContactTime | kRestitution;
+    case Kind::Hertz:
+      return kStiffness | kDamping;
+    case Kind::WaltonBraun:
+      return kStiffness | kUnloadingStiffness | kContactTime | kRestitution;
+  }
+  return 0;
+}
+
 /// Fractional law (eq. 5): P = K D^a delta, K = c^a k^(1-a). The Caputo derivative comes from
 /// the contact's history (fractional/caputo.hpp).
 struct Fractional {

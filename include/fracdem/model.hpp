@@ -185,6 +185,9 @@ struct Interaction {
   /// sqrt(delta)): kt as given, or 2/7 of the normal stiffness (Hertz: Mindlin's 8 G* a for
   /// Poisson's ratio 0.3); kr = 2.25 k_n mu_r^2 R_eff^2 (epsd2).
   std::array<double, 2> friction_stiffness(double m_eff, double r_eff) const;
+  /// The normal stiffness k_n the friction defaults scale with (Hertz: the coefficient of
+  /// sqrt(delta) in dP/d(delta), 3/2 k), N/m (Hertz: N/m^1.5).
+  double normal_stiffness(double m_eff) const;
   bool has_friction() const { return friction > 0.0 || rolling_friction > 0.0; }
 
  private:

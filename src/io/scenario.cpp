@@ -95,12 +95,14 @@ void Parser::parse(const YAML::Node& root) {
   } else {
     error(root, "no 'time' ({end: ..., step: ...} in seconds)", "time");
   }
-  if (root["integrator"])
-    s.integrator = choice<IntegratorKind>(root["integrator"], "integrator",
-                                          {{"verlet", IntegratorKind::Verlet},
-                                           {"rk4", IntegratorKind::RK4},
-                                           {"event-driven", IntegratorKind::EventDriven}})
-                       .value_or(IntegratorKind::Verlet);
+  if (root["integrator"]) {
+    const auto integrator = choice<IntegratorKind>(root["integrator"], "integrator",
+                                                   {{"verlet", IntegratorKind::Verlet},
+                                                    {"rk4", IntegratorKind::RK4},
+                                                    {"event-driven", IntegratorKind::EventDriven}});
+    s.integrator = integrator.value_or(IntegratorKind::Verlet);
+    if (!integrator) flagged.push_back("time.step");  // (what the step must be depends on the integrator)
+  }
   if (root["gravity"]) s.gravity = vector(root["gravity"], "gravity").value_or(Vec3{});
   if (root["event_tolerance"]) s.event_tolerance = number(root["event_tolerance"], "event_tolerance");
   if (const YAML::Node nb = root["neighbor"]) {

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "fmt/core.h"
 #include "fractional/mittag_leffler.hpp"
 
 namespace fracdem {
@@ -36,8 +37,16 @@ double fractional_restitution(double alpha) {
   return -fractional::mittag_leffler(2.0 - alpha, 1.0, -std::pow(*tau, 2.0 - alpha));
 }
 
+std::string calibration_range_message(double restitution) {
+  return fmt::format(
+      "a calibrated fractional law reaches restitutions from {} to 1 (alpha from 0.4009 down to 0; at lower "
+      "restitutions contacts come close to never ending), got {}: give a restitution in that range, or alpha "
+      "and the law's parameters yourself",
+      kMinCalibratedRestitution, restitution);
+}
+
 FractionalParameters calibrate_fractional(double e, double tc, double m_eff) {
-  if (!(e > 0.0 && e <= 1.0)) throw std::invalid_argument("the restitution must be in (0, 1]");
+  if (!(e >= kMinCalibratedRestitution && e <= 1.0)) throw std::invalid_argument(calibration_range_message(e));
   if (!(tc > 0.0 && std::isfinite(tc))) throw std::invalid_argument("the contact time must be positive");
   if (!(m_eff > 0.0 && std::isfinite(m_eff))) throw std::invalid_argument("the mass must be positive");
   // e(a) falls from 1 at a = 0 to 0 where the zero disappears: bisect on a
@@ -51,7 +60,9 @@ FractionalParameters calibrate_fractional(double e, double tc, double m_eff) {
     hi = 0.0;
   }
   const double a = e < 1.0 ? 0.5 * (lo + hi) : 0.0;
-  const double tau = *scaled_contact_time(a);
+  const auto zero = scaled_contact_time(a);
+  if (!zero) throw std::invalid_argument(calibration_range_message(e));  // (not within the range)
+  const double tau = *zero;
   FractionalParameters p;
   p.alpha = a;
   p.K = m_eff * std::pow(tau / tc, 2.0 - a);

@@ -5,6 +5,7 @@
 // x E_{2-a,2}(-x^(2-a)). The restitution depends on a alone; past a ~ 0.4 there is no zero and the
 // contact never ends (permanent cohesion).
 #include <optional>
+#include <string>
 
 #include "fracdem/model.hpp"
 
@@ -24,8 +25,16 @@ struct FractionalParameters {
   std::optional<double> contact_time;  // s; nullopt when it never ends
 };
 
-/// a and K giving restitution e in (0, 1] and contact time tc > 0 for effective mass m_eff.
-/// Throws std::invalid_argument outside those ranges.
+/// The smallest restitution a calibration reaches. e(a) falls to 0 at a_c = 0.40088..., where the
+/// overlap's first zero becomes a double root and the contact stops ending; below e ~ 1e-4 the
+/// bisection on a meets that root within double precision and cannot tell a contact that ends
+/// from one that does not. At 1e-3 the restitution the calibrated law gives is the target to 3e-11.
+inline constexpr double kMinCalibratedRestitution = 1e-3;
+/// What to say of a restitution outside [kMinCalibratedRestitution, 1].
+std::string calibration_range_message(double restitution);
+
+/// a and K giving restitution e in [kMinCalibratedRestitution, 1] and contact time tc > 0 for
+/// effective mass m_eff. Throws std::invalid_argument outside those ranges.
 FractionalParameters calibrate_fractional(double restitution, double contact_time, double m_eff);
 /// The restitution and contact time that (a, k, c) give for m_eff.
 FractionalParameters predict_fractional(double alpha, double stiffness, double damping, double m_eff);

@@ -10,8 +10,7 @@
 #include "core/nearest.hpp"
 #include "fmt/core.h"
 #include "fractional/caputo.hpp"
-#include "model/build.hpp"
-#include "model/calibrate.hpp"
+#include "model/checker.hpp"
 #include "neighbor/list.hpp"
 
 namespace fracdem::model {
@@ -26,156 +25,17 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-struct Checker {
-  Built& out;
-  void bad(std::string where, std::string what) { out.problems.push_back({std::move(where), std::move(what)}); }
-  void warn(std::string where, std::string what) { out.warnings.push_back({std::move(where), std::move(what)}); }
-
-  // components beyond the dimension must be zero
-  void check_vec(const std::string& where, const Vec3& v, int dim, const char* what) {
-    if (!finite(v)) bad(where, fmt::format("{} must be finite", what));
-    for (int k = dim; k < 3; ++k)
-      if (v[k] != 0.0)
-        bad(where, fmt::format("{} has a component beyond dimension {} (give {} numbers)", what, dim, dim));
-  }
-
-  // the friction keys of a law
-  void friction(const std::string& where, const LawSpec& ls, Interaction& in) {
-    const auto nonneg = [&](const std::optional<double>& v, const char* key, const char* unit) {
-      if (v && !(*v >= 0.0 && std::isfinite(*v)))
-        bad(where + "." + key, fmt::format("{} must be zero or positive{}, got {}", key, unit, *v));
-      return v && *v >= 0.0 && std::isfinite(*v) ? *v : 0.0;
-    };
-    in.friction = nonneg(ls.friction, "friction", "");
-    in.rolling_friction = nonneg(ls.rolling_friction, "rolling_friction", "");
-    in.tangential_damping = nonneg(ls.tangential_damping, "tangential_damping", " (N s/m)");
-    if (ls.tangential_stiffness) {
-      in.tangential_stiffness = *ls.tangential_stiffness;
-      if (!(in.tangential_stiffness > 0.0 && std::isfinite(in.tangential_stiffness)))
-        bad(where + ".tangential_stiffness",
-            fmt::format("tangential_stiffness must be positive ({}), got {}",
-                        in.kind == laws::Kind::Hertz ? "N/m^1.5" : "N/m", in.tangential_stiffness));
-    }
-    if (in.friction == 0.0) {
-      // a spring or a dashpot with nothing to limit them would be a glue, not friction
-      if (ls.tangential_stiffness && *ls.tangential_stiffness > 0.0)
-        warn(where + ".tangential_stiffness", "friction is 0 here: the tangential spring does nothing");
-      if (ls.tangential_damping && *ls.tangential_damping > 0.0)
-        warn(where + ".tangential_damping", "friction is 0 here: the tangential dashpot does nothing");
-    }
-  }
-
-  // a LawSpec resolved against the default, into an Interaction
-  Interaction law(const std::string& where, const LawSpec& ls) {
-    Interaction in;
-    if (!ls.kind) {
-      bad(where + ".law", "no contact law given (fractional, spring-dashpot, hertz or walton-braun)");
-      return in;
-    }
-    in.kind = *ls.kind;
-    in.no_tension = ls.no_tension.value_or(false);
-    const bool direct = ls.stiffness || ls.damping || ls.unloading_stiffness;
-    const bool by_time = ls.contact_time || ls.restitution;
-    if (direct && by_time) {
-      bad(where, "give either stiffness and damping, or contact_time and restitution, not both");
-      return in;
-    }
-    if (by_time) {
-      in.by_contact_time = true;
-      if (!ls.contact_time || !ls.restitution) {
-        bad(where, "contact_time and restitution go together: give both");
-      } else {
-        in.contact_time = *ls.contact_time;
-        in.restitution = *ls.restitution;
-        if (!(in.contact_time > 0.0 && std::isfinite(in.contact_time)))
-          bad(where + ".contact_time", fmt::format("contact_time must be positive (s), got {}", in.contact_time));
-        if (!(in.restitution > 0.0 && in.restitution <= 1.0))
-          bad(where + ".restitution", fmt::format("restitution must be in (0, 1], got {}", in.restitution));
-      }
-      if (in.kind == laws::Kind::Hertz)
-        bad(where, "the hertz law takes stiffness (N/m^1.5) and damping (N s/m^1.5), not contact_time/restitution");
-    } else {
-      in.stiffness = ls.stiffness.value_or(0.0);
-      in.damping = ls.damping.value_or(0.0);
-      in.unloading_stiffness = ls.unloading_stiffness.value_or(0.0);
-      if (!ls.stiffness)
-        bad(where + ".stiffness", "no stiffness given (or give contact_time and restitution instead)");
-      else if (!(in.stiffness > 0.0 && std::isfinite(in.stiffness)))
-        bad(where + ".stiffness", fmt::format("stiffness must be positive, got {}", in.stiffness));
-      if (in.kind == laws::Kind::WaltonBraun) {
-        if (!ls.unloading_stiffness)
-          bad(where + ".unloading_stiffness", "walton-braun needs unloading_stiffness (k2 >= stiffness)");
-        else if (!(in.unloading_stiffness >= in.stiffness && std::isfinite(in.unloading_stiffness)))
-          bad(where + ".unloading_stiffness", fmt::format("unloading_stiffness must be at least stiffness ({}), got {}",
-                                                          in.stiffness, in.unloading_stiffness));
-      } else if (!ls.damping) {
-        bad(where + ".damping", "no damping given (or give contact_time and restitution instead)");
-      } else if (!(in.damping >= 0.0 && std::isfinite(in.damping))) {
-        bad(where + ".damping", fmt::format("damping must be zero or positive, got {}", in.damping));
-      }
-    }
-    if (in.kind == laws::Kind::Fractional) {
-      in.alpha = ls.alpha.value_or(std::numeric_limits<double>::quiet_NaN());
-      const bool timed = in.by_contact_time && ls.contact_time && ls.restitution && in.contact_time > 0.0 &&
-                         std::isfinite(in.contact_time) && in.restitution > 0.0 && in.restitution <= 1.0;
-      if (!ls.alpha && timed) {
-        // the restitution picks a (it depends on a alone), the contact time K
-        in.calibrated = true;
-        in.alpha = calibrate_fractional(in.restitution, in.contact_time, 1.0).alpha;
-      } else if (!ls.alpha) {
-        bad(where + ".alpha", in.by_contact_time ? "the fractional law needs alpha in [0, 1] (or contact_time and "
-                                                   "restitution alone, from which alpha and K are calibrated)"
-                                                 : "the fractional law needs alpha in [0, 1]");
-      } else if (!(in.alpha >= 0.0 && in.alpha <= 1.0)) {
-        bad(where + ".alpha", fmt::format("alpha must be in [0, 1], got {}", in.alpha));
-      } else if (in.alpha > 0.0 &&
-                 (in.by_contact_time ? ls.restitution && *ls.restitution == 1.0 : ls.damping && *ls.damping == 0.0)) {
-        bad(where,
-            "with alpha > 0 the damping must be positive: K = c^alpha k^(1-alpha) would be 0"
-            " (a restitution of 1 gives c = 0)");
-      }
-      const double tol = ls.history_tolerance.value_or(1e-9);
-      if (!(tol >= 1e-13 && tol <= 1e-3))
-        bad(where + ".history_tolerance", fmt::format("history_tolerance must be in [1e-13, 1e-3], got {}", tol));
-    } else {
-      if (ls.alpha)
-        bad(where + ".alpha", fmt::format("alpha applies to the fractional law only, not {}", laws::name(in.kind)));
-      if (ls.history)
-        bad(where + ".history", fmt::format("history applies to the fractional law only, not {}", laws::name(in.kind)));
-    }
-    friction(where, ls, in);
-    return in;
-  }
-};
-
-// The event-driven integrator's hard spheres: what of the model they can keep (each interaction's
-// restitution, and its contact time as the TC rule's), and what they cannot.
-void hard_spheres(Checker& ck, const Spec& spec, const Model& m, Particles& ps) {
-  bool friction = false;
-  for (std::size_t k = 0; k < m.interactions.size(); ++k) {
-    const Interaction& in = m.interactions[k];
-    friction = friction || in.has_friction();
-    const std::string where = k == 0 ? "contact" : fmt::format("interactions[{}]", k - 1);
-    if (!in.by_contact_time)
-      ck.bad(where,
-             "the event-driven integrator takes each interaction's restitution (the collisions') and "
-             "contact_time (the TC rule's: a collision within it of the particle's last one is elastic): give "
-             "both, not stiffness and damping");
-    if (in.has_friction())
-      ck.bad(where, "the event-driven integrator's collisions are frictionless: remove friction and rolling_friction");
-  }
-  if (m.rotation && !friction)  // (rotation that friction asks for is named with the friction)
-    ck.bad("particles", "the event-driven integrator's particles do not rotate: remove angular_velocity and inertia");
-  for (std::size_t w = 0; w < m.walls.size(); ++w)
-    if (m.walls[w].amplitude > 0.0 && m.walls[w].omega > 0.0)
-      ck.bad(fmt::format("walls[{}].vibration", w),
-             "the event-driven integrator's walls stand still: remove vibration");
-  if (!spec.body_forces.empty())
-    ck.bad("body_forces", "the event-driven integrator takes gravity only: remove body_forces");
-  ps.hard = true;
-  ps.collided.assign(ps.size(), -std::numeric_limits<double>::infinity());
+// where the smallest radius was given (the explicit particles, then the inserters)
+std::string smallest_radius_path(const Spec& spec) {
+  std::string where = "particles";
+  double r = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < spec.particles.size(); ++i)
+    if (spec.particles[i].radius > 0.0 && spec.particles[i].radius < r)
+      r = spec.particles[i].radius, where = fmt::format("particles[{}].radius", i);
+  for (std::size_t k = 0; k < spec.inserts.size(); ++k)
+    if (spec.inserts[k].radius_min > 0.0 && spec.inserts[k].radius_min < r)
+      r = spec.inserts[k].radius_min, where = fmt::format("insert[{}].particle.radius", k);
+  return where;
 }
 
 }  // namespace
@@ -262,6 +122,9 @@ Built build(const Spec& spec) {
       ck.bad(where + ".angular_velocity", "in 1-D particles do not rotate");
     if (p.inertia && !(*p.inertia > 0.0 && std::isfinite(*p.inertia)))
       ck.bad(where + ".inertia", fmt::format("particle {}: inertia must be positive (kg m^2), got {}", i, *p.inertia));
+    if (p.mass || (mi >= 0 && density[mi] > 0.0))
+      check_mass(ck, where, fmt::format("particle {}", i), p.radius, mass, p.mass ? 0.0 : density[mi], p.velocity,
+                 spec.gravity);
     ps.push_back(p.position, p.velocity, p.radius, mass > 0.0 ? mass : 1.0, std::max(mi, 0),
                  static_cast<std::int64_t>(i));
     ps.mass.back() = mass;
@@ -297,6 +160,10 @@ Built build(const Spec& spec) {
     }
     ck.check_vec(where + ".velocity", is.velocity, dim, "velocity");
     in.velocity = is.velocity;
+    for (const double r : {is.radius_min, is.radius_max})  // the lightest and the heaviest
+      if (in.mass > 0.0 || in.density > 0.0)
+        check_mass(ck, where + ".particle", fmt::format("{}'s particles", where), r,
+                   in.mass > 0.0 ? in.mass : sphere_mass(r, in.density), in.density, is.velocity, spec.gravity);
     if (!(is.rate > 0.0 && std::isfinite(is.rate)))
       ck.bad(where + ".rate", fmt::format("rate must be positive (particles per second), got {}", is.rate));
     if (is.count < 1 || is.count > 1'000'000'000)
@@ -379,7 +246,7 @@ Built build(const Spec& spec) {
   }
 
   // interactions: the default law everywhere, then the overrides
-  const Interaction base = ck.law("contact", spec.contact);
+  const Interaction base = check_law(ck, spec, "contact", spec.contact, spec.contact);
   m.interactions.push_back(base);
   m.pair_law.assign(nm * nm, 0);
   m.wall_law.assign(nm * nw, 0);
@@ -410,7 +277,7 @@ Built build(const Spec& spec) {
     }
     const LawSpec merged = is.law.merged_over(spec.contact);
     const auto idx = static_cast<std::int32_t>(m.interactions.size());
-    m.interactions.push_back(ck.law(where, merged));
+    m.interactions.push_back(check_law(ck, spec, where, merged, is.law));
     specs.push_back(merged);
     if (wa || wb) {
       const std::int32_t mat = wa ? ib : ia, wall = wa ? ia : ib;
@@ -428,11 +295,18 @@ Built build(const Spec& spec) {
     if (in.radius_min > 0.0) rmin = std::min(rmin, in.radius_min), rmax = std::max(rmax, in.radius_max);
   if (!std::isfinite(rmin)) rmin = 1.0;  // no valid radius: reported already
   m.eps = spec.event_tolerance.value_or(1e-9 * rmin);
-  if (!(m.eps > 0.0 && std::isfinite(m.eps)))
+  if (spec.event_tolerance && !(m.eps > 0.0 && std::isfinite(m.eps)))
     ck.bad("event_tolerance", fmt::format("the event tolerance must be positive (m), got {}", m.eps));
+  else if (!usable(m.eps))
+    ck.bad(smallest_radius_path(spec),
+           fmt::format("a radius of {} m is too small for double precision: contacts are located to a billionth of "
+                       "the smallest radius ({} m here); radii from 1e-290 m work",
+                       rmin, m.eps));
   m.skin = spec.skin.value_or(0.2 * rmax);
-  if (!(m.skin >= 0.0 && std::isfinite(m.skin)))
-    ck.bad("neighbor.skin", fmt::format("the skin must be zero or positive (m), got {}", m.skin));
+  if (spec.skin && !(m.skin > 0.0 && std::isfinite(m.skin)))
+    ck.bad("neighbor.skin", fmt::format("the skin must be positive (m; a particle moves at most half of it in one "
+                                        "step), got {}",
+                                        m.skin));
   if (spec.domain) {
     const auto& d = *spec.domain;
     m.domain.bounded = true;
@@ -458,6 +332,7 @@ Built build(const Spec& spec) {
     }
   }
   if (!out.problems.empty()) return out;
+  const std::size_t before_geometry = out.problems.size();
   // periodic axes: a position outside the box means its image inside
   const neighbor::Box box = neighbor::Box::of(m);
   for (auto& x : ps.x) x = box.wrap(x);
@@ -505,49 +380,17 @@ Built build(const Spec& spec) {
     }
   if (overlaps > kNamed)
     ck.bad("particles", fmt::format("{} more overlapping pairs at the start ({} in all)", overlaps - kNamed, overlaps));
-  if (!out.problems.empty()) return out;
+  // (a scenario with overlaps or particles out of place still has its step judged: one pass)
+  if (out.problems.size() > before_geometry) return out;
 
-  // the step against the shortest contact time the laws imply
-  std::vector<double> mat_min_mass(nm, std::numeric_limits<double>::infinity());
-  double vmax = 0.0;
-  for (std::size_t i = 0; i < np; ++i) {
-    mat_min_mass[ps.material[i]] = std::min(mat_min_mass[ps.material[i]], ps.mass[i]);
-    vmax = std::max(vmax, norm(ps.v[i]));
-  }
-  for (const auto& in : m.inserters) {
-    const double mass = in.mass > 0.0 ? in.mass : sphere_mass(in.radius_min, in.density);
-    mat_min_mass[in.material] = std::min(mat_min_mass[in.material], mass);
-    vmax = std::max(vmax, norm(in.velocity));
-  }
-  double extent = 0.0;
-  if (m.domain.bounded) extent = norm(m.domain.length());
-  const double speed = std::max({2.0 * vmax + std::sqrt(2.0 * norm(m.gravity) * extent), 1e-3});
-  const auto judge = [&](std::int32_t law, double m_eff, const std::string& between) {
-    const double tc = m.interactions[law].implied_contact_time(m_eff, speed);
-    const std::string where = law == 0 ? "contact" : fmt::format("interactions[{}]", law - 1);
-    if (m.dt > tc / 10.0)
-      ck.bad("time.step",
-             fmt::format("the step {} s is above a tenth of the shortest contact time the {} law implies ({} s "
-                         "for {}); use {} s or less",
-                         m.dt, where, tc, between, tc / 50.0));
-    else if (m.dt > tc / 50.0)
-      ck.warn("time.step",
-              fmt::format("the step {} s is above a fiftieth of the contact time {} s ({}); accuracy suffers", m.dt, tc,
-                          between));
-  };
-  // (hard spheres collide in no time: their step is only how often frames are written and partner lists renewed)
-  for (std::size_t a = 0; a < nm && m.integrator != IntegratorKind::EventDriven; ++a) {
-    if (!std::isfinite(mat_min_mass[a])) continue;
-    for (std::size_t b = a; b < nm; ++b) {
-      if (!std::isfinite(mat_min_mass[b]) || (a == b && np < 2 && m.inserters.empty())) continue;
-      const double ma = mat_min_mass[a], mb = mat_min_mass[b];
-      judge(m.pair_law[a * nm + b], ma * mb / (ma + mb),
-            fmt::format("{}-{} contacts", m.material_names[a], m.material_names[b]));
-    }
-    for (std::size_t w = 0; w < nw; ++w)
-      judge(m.wall_law[a * nw + w], mat_min_mass[a],
-            fmt::format("{} on wall '{}'", m.material_names[a], m.walls[w].name));
-  }
+  // the laws' coefficients and the step, for the lightest and smallest particles of each material
+  Present present(nm);
+  for (std::size_t i = 0; i < np; ++i) present.add(ps.material[i], ps.mass[i], ps.radius[i], 1);
+  for (const auto& in : m.inserters)
+    present.add(in.material, in.mass > 0.0 ? in.mass : sphere_mass(in.radius_min, in.density), in.radius_min, in.count);
+  for (auto& in : m.interactions) in.resolve();  // (the coefficients per unit mass, once)
+  check_coefficients(ck, m, present);
+  if (out.problems.size() == before_geometry) check_step(ck, m, ps, present);
   if (!out.problems.empty()) return out;
 
   // the fractional operators, one per interaction (their kernels depend on a and the step)
@@ -559,7 +402,6 @@ Built build(const Spec& spec) {
     in.caputo = std::make_shared<const fractional::Caputo>(in.alpha, ls.history.value_or(fractional::Scheme::Fast), fo);
   }
   for (auto& in : m.interactions) {
-    in.resolve();
     m.contact_state_size = std::max(m.contact_state_size, laws::state_size(in.kind));
     m.rotation = m.rotation || in.has_friction();
     const bool dashpot = in.kind == laws::Kind::SpringDashpot || in.kind == laws::Kind::Hertz;
@@ -579,11 +421,26 @@ Built build(const Spec& spec) {
     for (std::size_t i = 0; i < np; ++i) {
       const auto& p = spec.particles[i];
       ps.w[i] = p.angular_velocity;
-      ps.inv_inertia[i] = 1.0 / (p.inertia ? *p.inertia : solid_inertia(dim, ps.mass[i], ps.radius[i]));
+      const double inertia = p.inertia ? *p.inertia : solid_inertia(dim, ps.mass[i], ps.radius[i]);
+      ps.inv_inertia[i] = 1.0 / inertia;
+      if (!usable(inertia))
+        ck.bad(fmt::format("particles[{}].{}", i, p.inertia ? "inertia" : "radius"),
+               fmt::format("particle {}: a moment of inertia of {:.4g} kg m^2{} is beyond what double precision "
+                           "computes with (the particles rotate: kg and m of ordinary scales)",
+                           i, inertia, p.inertia ? "" : fmt::format(" (2/5 m r^2, r = {} m)", ps.radius[i])));
+    }
+    for (std::size_t k = 0; k < m.inserters.size(); ++k) {
+      const Inserter& in = m.inserters[k];
+      const double mass = in.mass > 0.0 ? in.mass : sphere_mass(in.radius_min, in.density);
+      if (!usable(solid_inertia(dim, mass, in.radius_min)))
+        ck.bad(fmt::format("insert[{}].particle.radius", k),
+               fmt::format("a moment of inertia of {:.4g} kg m^2 for a radius of {} m is beyond what double precision "
+                           "computes with (the particles rotate)",
+                           solid_inertia(dim, mass, in.radius_min), in.radius_min));
     }
   }
 
-  if (m.integrator == IntegratorKind::EventDriven) hard_spheres(ck, spec, m, ps);
+  if (m.integrator == IntegratorKind::EventDriven) check_hard_spheres(ck, spec, m, ps);
 
   // a checkpoint resumes only with the particles it started from
   core::ByteWriter w;

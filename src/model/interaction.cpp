@@ -38,12 +38,17 @@ LawSpec LawSpec::merged_over(const LawSpec& base) const {
   take(r.tangential_stiffness, tangential_stiffness);
   take(r.tangential_damping, tangential_damping);
   take(r.rolling_friction, rolling_friction);
-  // another law does not inherit the fields of the default law's kind
+  // another law does not inherit the default law's parameters that it does not take
   if (kind && base.kind && *kind != *base.kind) {
-    if (!alpha) r.alpha.reset();
-    if (!history) r.history.reset();
-    if (!history_tolerance) r.history_tolerance.reset();
-    if (!unloading_stiffness) r.unloading_stiffness.reset();
+    const unsigned takes = laws::params(*kind);
+    const auto drop = [&](auto& field, const auto& own, unsigned param) {
+      if (!own && !(takes & param)) field.reset();
+    };
+    drop(r.alpha, alpha, laws::kAlpha), drop(r.stiffness, stiffness, laws::kStiffness);
+    drop(r.damping, damping, laws::kDamping),
+        drop(r.unloading_stiffness, unloading_stiffness, laws::kUnloadingStiffness);
+    drop(r.contact_time, contact_time, laws::kContactTime), drop(r.restitution, restitution, laws::kRestitution);
+    drop(r.history, history, laws::kHistory), drop(r.history_tolerance, history_tolerance, laws::kHistoryTolerance);
   }
   // giving (k, c) in an override replaces an inherited (t_c, e), and the other way round
   if (stiffness || damping) {
@@ -115,22 +120,21 @@ double Interaction::implied_contact_time(double m_eff, double speed) const {
   return 0.0;
 }
 
-std::array<double, 2> Interaction::friction_stiffness(double m_eff, double r_eff) const {
-  // the normal stiffness k_n the defaults scale with (Hertz: the coefficient of sqrt(delta) in
-  // dP/d(delta) = 3/2 k sqrt(delta))
-  double kn = 0.0;
+double Interaction::normal_stiffness(double m_eff) const {
   switch (kind) {
     case laws::Kind::Fractional:
-      kn = by_contact_time ? stiffness_from(m_eff, contact_time, restitution) : stiffness;
-      break;
+      return by_contact_time ? stiffness_from(m_eff, contact_time, restitution) : stiffness;
     case laws::Kind::SpringDashpot:
     case laws::Kind::WaltonBraun:
-      kn = coefficients(m_eff)[0];
-      break;
+      return coefficients(m_eff)[0];
     case laws::Kind::Hertz:
-      kn = 1.5 * stiffness;
-      break;
+      return 1.5 * stiffness;  // dP/d(delta) = 3/2 k sqrt(delta)
   }
+  return 0.0;
+}
+
+std::array<double, 2> Interaction::friction_stiffness(double m_eff, double r_eff) const {
+  const double kn = normal_stiffness(m_eff);
   // Mindlin: k_t / k_n = 4 G* / E* = 2 (1 - nu) / (2 - nu), nu = 0.3
   const double ratio = kind == laws::Kind::Hertz ? 2.0 * 0.7 / 1.7 : 2.0 / 7.0;
   const double kt = tangential_stiffness > 0.0 ? tangential_stiffness : ratio * kn;

@@ -1,0 +1,238 @@
+// What the numbers of a scenario imply, checked before anything runs (model/checker.hpp): the
+// laws' coefficients for the masses present, the step against every contact spring's time scale,
+// the distance the fastest particle moves in a step, and the event-driven integrator's limits.
+#include <algorithm>
+#include <limits>
+#include <numbers>
+
+#include "model/checker.hpp"
+
+namespace fracdem::model {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A contact between the lightest (and smallest) particles of two materials, or of one material
+// and a wall (b < 0: a wall, infinitely heavy and flat).
+struct Pair {
+  std::int32_t law;
+  double m_eff, r_eff, i_eff;  // kg, m, kg m^2
+  double tangential_mass;      // the contact point's effective mass for sliding, kg
+  std::string label;           // "grain-grain contacts", "grain on wall 'floor'"
+};
+
+std::string law_path(std::int32_t law) { return law == 0 ? "contact" : fmt::format("interactions[{}]", law - 1); }
+
+// every pair of materials present (at the start or poured in) and every material-wall pair
+template <class F>
+void each_pair(const Model& m, const Present& present, F&& f) {
+  const std::vector<double>&lightest = present.lightest, &smallest = present.smallest;
+  const std::size_t nm = m.material_names.size(), nw = m.walls.size();
+  const auto inertia = [&](std::size_t a) { return solid_inertia(m.dim, lightest[a], smallest[a]); };
+  for (std::size_t a = 0; a < nm; ++a) {
+    if (!std::isfinite(lightest[a])) continue;
+    const double ma = lightest[a], ra = smallest[a], ia = inertia(a);
+    for (std::size_t b = a; b < nm; ++b) {
+      if (!std::isfinite(lightest[b]) || (a == b && present.count[a] < 2)) continue;
+      const double mb = lightest[b], rb = smallest[b], ib = inertia(b);
+      f(Pair{m.pair_law[a * nm + b], ma * mb / (ma + mb), ra * rb / (ra + rb), ia * ib / (ia + ib),
+             1.0 / (1.0 / ma + 1.0 / mb + ra * ra / ia + rb * rb / ib),
+             fmt::format("{}-{} contacts", m.material_names[a], m.material_names[b])});
+    }
+    for (std::size_t w = 0; w < nw; ++w)
+      f(Pair{m.wall_law[a * nw + w], ma, ra, ia, 1.0 / (1.0 / ma + ra * ra / ia),
+             fmt::format("{} on wall '{}'", m.material_names[a], m.walls[w].name)});
+  }
+}
+
+// the key that sets a law's coefficients
+std::string coefficient_key(const Interaction& in) { return in.by_contact_time ? "contact_time" : "stiffness"; }
+
+// How far the fastest particles move in one step (said at the step, which the integrator gives
+// its meaning): more than their radius, they could pass through
+// a particle without touching it; more than half the neighbour list's skin, contacts could be
+// missed (the run would stop at its first step); more than a tenth of the radius, a contact's
+// begin is located in a step that covers much of its approach.
+void check_travel(Checker& ck, const Model& m, const Particles& ps) {
+  struct Mover {
+    std::string where, who;
+    double radius, speed;
+  };
+  std::vector<Mover> movers;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    movers.push_back({"time.step", fmt::format("particle {}", i), ps.radius[i], norm(ps.v[i])});
+  for (std::size_t k = 0; k < m.inserters.size(); ++k)
+    movers.push_back({"time.step", fmt::format("insert[{}]'s particles", k), m.inserters[k].radius_min,
+                      norm(m.inserters[k].velocity)});
+  constexpr std::size_t kNamed = 10;
+  std::size_t refused = 0, warned = 0;
+  for (const Mover& v : movers) {
+    const double travel = v.speed * m.dt, limit = std::min(v.radius, 0.5 * m.skin);
+    if (travel > limit) {
+      if (++refused <= kNamed)
+        ck.bad(
+            v.where,
+            fmt::format(
+                "{} moves {:.4g} m in one step ({:.4g} m/s for {:.4g} s), more than {} ({:.4g} m): {}; "
+                "a step of at most {:.2g} s{}",
+                v.who, travel, v.speed, m.dt, limit == v.radius ? "its radius" : "half the neighbour skin", limit,
+                limit == v.radius ? "it could pass through a particle without touching it" : "contacts could be missed",
+                round_down(limit / v.speed), limit == v.radius ? "" : ", or a larger neighbor.skin"));
+    } else if (travel > 0.1 * v.radius && ++warned <= kNamed) {
+      ck.warn(v.where, fmt::format("{} moves {:.4g} m in one step, more than a tenth of its radius {:.4g} m: "
+                                   "contacts begin late in their approach ({:.2g} s or less is recommended)",
+                                   v.who, travel, v.radius, round_down(0.1 * v.radius / v.speed)));
+    }
+  }
+  if (refused > kNamed)
+    ck.bad("time.step",
+           fmt::format("{} more particles move too far in one step ({} in all)", refused - kNamed, refused));
+  if (warned > kNamed)
+    ck.warn("time.step",
+            fmt::format("{} more particles move more than a tenth of their radius in one step", warned - kNamed));
+}
+
+}  // namespace
+
+double round_down(double v) {
+  if (!(v > 0.0) || !std::isfinite(v)) return v;
+  const double unit = std::pow(10.0, std::floor(std::log10(v)) - 1.0);
+  return std::floor(v / unit * (1.0 + 1e-12)) * unit;
+}
+
+void check_mass(Checker& ck, const std::string& where, const std::string& who, double radius, double mass,
+                double from_density, const Vec3& velocity, const Vec3& gravity) {
+  if (!(radius > 0.0 && std::isfinite(radius))) return;  // (said already)
+  if (!usable(mass)) {
+    if (from_density > 0.0)
+      ck.bad(where + ".radius", fmt::format("{}: a radius of {} m at the density {} kg/m^3 gives a mass of {:.4g} kg, "
+                                            "beyond what double precision computes with (kg and m of ordinary "
+                                            "scales, or a mass given)",
+                                            who, radius, from_density, mass));
+    else
+      ck.bad(where + ".mass", fmt::format("{}: a mass of {} kg is beyond what double precision computes with (its "
+                                          "inverse is {:.4g}); give the mass in kg at an ordinary scale",
+                                          who, mass, 1.0 / mass));
+    return;
+  }
+  const double kinetic = 0.5 * mass * dot(velocity, velocity), weight = mass * norm(gravity);
+  if (!std::isfinite(kinetic))
+    ck.bad(where + ".velocity",
+           fmt::format("{}: a speed of {:.4g} m/s at {:.4g} kg is a kinetic energy beyond double precision", who,
+                       norm(velocity), mass));
+  if (!std::isfinite(weight))
+    ck.bad(where + ".mass",
+           fmt::format("{}: its weight ({:.4g} kg under gravity) is beyond double precision", who, mass));
+}
+
+void check_coefficients(Checker& ck, const Model& m, const Present& present) {
+  each_pair(m, present, [&](const Pair& p) {
+    const Interaction& in = m.interactions[p.law];
+    const std::string where = law_path(p.law);
+    const auto co = in.coefficients(p.m_eff);
+    const bool second = in.kind == laws::Kind::WaltonBraun ? usable(co[1]) : co[1] >= 0.0 && std::isfinite(co[1]);
+    if (!usable(co[0]) || !second)
+      ck.bad(where + "." + coefficient_key(in),
+             fmt::format("for {} (m_eff {:.4g} kg) the {} law's coefficients come to {:.4g} and {:.4g}, beyond what "
+                         "double precision holds: give parameters and masses of ordinary scales",
+                         p.label, p.m_eff, laws::name(in.kind), co[0], co[1]));
+    if (!in.has_friction()) return;
+    const auto fs = in.friction_stiffness(p.m_eff, p.r_eff);
+    if (in.friction > 0.0 && !usable(fs[0]))
+      ck.bad(where + (in.tangential_stiffness > 0.0 ? ".tangential_stiffness" : ".friction"),
+             fmt::format("for {} the tangential stiffness comes to {:.4g}, beyond what double precision holds", p.label,
+                         fs[0]));
+    if (in.rolling_friction > 0.0 && !usable(fs[1]))
+      ck.bad(where + ".rolling_friction",
+             fmt::format("for {} rolling_friction {} gives a rolling stiffness of {:.4g} N m/rad (2.25 k mu_r^2 "
+                         "R_eff^2, R_eff = {:.4g} m), beyond what double precision holds",
+                         p.label, in.rolling_friction, fs[1], p.r_eff));
+  });
+}
+
+void check_step(Checker& ck, const Model& m, const Particles& ps, const Present& present) {
+  // the impact speed Hertz's contact time depends on: twice the fastest particle, plus a fall
+  // across the domain
+  double vmax = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) vmax = std::max(vmax, norm(ps.v[i]));
+  for (const auto& in : m.inserters) vmax = std::max(vmax, norm(in.velocity));
+  const double extent = m.domain.bounded ? norm(m.domain.length()) : 0.0;
+  const double speed = std::max(2.0 * vmax + std::sqrt(2.0 * norm(m.gravity) * extent), 1e-3);
+  // hard spheres collide in no time: their step is only how often frames are written and partner
+  // lists renewed
+  if (m.integrator != IntegratorKind::EventDriven) {
+    each_pair(m, present, [&](const Pair& p) {
+      const Interaction& in = m.interactions[p.law];
+      const std::string where = law_path(p.law);
+      // the normal spring's time, and the tangential and rolling springs' half periods: with the
+      // default tangential stiffness the sliding one is the normal one's (2/7 k on 2/7 m_eff)
+      const double tn = in.implied_contact_time(p.m_eff, speed);
+      struct Scale {
+        double t;
+        std::string what, key;
+      };
+      std::vector<Scale> scales{{tn, "shortest contact time", where + "." + coefficient_key(in)}};
+      if (in.has_friction() && std::isfinite(tn) && tn > 0.0) {
+        // tn ~ pi sqrt(m_eff / k_n): the other springs' times scale from it with their stiffness and
+        // their inertia (the contact point's sliding mass, the pair's rotational inertia)
+        const double kn = in.normal_stiffness(p.m_eff);
+        const auto fs = in.friction_stiffness(p.m_eff, p.r_eff);
+        if (in.friction > 0.0)
+          scales.push_back({tn * std::sqrt(p.tangential_mass / p.m_eff * kn / fs[0]), "tangential spring's time",
+                            where + (in.tangential_stiffness > 0.0 ? ".tangential_stiffness" : ".friction")});
+        if (in.rolling_friction > 0.0)
+          scales.push_back(
+              {tn * std::sqrt(p.i_eff / p.m_eff * kn / fs[1]), "rolling spring's time", where + ".rolling_friction"});
+      }
+      for (const Scale& s : scales) {
+        if (!(s.t > 0.0 && std::isfinite(s.t))) {
+          ck.bad(s.key, fmt::format("the {} law's {} for {} comes to {:.4g} s: give parameters and masses of "
+                                    "ordinary scales",
+                                    where, s.what, p.label, s.t));
+        } else if (m.dt > s.t / 10.0) {
+          ck.bad("time.step",
+                 fmt::format("the step {:.4g} s is above a tenth of the {} the {} law implies ({:.4g} s "
+                             "for {}): a step of at most {:.2g} s is needed, {:.2g} s or less is "
+                             "recommended",
+                             m.dt, s.what, where, s.t, p.label, round_down(s.t / 10.0), round_down(s.t / 50.0)));
+        } else if (m.dt > s.t / 50.0) {
+          ck.warn("time.step", fmt::format("the step {:.4g} s is above a fiftieth of the {} {:.4g} s ({}); accuracy "
+                                           "suffers ({:.2g} s or less is recommended)",
+                                           m.dt, s.what, s.t, p.label, round_down(s.t / 50.0)));
+        }
+      }
+    });
+    check_travel(ck, m, ps);
+  }
+}
+
+// what of the model hard spheres keep: each interaction's restitution, and its contact time as
+// the TC rule's
+void check_hard_spheres(Checker& ck, const Spec& spec, const Model& m, Particles& ps) {
+  bool friction = false;
+  for (std::size_t k = 0; k < m.interactions.size(); ++k) {
+    const Interaction& in = m.interactions[k];
+    friction = friction || in.has_friction();
+    const std::string where = k == 0 ? "contact" : fmt::format("interactions[{}]", k - 1);
+    if (!in.by_contact_time)
+      ck.bad(where,
+             "the event-driven integrator takes each interaction's restitution (the collisions') and "
+             "contact_time (the TC rule's: a collision within it of the particle's last one is elastic): give "
+             "both, not stiffness and damping");
+    if (in.has_friction())
+      ck.bad(where, "the event-driven integrator's collisions are frictionless: remove friction and rolling_friction");
+  }
+  if (m.rotation && !friction)  // (rotation that friction asks for is named with the friction)
+    ck.bad("particles", "the event-driven integrator's particles do not rotate: remove angular_velocity and inertia");
+  for (std::size_t w = 0; w < m.walls.size(); ++w)
+    if (m.walls[w].amplitude > 0.0 && m.walls[w].omega > 0.0)
+      ck.bad(fmt::format("walls[{}].vibration", w),
+             "the event-driven integrator's walls stand still: remove vibration");
+  if (!spec.body_forces.empty())
+    ck.bad("body_forces", "the event-driven integrator takes gravity only: remove body_forces");
+  ps.hard = true;
+  ps.collided.assign(ps.size(), -std::numeric_limits<double>::infinity());
+}
+
+}  // namespace fracdem::model

@@ -1,0 +1,71 @@
+#pragma once
+// The checks compile() makes of a Spec (model/build.hpp), grouped by what they check: each
+// problem is collected with the field the user wrote it in ("contact.alpha",
+// "particles[3].radius"), so that the scenario reader can point at the line.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "fmt/format.h"
+#include "model/build.hpp"
+
+namespace fracdem::model {
+
+inline bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+/// A positive number that double precision holds with its full precision, as does its inverse:
+/// what a mass, an inertia or a stiffness must be for the engine to divide by it.
+inline bool usable(double v) { return std::isnormal(v) && v > 0.0 && std::isnormal(1.0 / v); }
+/// v rounded down to two significant digits (a bound printed for the user to copy stays a bound).
+double round_down(double v);
+
+struct Checker {
+  Built& out;
+  void bad(std::string where, std::string what) { out.problems.push_back({std::move(where), std::move(what)}); }
+  void warn(std::string where, std::string what) { out.warnings.push_back({std::move(where), std::move(what)}); }
+
+  // finite, and components beyond the dimension zero
+  void check_vec(const std::string& where, const Vec3& v, int dim, const char* what) {
+    if (!finite(v)) bad(where, fmt::format("{} must be finite", what));
+    for (int k = dim; k < 3; ++k)
+      if (v[k] != 0.0)
+        bad(where, fmt::format("{} has a component beyond dimension {} (give {} numbers)", what, dim, dim));
+  }
+};
+
+/// The law at `where` ("contact", "interactions[2]"): `merged` is the law with the default's
+/// fields filled in, `own` the keys the user wrote there (only those can be refused there).
+Interaction check_law(Checker& ck, const Spec& spec, const std::string& where, const LawSpec& merged,
+                      const LawSpec& own);
+
+/// A particle's (or an inserter's) mass: given (`from_density` 0) or from a density, usable, and
+/// its kinetic energy and weight finite. `who` names it in the message ("particle 3").
+void check_mass(Checker& ck, const std::string& where, const std::string& who, double radius, double mass,
+                double from_density, const Vec3& velocity, const Vec3& gravity);
+
+/// The particles a scenario has, at the start or poured in, per material: the smallest mass and
+/// radius (infinite where there are none), and how many there can be.
+struct Present {
+  std::vector<double> lightest, smallest;
+  std::vector<std::int64_t> count;
+  explicit Present(std::size_t materials)
+      : lightest(materials, INFINITY), smallest(materials, INFINITY), count(materials, 0) {}
+  void add(std::int32_t material, double mass, double radius, std::int64_t n) {
+    lightest[material] = std::min(lightest[material], mass);
+    smallest[material] = std::min(smallest[material], radius);
+    count[material] += n;
+  }
+};
+
+/// Each interaction's coefficients for the masses and radii present: finite and usable (walls
+/// count as infinitely heavy and flat).
+void check_coefficients(Checker& ck, const Model& m, const Present& present);
+
+/// The step against the shortest time scale of every contact spring (normal, tangential, rolling)
+/// for the lightest particles, and against the distance the fastest particle moves in one step.
+void check_step(Checker& ck, const Model& m, const Particles& ps, const Present& present);
+
+/// The event-driven integrator's hard spheres: what of the model they can keep, and what not.
+void check_hard_spheres(Checker& ck, const Spec& spec, const Model& m, Particles& ps);
+
+}  // namespace fracdem::model
