@@ -59,7 +59,8 @@ struct ProgressPrinter {
     const double fraction = std::clamp((p.time - p.start) / (p.end - p.start), 0.0, 1.0);
     const double rate =
         p.loop_seconds > 0 ? static_cast<double>(p.steps) * static_cast<double>(p.particles) / p.loop_seconds : 0.0;
-    const double eta = fraction > 0 ? p.loop_seconds * (1.0 - fraction) / std::max(fraction - 1e-12, 1e-12) : INFINITY;
+    // the time per particle-step so far, for the particle-steps to come (a pour's grow as it fills)
+    const double eta = p.particle_steps > 0 ? p.loop_seconds * p.particle_steps_to_come / p.particle_steps : INFINITY;
     const bool done = fraction >= 1.0 - 1e-12;
     if (tty) {
       if (!done && now - last < std::chrono::milliseconds(100)) return;
@@ -176,8 +177,16 @@ int cmd_check(const std::string& scenario) {
     fmt::print(stderr, "fracdem: warning: {}\n", fracdem::io::format(d));
   });
   const auto& m = l.compiled.model;
-  fmt::print("{}: ok: {} particles, {} walls, dimension {}, step {} s to {} s ({} steps), {} integrator\n", scenario,
-             l.compiled.state.particles.size(), m.walls.size(), m.dim, m.dt, l.scenario.end_time,
+  const auto plural = [](std::size_t n, const char* what) {
+    return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s");
+  };
+  std::int64_t poured = 0;
+  for (const auto& in : m.inserters) poured += fracdem::io::due_by(m, in, l.scenario.end_time);
+  const std::size_t start = l.compiled.state.particles.size();
+  fmt::print("{}: ok: {}{}, {}, dimension {}, step {} s to {} s ({} steps), {} integrator\n", scenario,
+             plural(start, "particle"),
+             m.inserters.empty() ? "" : fmt::format(" at the start, {} to be inserted", poured),
+             plural(m.walls.size(), "wall"), m.dim, m.dt, l.scenario.end_time,
              static_cast<long long>(std::llround((l.scenario.end_time - m.start_time) / m.dt)),
              m.integrator == fracdem::IntegratorKind::Verlet ? "verlet"
              : m.integrator == fracdem::IntegratorKind::RK4  ? "rk4"

@@ -60,6 +60,10 @@ struct NewParticle {
 /// std::invalid_argument (naming what is wrong) if it overlaps a particle or a wall, lies outside
 /// a bounded domain, or its radius, mass or material are unusable.
 std::int64_t insert_particle(const Model& model, State& state, const NewParticle& p);
+/// Whether the smallest particle of inserter k (Model::inserters) finds a free place in its region
+/// among the State's particles and the walls, in `tries` random places (from the inserter's seed,
+/// apart from the draws of the run): false says the region is full, or behind a wall.
+bool insertion_room(const Model& model, const State& state, std::size_t k, int tries);
 /// Remove particle `id` from the run (its contacts end now). Returns false if it is not in the run.
 bool remove_particle(const Model& model, State& state, std::int64_t id);
 
@@ -69,6 +73,9 @@ struct Diagnostics {
   double contact_work = 0.0;   // J, sum of int P d(delta) over every contact so far
   double external_work = 0.0;  // J, gravity, body forces and moving walls
   double energy_error = 0.0;   // kinetic + contact_work - external_work - initial kinetic, J
+                               // (kinetic energy carried in and out by inserted and removed particles counted)
+  double energy_scale = 0.0;   // J, the sum of the balance's terms' magnitudes: what energy_error is
+                               // small against (0 only where nothing ever moved)
   Vec3 momentum;               // kg m/s
   std::int64_t contacts = 0;   // touching now (released contacts excluded)
   std::int64_t clusters = 0;   // groups of two or more particles joined by contacts

@@ -73,6 +73,11 @@ void commit(const Model& m, State& st, detail::Cache& c);
 [[noreturn]] void fail_overlap(const Model& m, State& st, detail::Cache& c, std::int32_t k, double overlap, double t1);
 /// Roll back and throw UnstableError: particle i has a non-finite position or velocity at t1.
 [[noreturn]] void fail_nonfinite(const Model& m, State& st, detail::Cache& c, std::int32_t i, double t1);
+/// A particle moved more than half the neighbour skin in one step (x1: the step's end, unwrapped):
+/// a pair could have met inside the step unlisted. Names the particle that moved furthest (or the
+/// first non-finite one), rolls the step back, throws UnstableError.
+[[noreturn]] void fail_travel(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x1,
+                              const std::vector<Vec3>& v1, double t1);
 /// The first particle whose x or v is not finite, or -1.
 std::int32_t first_nonfinite(const std::vector<Vec3>& x, const std::vector<Vec3>& v);
 /// Whether every component of x and v is finite (a fixed-block sum: cheap and thread-independent).

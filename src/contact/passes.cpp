@@ -375,6 +375,24 @@ void commit(const Model& m, State& st, detail::Cache& c) {
   throw UnstableError(what);
 }
 
+[[noreturn]] void fail_travel(const Model& m, State& st, detail::Cache& c, const std::vector<Vec3>& x1,
+                              const std::vector<Vec3>& v1, double t1) {
+  if (const auto i = first_nonfinite(x1, v1); i >= 0) fail_nonfinite(m, st, c, i, t1);
+  const Particles& P = st.particles;
+  std::size_t far = 0;
+  double d2 = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Vec3 d = x1[i] - P.x[i];
+    if (dot(d, d) > d2) d2 = dot(d, d), far = i;
+  }
+  const std::string what = fmt::format(
+      "particle {} moves {:.4g} m in the step to t = {} s, more than half the neighbour skin ({:.4g} m): contacts "
+      "could be missed (a smaller time.step, or a larger neighbor.skin)",
+      P.id[far], std::sqrt(d2), t1, 0.5 * m.skin);
+  rollback(st, c);
+  throw UnstableError(what);
+}
+
 std::int32_t first_nonfinite(const std::vector<Vec3>& x, const std::vector<Vec3>& v) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     const Vec3 &a = x[i], &b = v[i];

@@ -74,6 +74,12 @@ std::vector<ParticleSpec> read_particles_csv(std::istream& in, const std::string
   const auto header = split(line, cols);
   std::map<std::string, std::size_t> index;
   for (std::size_t c = 0; c < header.size(); ++c) {
+    if (errors.size() >= kMaxErrors) {
+      errors.push_back({{path, header_row, cols[c]},
+                        fmt::format("more problems follow in the header's {} columns; the first {} are listed",
+                                    header.size(), kMaxErrors)});
+      throw InputError{errors};
+    }
     if (const auto seen = index.find(header[c]); seen != index.end()) {
       errors.push_back({{path, header_row, cols[c]},
                         fmt::format("column '{}' is given twice (columns {} and {}); give each once", header[c],

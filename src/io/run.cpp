@@ -12,6 +12,17 @@
 #include "io/output.hpp"
 
 namespace fracdem::io {
+
+std::int64_t due_by(const Model& m, const Inserter& in, double t) {
+  const double tol = 1e-9 * m.dt, ahead = t + tol - in.start;
+  if (ahead < 0.0) return 0;
+  // a first guess from the rate, then the inserter's own test (due(k) <= t + tol) decides
+  auto n = static_cast<std::int64_t>(std::min(std::floor(ahead * in.rate) + 1.0, static_cast<double>(in.count)));
+  while (n > 0 && in.due(n - 1) > t + tol) --n;
+  while (n < in.count && in.due(n) <= t + tol) ++n;
+  return n;
+}
+
 namespace {
 
 std::string json_string(const std::string& s) {
@@ -29,15 +40,37 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
+// A number for JSON: null where it is not finite (JSON has no nan nor inf), and its name noted.
+struct JsonNumbers {
+  std::vector<std::string> nonfinite;
+  std::string operator()(const char* name, double v, const char* format = "{:.17g}") {
+    if (std::isfinite(v)) return fmt::format(fmt::runtime(format), v);
+    nonfinite.emplace_back(name);
+    return "null";
+  }
+};
+
 void write_summary(const std::string& path, const Scenario& sc, const Model& m, const State& st, const RunResult& r) {
   const Diagnostics d = diagnostics(m, st);
   std::int64_t inserted = 0;
   for (auto k : st.inserted) inserted += k;
+  std::string inserts;
+  for (std::size_t k = 0; k < m.inserters.size(); ++k)
+    inserts += fmt::format("{}{{\"due\": {}, \"placed\": {}}}", k ? ", " : "", due_by(m, m.inserters[k], st.time),
+                           st.inserted[k]);
   const double psps = r.loop_seconds > 0 ? r.particle_steps / r.loop_seconds : 0.0;
   const char* status = r.status == RunStatus::Completed     ? "completed"
                        : r.status == RunStatus::Interrupted ? "interrupted"
                        : r.status == RunStatus::LeftDomain  ? "left_domain"
                                                             : "unstable";
+  JsonNumbers num;
+  const std::string kinetic = num("kinetic_energy", d.kinetic), error = num("energy_balance_error", d.energy_error),
+                    relative = num("energy_balance_error_relative",
+                                   d.energy_scale > 0.0 ? d.energy_error / d.energy_scale : 0.0, "{:.6g}");
+  std::string message = r.message;
+  if (!num.nonfinite.empty())
+    message += fmt::format("{}{} not finite (null here): the run's values overflowed", message.empty() ? "" : "; ",
+                           fmt::join(num.nonfinite, ", "));
   const std::string json = fmt::format(
       "{{\n"
       "  \"name\": {},\n"
@@ -47,6 +80,7 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       "  \"particles\": {},\n"
       "  \"particles_inserted\": {},\n"
       "  \"particles_removed\": {},\n"
+      "  \"inserts\": [{}],\n"
       "  \"dimension\": {},\n"
       "  \"time\": {:.17g},\n"
       "  \"steps\": {},\n"
@@ -56,15 +90,31 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       "  \"contacts_begun\": {},\n"
       "  \"contacts_ended\": {},\n"
       "  \"contacts_open\": {},\n"
-      "  \"kinetic_energy\": {:.17g},\n"
-      "  \"energy_balance_error\": {:.17g},\n"
-      "  \"energy_balance_error_relative\": {:.6g}\n"
+      "  \"kinetic_energy\": {},\n"
+      "  \"energy_balance_error\": {},\n"
+      "  \"energy_balance_error_relative\": {}\n"
       "}}\n",
-      json_string(sc.name), kVersion, status, json_string(r.message), st.particles.size(), inserted,
-      st.particles_removed, m.dim, st.time, st.step, r.steps, r.loop_seconds, psps, st.contacts_begun,
-      st.contacts_ended, st.contacts.size(), d.kinetic, d.energy_error,
-      st.initial_kinetic + st.inserted_kinetic > 0 ? d.energy_error / (st.initial_kinetic + st.inserted_kinetic) : 0.0);
+      json_string(sc.name), kVersion, status, json_string(message), st.particles.size(), inserted, st.particles_removed,
+      inserts, m.dim, st.time, st.step, r.steps, r.loop_seconds, psps, st.contacts_begun, st.contacts_ended,
+      st.contacts.size(), kinetic, error, relative);
   replace_file(path, json);
+}
+
+// The particle-steps still to come to time `end`: the particles in the run now, and those the
+// inserters will add as they fall due (removals cannot be foreseen), over the steps left.
+double work_to_come(const Model& m, const State& st, double end) {
+  const double steps = std::max(0.0, (end - st.time) / m.dt), now = static_cast<double>(st.particles.size());
+  if (m.inserters.empty()) return steps * now;
+  constexpr int kSamples = 32;
+  double sum = 0.0;
+  for (int q = 0; q < kSamples; ++q) {
+    const double t = st.time + (q + 0.5) / kSamples * (end - st.time);
+    double n = now;
+    for (std::size_t k = 0; k < m.inserters.size(); ++k)
+      n += static_cast<double>(std::max<std::int64_t>(0, due_by(m, m.inserters[k], t) - st.inserted[k]));
+    sum += n;
+  }
+  return steps * sum / kSamples;
 }
 
 // contacts touching now (the progress line: no need for the full diagnostics' clusters)
@@ -73,6 +123,37 @@ std::int64_t touching(const State& st) {
   const Contacts& ct = st.contacts;
   for (std::size_t k = 0; k < ct.capacity(); ++k) n += ct.is_live(k) && ct.touching(k);
   return n;
+}
+
+}  // namespace
+
+namespace {
+
+// What an inserter will do, where the scenario tells: particles due after time.end, or a region
+// with no free place at the start (full, or behind a wall), would place fewer than asked.
+void insert_warnings(const Scenario& sc, const Compiled& c, std::vector<Problem>& out) {
+  const Model& m = c.model;
+  const State& st = c.state;
+  for (std::size_t k = 0; k < m.inserters.size(); ++k) {
+    const Inserter& in = m.inserters[k];
+    const std::string where = fmt::format("insert[{}]", k);
+    const std::int64_t due = due_by(m, in, sc.end_time);
+    if (due == 0)
+      out.push_back({where + ".start", fmt::format("{} starts at {} s, after time.end ({} s): it places nothing", where,
+                                                   in.start, sc.end_time)});
+    else if (due < in.count)
+      out.push_back({where + ".count", fmt::format("{} of {}'s {} particles are due by time.end ({} s, at {} per "
+                                                   "second from {} s)",
+                                                   due, where, in.count, sc.end_time, in.rate, in.start)});
+    // a free place for its smallest particle among the particles there at the start
+    const int tries = std::min(10 * in.attempts, 100000);
+    const bool free = insertion_room(m, st, k, tries);
+    if (!free && due > 0)
+      out.push_back({where + ".region", fmt::format("{}'s region has no free place at the start ({} random places "
+                                                    "tried: it is full of particles, or behind a wall); it places "
+                                                    "particles only once room appears",
+                                                    where, tries)});
+  }
 }
 
 }  // namespace
@@ -95,7 +176,16 @@ Loaded load_and_compile(const std::string& path, const std::function<void(const 
     for (const auto& p : l.compiled.problems)
       if (!flagged(p.where)) e.diagnostics.push_back({l.scenario.locate(p.where), p.what});
   }
+  if (e.diagnostics.size() > kMaxProblems) {
+    // a file wrong throughout: the first few say it
+    const std::size_t all = e.diagnostics.size();
+    e.diagnostics.resize(kMaxProblems);
+    e.diagnostics.push_back(
+        {{path, 0, 0},
+         fmt::format("{} more problems ({} in all); the first {} are listed", all - kMaxProblems, all, kMaxProblems)});
+  }
   if (!e.diagnostics.empty()) throw e;
+  insert_warnings(l.scenario, l.compiled, l.compiled.warnings);
   if (warning)
     for (const auto& w : l.compiled.warnings) warning({l.scenario.locate(w.where), w.what});
   return l;
@@ -108,6 +198,8 @@ RunResult run(const RunOptions& opt) {
   const Model& m = l.compiled.model;
   RunResult result;
   result.directory = opt.output_directory.value_or(sc.output.directory);
+  if (result.directory.empty())
+    throw input_error({"-o", 0, 0}, "the output directory is empty: give a directory (out/run1, say)");
   namespace fs = std::filesystem;
   const std::string ck_path = (fs::path(result.directory) / "checkpoint.fdc").string();
 
@@ -189,6 +281,8 @@ RunResult run(const RunOptions& opt) {
         pr.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
         pr.contacts = touching(st);
         pr.particles = st.particles.size();
+        pr.particle_steps = result.particle_steps;
+        pr.particle_steps_to_come = work_to_come(m, st, end);
         opt.progress(pr);
       }
       if (opt.interrupt && opt.interrupt->load()) {
@@ -221,8 +315,16 @@ RunResult run(const RunOptions& opt) {
   if (opt.progress) {
     pr.time = st.time, pr.steps = result.steps, pr.loop_seconds = result.loop_seconds;
     pr.contacts = touching(st);
+    pr.particle_steps = result.particle_steps, pr.particle_steps_to_come = 0.0;
     opt.progress(pr);
   }
+  // inserters that could not place all that was due (summary.json has the figures too)
+  for (std::size_t k = 0; k < m.inserters.size() && opt.warning; ++k)
+    if (const std::int64_t due = due_by(m, m.inserters[k], st.time); st.inserted[k] < due)
+      opt.warning({sc.locate(fmt::format("insert[{}]", k)),
+                   fmt::format("insert[{}] placed {} of the {} particles due by t = {} s: its region had no free "
+                               "place for the rest (a larger region, a lower rate, or more attempts)",
+                               k, st.inserted[k], due, st.time)});
   return result;
 }
 

@@ -18,7 +18,9 @@ struct Progress {
   double loop_seconds = 0.0;                  // wall time in the stepping loop so far
   std::int64_t steps = 0;                     // steps taken in this run
   std::size_t particles = 0;
-  std::int64_t contacts = 0;  // touching now
+  std::int64_t contacts = 0;            // touching now
+  double particle_steps = 0.0;          // particles in the run summed over the steps so far
+  double particle_steps_to_come = 0.0;  // the same to come (particles still to be inserted included)
 };
 
 struct RunOptions {
@@ -42,12 +44,19 @@ struct RunResult {
   double loop_seconds = 0.0;
 };
 
-/// Load and compile a scenario; throws InputError with every problem located in the file.
+/// The most problems listed for one input; a count says how many more there are.
+inline constexpr std::size_t kMaxProblems = 20;
+
 struct Loaded {
   Scenario scenario;
   Compiled compiled;
 };
+/// Load and compile a scenario; throws InputError with every problem located in the file (at most
+/// kMaxProblems of them, then a count of the rest).
 Loaded load_and_compile(const std::string& path, const std::function<void(const Diagnostic&)>& warning = {});
+
+/// How many of an inserter's particles are due by time t (placed, or waiting for room).
+std::int64_t due_by(const Model& m, const Inserter& in, double t);
 
 /// Run it. Throws InputError for bad input (scenario, checkpoint), std::runtime_error for I/O.
 RunResult run(const RunOptions& options);

@@ -5,6 +5,7 @@
 #include "io/scenario_parser.hpp"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -344,7 +345,13 @@ void Parser::parse(const YAML::Node& root) {
   if (const YAML::Node o = root["output"]) {
     note("output", o);
     if (mapping(o, "output", {"directory", "every", "formats", "checkpoint_every"})) {
-      if (o["directory"]) sc.output.directory = text(o["directory"], "output.directory").value_or("out");
+      if (o["directory"]) {
+        sc.output.directory = text(o["directory"], "output.directory").value_or("out");
+        if (sc.output.directory.empty()) {
+          error(o["directory"], "output.directory is empty: give a directory (out/run1, say)", "output.directory");
+          sc.output.directory = "out";
+        }
+      }
       sc.output.every = number(o, "every", "output.every").value_or(0.0);
       sc.output.checkpoint_every = number(o, "checkpoint_every", "output.checkpoint_every").value_or(0.0);
       if (o["every"] && !(sc.output.every > 0.0)) error(o["every"], "output.every must be positive (s between frames)");
@@ -383,6 +390,52 @@ std::optional<std::size_t> invalid_utf8(const std::string& s) {
     i += static_cast<std::size_t>(more) + 1;
   }
   return std::nullopt;
+}
+
+// Events of a YAML document, for counting documents: only where each begins matters.
+struct DocumentStarts : YAML::EventHandler {
+  std::optional<YAML::Mark> first;  // of the current document's first node
+  void node(const YAML::Mark& m) {
+    if (!first) first = m;
+  }
+  void OnDocumentStart(const YAML::Mark&) override { first.reset(); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+};
+
+// The line where a second document begins (its '---', or its first node), or 0 if there is none.
+// (Documents are counted with the parser, never loaded all: some malformed inputs make yaml-cpp
+// report empty documents without end.)
+int second_document(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  if (!parser.HandleNextDocument(starts) || !parser.HandleNextDocument(starts)) return 0;
+  // the separator before the second document's first node, if a line starts with one
+  const int node_line = starts.first && !starts.first->is_null() ? starts.first->line + 1 : 0;
+  int line = 0, separator = 0;
+  bool content = false;
+  for (std::size_t at = 0; at < text.size() && (node_line == 0 || line < node_line);) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string_view l(text.data() + at, end - at);
+    ++line;
+    const bool dashes = l.substr(0, 3) == "---" && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    if (dashes && content && separator == 0) separator = line;
+    const auto first = l.find_first_not_of(" \t\r");
+    if (!dashes && first != std::string_view::npos && l[first] != '#') content = true;
+    at = end + 1;
+  }
+  return separator ? separator : std::max(node_line, 1);
 }
 
 Parsed refused(const std::string& file, Location where, std::string what) {
@@ -464,7 +517,11 @@ Parsed parse_scenario_partial(const std::string& text, const std::string& file) 
   }
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    root = YAML::Load(text);  // the first document
+    if (const int line = second_document(text))
+      return refused(file, {file, line, 1},
+                     "a second YAML document begins here: a scenario is one document (remove the '---' and what "
+                     "follows it, or make it a scenario file of its own)");
   } catch (const YAML::DeepRecursion& e) {
     return refused(file, {file, e.mark.line + 1, e.mark.column + 1},
                    fmt::format("the YAML nests deeper than {} levels; a scenario nests a few", e.depth()));

@@ -115,6 +115,10 @@ void Parser::generate(const YAML::Node& g, const std::string& path) {
       }
       const double lo = number(u[0], path + ".velocity.uniform").value_or(0.0);
       const double hi = number(u[1], path + ".velocity.uniform").value_or(0.0);
+      if (lo > hi) {
+        error(u, fmt::format("{}.velocity.uniform needs min <= max (m/s), got [{}, {}]", path, lo, hi));
+        return;
+      }
       velocity = [lo, hi, d](std::mt19937_64& rng) {
         Vec3 r;
         for (int k = 0; k < d; ++k) r[k] = lo + (hi - lo) * uniform01(rng);
@@ -122,6 +126,11 @@ void Parser::generate(const YAML::Node& g, const std::string& path) {
       };
     } else if (v["normal"]) {
       const double sigma = number(v["normal"], path + ".velocity.normal").value_or(0.0);
+      if (sigma < 0.0) {
+        error(v["normal"],
+              fmt::format("{}.velocity.normal is a standard deviation: zero or positive (m/s), got {}", path, sigma));
+        return;
+      }
       velocity = [sigma, d](std::mt19937_64& rng) {
         Vec3 r;
         for (int k = 0; k < d; ++k) r[k] = sigma * normal01(rng);

@@ -2,6 +2,7 @@
 // forces - work of external forces is conserved to the integrator's accuracy; particles that enter
 // or leave bring or take their kinetic energy).
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "contact/friction.hpp"
@@ -50,6 +51,8 @@ Diagnostics diagnostics(const Model& model, const State& state) {
   d.external_work = state.external_work;
   d.energy_error = d.kinetic + state.removed_kinetic + d.contact_work - d.external_work - state.initial_kinetic -
                    state.inserted_kinetic;
+  d.energy_scale = d.kinetic + state.removed_kinetic + std::abs(d.contact_work) + std::abs(d.external_work) +
+                   state.initial_kinetic + state.inserted_kinetic;
   const Contacts& ct = state.contacts;
   for (std::size_t k = 0; k < ct.capacity(); ++k) d.contacts += ct.is_live(k) && ct.touching(k);
   if (model.domain.bounded) {

@@ -11,7 +11,6 @@
 #include "neighbor/order.hpp"
 
 namespace fracdem::population {
-namespace {
 
 // A counter-based generator: the u-th uniform of draw `key` for seed `seed`, in [0, 1). Stateless,
 // so a resumed run draws exactly what an uninterrupted one would (SplitMix64's finaliser).
@@ -22,6 +21,8 @@ double uniform(std::uint64_t seed, std::uint64_t key, std::uint64_t u) {
   z ^= z >> 31;
   return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
+
+namespace {
 
 // every per-particle array of the State in the order `from` (from[k]: the old index of place k)
 void permute(State& st, detail::Cache& c, const std::vector<std::int32_t>& from) {
@@ -260,6 +261,27 @@ std::int64_t insert_particle(const Model& m, State& st, const NewParticle& p) {
   if (place.overlaps(x, p.radius)) bad("the particle would overlap a particle or a wall");
   const std::int32_t i = population::append(m, st, x, p.velocity, p.radius, mass, p.material);
   return st.particles.id[i];
+}
+
+bool insertion_room(const Model& m, const State& st, std::size_t k, int tries) {
+  const Inserter& in = m.inserters.at(k);
+  const neighbor::Box box = neighbor::Box::of(m);
+  double rmax = in.radius_min;
+  for (const double r : st.particles.radius) rmax = std::max(rmax, r);
+  neighbor::Grid grid;
+  grid.build(box, st.particles.x, 2.0 * rmax);
+  const population::Placement place{m, st, box, &grid, {}};
+  for (int a = 0; a < tries; ++a) {
+    Vec3 x;
+    for (int q = 0; q < m.dim; ++q) {
+      const double lo = in.lower[q] + in.radius_min, hi = in.upper[q] - in.radius_min;
+      // keys above any particle's (the run's own draws are keyed by particle number)
+      x[q] = lo + (hi - lo) * population::uniform(in.seed, (std::uint64_t{1} << 60) + static_cast<std::uint64_t>(a),
+                                                  static_cast<std::uint64_t>(q));
+    }
+    if (!place.overlaps(box.wrap(x), in.radius_min)) return true;
+  }
+  return false;
 }
 
 bool remove_particle(const Model& m, State& st, std::int64_t id) {

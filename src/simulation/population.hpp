@@ -11,6 +11,10 @@
 
 namespace fracdem::population {
 
+/// A counter-based generator: the u-th uniform of draw `key` for seed `seed`, in [0, 1). Stateless,
+/// so a resumed run draws exactly what an uninterrupted one would.
+double uniform(std::uint64_t seed, std::uint64_t key, std::uint64_t u);
+
 /// After a successful step: remove particles behind the model's remove planes, insert those the
 /// inserters have due, and re-sort every Model::sort_every steps.
 void after_step(const Model& m, State& st, detail::Cache& c);

@@ -121,7 +121,7 @@ def case_broken():
         "dimension: 1\ntime: {end: 0.01, step: 1.0e-6}\n"
         "contact: {law: spring-dashpot, contact_time: 1.0e-4, restitution: 0.5}\ngenerate:\n  - file: p.csv\n")
     r = run(["check", "s.yaml"], cwd=tmp)
-    if r.returncode != 0 or "1 particles" not in r.stdout:
+    if r.returncode != 0 or "ok: 1 particle, 0 walls" not in r.stdout:
         fail(f"a CSV with a byte-order mark and comments: exit {r.returncode}: {r.stdout} {r.stderr}")
     print(f"{len(files)} broken scenarios rejected with located messages (slowest {slowest:.2f} s); "
           "a byte-order mark and comment lines accepted")
