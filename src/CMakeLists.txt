@@ -32,6 +32,7 @@ add_library(fracdem STATIC
   io/generate.cpp
   io/particles_csv.cpp
   io/files.cpp
+  io/json.cpp
   io/buffered_writer.cpp
   io/vtk.cpp
   io/forces.cpp

@@ -39,6 +39,7 @@ fracdem_test(test_alloc simulation/test_alloc.cpp)
 
 fracdem_test(test_engine
   model/test_compile.cpp
+  model/test_checks.cpp
   neighbor/test_pairs.cpp
 )
 
@@ -47,6 +48,7 @@ fracdem_test(test_io
   io/test_checkpoint.cpp
   io/test_checkpoint_sizes.cpp
   io/test_buffered_writer.cpp
+  io/test_json.cpp
   model/test_calibrate.cpp
 )
 
@@ -75,6 +77,14 @@ foreach(case big_resume not_a_file second_signal output_sizes)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoints.py ${case}
                    --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
   set_tests_properties(checkpoint.${case} PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Hostile and edge-case input (tests/cli/test_inputs.py; the corpus tests/scenarios/hostile/).
+foreach(case hostile csv_columns inserts summary calibrate_range empty_output)
+  add_test(NAME inputs.${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_inputs.py ${case}
+                   --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
+  set_tests_properties(inputs.${case} PROPERTIES TIMEOUT 600)
 endforeach()
 
 # Fuzz targets (tests/fuzz/README.md): the stored corpus replays through each target in make test;

@@ -17,6 +17,7 @@
 
 #include "fracdem/version.hpp"
 #include "io/files.hpp"
+#include "io/json.hpp"
 #include "io/run.hpp"
 #include "model/calibrate.hpp"
 
@@ -81,11 +82,11 @@ struct ProgressPrinter {
   }
 };
 
-int cmd_run(const std::string& scenario, const std::string& outdir, const std::string& resume, int threads,
-            bool quiet) {
+int cmd_run(const std::string& scenario, const std::optional<std::string>& outdir, const std::string& resume,
+            int threads, bool quiet) {
   fracdem::io::RunOptions opt;
   opt.scenario = scenario;
-  if (!outdir.empty()) opt.output_directory = outdir;
+  opt.output_directory = outdir;
   if (!resume.empty()) opt.resume = resume;
   opt.threads = threads;
   opt.interrupt = &g_interrupt;
@@ -195,7 +196,7 @@ int cmd_check(const std::string& scenario) {
   return 0;
 }
 
-std::string json_number(const std::optional<double>& v) { return v ? fmt::format("{:.17g}", *v) : "null"; }
+std::string json_number(const std::optional<double>& v) { return v ? fracdem::io::json_number(*v) : "null"; }
 
 int cmd_calibrate(const std::optional<double>& e, const std::optional<double>& tc, const std::optional<double>& alpha,
                   const std::optional<double>& k, const std::optional<double>& c, double m1,
@@ -262,7 +263,7 @@ int main(int argc, char** argv) {
   int threads = 1;
   bool quiet = false;
   run->add_option("scenario", scenario, "the scenario file (YAML)")->required();
-  run->add_option("-o,--output", outdir, "output directory (overrides output.directory)");
+  auto* output = run->add_option("-o,--output", outdir, "output directory (overrides output.directory)");
   run->add_option("--threads", threads, "worker threads")
       ->check(CLI::Validator(
           [](const std::string& s) {
@@ -306,7 +307,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (run->parsed()) return cmd_run(scenario, outdir, resume, threads, quiet);
+    if (run->parsed())
+      return cmd_run(scenario, output->count() ? std::optional(outdir) : std::nullopt, resume, threads, quiet);
     if (check->parsed()) return cmd_check(check_path);
     if (cal->parsed()) return cmd_calibrate(e, tc, alpha, k, c, m1, m2, json);
   } catch (const fracdem::io::InputError& err) {

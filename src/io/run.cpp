@@ -9,6 +9,7 @@
 #include "fracdem/version.hpp"
 #include "io/checkpoint.hpp"
 #include "io/files.hpp"
+#include "io/json.hpp"
 #include "io/output.hpp"
 
 namespace fracdem::io {
@@ -25,28 +26,12 @@ std::int64_t due_by(const Model& m, const Inserter& in, double t) {
 
 namespace {
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      out += '\\', out += c;
-    else if (c == '\n')
-      out += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20)
-      out += fmt::format("\\u{:04x}", static_cast<int>(c));
-    else
-      out += c;
-  }
-  return out + "\"";
-}
-
-// A number for JSON: null where it is not finite (JSON has no nan nor inf), and its name noted.
+// numbers for JSON, the names of those that are not finite (null) noted
 struct JsonNumbers {
   std::vector<std::string> nonfinite;
-  std::string operator()(const char* name, double v, const char* format = "{:.17g}") {
-    if (std::isfinite(v)) return fmt::format(fmt::runtime(format), v);
-    nonfinite.emplace_back(name);
-    return "null";
+  std::string operator()(const char* name, double v, int digits = 17) {
+    if (!std::isfinite(v)) nonfinite.emplace_back(name);
+    return json_number(v, digits);
   }
 };
 
@@ -66,7 +51,7 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
   JsonNumbers num;
   const std::string kinetic = num("kinetic_energy", d.kinetic), error = num("energy_balance_error", d.energy_error),
                     relative = num("energy_balance_error_relative",
-                                   d.energy_scale > 0.0 ? d.energy_error / d.energy_scale : 0.0, "{:.6g}");
+                                   d.energy_scale > 0.0 ? d.energy_error / d.energy_scale : 0.0, 6);
   std::string message = r.message;
   if (!num.nonfinite.empty())
     message += fmt::format("{}{} not finite (null here): the run's values overflowed", message.empty() ? "" : "; ",
@@ -176,13 +161,13 @@ Loaded load_and_compile(const std::string& path, const std::function<void(const 
     for (const auto& p : l.compiled.problems)
       if (!flagged(p.where)) e.diagnostics.push_back({l.scenario.locate(p.where), p.what});
   }
-  if (e.diagnostics.size() > kMaxProblems) {
-    // a file wrong throughout: the first few say it
+  if (e.diagnostics.size() > kMaxProblems + 1) {
+    // a file wrong throughout: the first few say it (a particle file's own count of the rest is the 21st)
     const std::size_t all = e.diagnostics.size();
     e.diagnostics.resize(kMaxProblems);
-    e.diagnostics.push_back(
-        {{path, 0, 0},
-         fmt::format("{} more problems ({} in all); the first {} are listed", all - kMaxProblems, all, kMaxProblems)});
+    e.diagnostics.push_back({{path, 0, 0},
+                             fmt::format("{} more problem{} ({} in all); the first {} are listed", all - kMaxProblems,
+                                         all - kMaxProblems == 1 ? "" : "s", all, kMaxProblems)});
   }
   if (!e.diagnostics.empty()) throw e;
   insert_warnings(l.scenario, l.compiled, l.compiled.warnings);

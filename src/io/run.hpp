@@ -44,7 +44,7 @@ struct RunResult {
   double loop_seconds = 0.0;
 };
 
-/// The most problems listed for one input; a count says how many more there are.
+/// The most problems listed for one input; a last line says how many more there are.
 inline constexpr std::size_t kMaxProblems = 20;
 
 struct Loaded {

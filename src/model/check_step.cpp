@@ -57,32 +57,36 @@ std::string coefficient_key(const Interaction& in) { return in.by_contact_time ?
 void check_travel(Checker& ck, const Model& m, const Particles& ps) {
   struct Mover {
     std::string where, who;
+    bool plural;
     double radius, speed;
   };
   std::vector<Mover> movers;
   for (std::size_t i = 0; i < ps.size(); ++i)
-    movers.push_back({"time.step", fmt::format("particle {}", i), ps.radius[i], norm(ps.v[i])});
+    movers.push_back({"time.step", fmt::format("particle {}", i), false, ps.radius[i], norm(ps.v[i])});
   for (std::size_t k = 0; k < m.inserters.size(); ++k)
-    movers.push_back({"time.step", fmt::format("insert[{}]'s particles", k), m.inserters[k].radius_min,
+    movers.push_back({"time.step", fmt::format("insert[{}]'s particles", k), true, m.inserters[k].radius_min,
                       norm(m.inserters[k].velocity)});
   constexpr std::size_t kNamed = 10;
   std::size_t refused = 0, warned = 0;
   for (const Mover& v : movers) {
-    const double travel = v.speed * m.dt, limit = std::min(v.radius, 0.5 * m.skin);
+    const double travel = v.speed * m.dt, half_skin = 0.5 * m.skin, limit = std::min(v.radius, half_skin);
     if (travel > limit) {
       if (++refused <= kNamed)
-        ck.bad(
-            v.where,
-            fmt::format(
-                "{} moves {:.4g} m in one step ({:.4g} m/s for {:.4g} s), more than {} ({:.4g} m): {}; "
-                "a step of at most {:.2g} s{}",
-                v.who, travel, v.speed, m.dt, limit == v.radius ? "its radius" : "half the neighbour skin", limit,
-                limit == v.radius ? "it could pass through a particle without touching it" : "contacts could be missed",
-                round_down(limit / v.speed), limit == v.radius ? "" : ", or a larger neighbor.skin"));
+        ck.bad(v.where,
+               fmt::format("{} {} {:.4g} m in one step ({:.4g} m/s for {:.4g} s), more than {}; a step of at "
+                           "most {:.2g} s{}",
+                           v.who, v.plural ? "move" : "moves", travel, v.speed, m.dt,
+                           travel > v.radius
+                               ? fmt::format("the radius ({:.4g} m): {} could pass through a particle "
+                                             "without touching it",
+                                             v.radius, v.plural ? "they" : "it")
+                               : fmt::format("half the neighbour skin ({:.4g} m): contacts could be missed", half_skin),
+                           round_down(limit / v.speed), half_skin < v.radius ? ", or a larger neighbor.skin" : ""));
     } else if (travel > 0.1 * v.radius && ++warned <= kNamed) {
-      ck.warn(v.where, fmt::format("{} moves {:.4g} m in one step, more than a tenth of its radius {:.4g} m: "
-                                   "contacts begin late in their approach ({:.2g} s or less is recommended)",
-                                   v.who, travel, v.radius, round_down(0.1 * v.radius / v.speed)));
+      ck.warn(v.where,
+              fmt::format("{} {} {:.4g} m in one step, more than a tenth of the radius {:.4g} m: contacts "
+                          "begin late in their approach ({:.2g} s or less is recommended)",
+                          v.who, v.plural ? "move" : "moves", travel, v.radius, round_down(0.1 * v.radius / v.speed)));
     }
   }
   if (refused > kNamed)

@@ -146,7 +146,7 @@ Built build(const Spec& spec) {
              fmt::format("radii must be positive, with min <= max; got [{}, {}]", is.radius_min, is.radius_max));
     for (int a = 0; a < dim; ++a)
       if (!(is.upper[a] - is.lower[a] > 2.0 * is.radius_max))
-        ck.bad(where + ".region", fmt::format("the region is {} m wide on axis {}; a particle of radius {} m needs "
+        ck.bad(where + ".region", fmt::format("the region is {:.6g} m wide on axis {}; a particle of radius {} m needs "
                                               "more than {} m (it must lie wholly inside)",
                                               is.upper[a] - is.lower[a], a, is.radius_max, 2.0 * is.radius_max));
     if (is.mass) {
@@ -332,7 +332,6 @@ Built build(const Spec& spec) {
     }
   }
   if (!out.problems.empty()) return out;
-  const std::size_t before_geometry = out.problems.size();
   // periodic axes: a position outside the box means its image inside
   const neighbor::Box box = neighbor::Box::of(m);
   for (auto& x : ps.x) x = box.wrap(x);
@@ -375,13 +374,13 @@ Built build(const Spec& spec) {
       if (overlap <= m.eps) continue;
       if (++overlaps <= kNamed)
         ck.bad(fmt::format("particles[{}].position", j),
-               fmt::format("particles {} and {} overlap by {} m at the start (contacts must begin during the run)", i,
-                           j, overlap));
+               fmt::format("particles {} and {} overlap by {:.6g} m at the start (contacts must begin during the run)",
+                           i, j, overlap));
     }
   if (overlaps > kNamed)
     ck.bad("particles", fmt::format("{} more overlapping pairs at the start ({} in all)", overlaps - kNamed, overlaps));
   // (a scenario with overlaps or particles out of place still has its step judged: one pass)
-  if (out.problems.size() > before_geometry) return out;
+  const std::size_t geometry = out.problems.size();
 
   // the laws' coefficients and the step, for the lightest and smallest particles of each material
   Present present(nm);
@@ -390,7 +389,7 @@ Built build(const Spec& spec) {
     present.add(in.material, in.mass > 0.0 ? in.mass : sphere_mass(in.radius_min, in.density), in.radius_min, in.count);
   for (auto& in : m.interactions) in.resolve();  // (the coefficients per unit mass, once)
   check_coefficients(ck, m, present);
-  if (out.problems.size() == before_geometry) check_step(ck, m, ps, present);
+  if (out.problems.size() == geometry) check_step(ck, m, ps, present);
   if (!out.problems.empty()) return out;
 
   // the fractional operators, one per interaction (their kernels depend on a and the step)

@@ -98,5 +98,41 @@ TEST(Step, ANonFiniteStepLeavesTheStateAsItWas) {
   EXPECT_TRUE(failed);
 }
 
+TEST(Step, AParticleFasterThanTheSkinAllowsStopsTheRun) {
+  // particle 1 pushed at a = 1e6 m/s^2 from rest: the step n moves it a (n - 1/2) dt^2 (Verlet's
+  // kick-drift; RK4 the same for a constant force), past half the skin (0.1 mm, a tenth of the
+  // radius) at n = 1e-4 / (a dt^2) + 1/2 = 100.5: the 101st step fails, leaving the State as it was
+  for (const auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+    Spec s;
+    s.dimension = 2;
+    s.step = 1e-6;
+    s.integrator = integ;
+    s.contact.kind = laws::Kind::SpringDashpot;
+    s.contact.contact_time = 1e-4;
+    s.contact.restitution = 0.9;
+    s.skin = 2e-4;
+    s.body_forces.push_back({{10.0, 0, 0}, {0, 0, 0}, 0.0, 0.0, {1}});
+    s.particles.push_back({1e-3, 1e-5, "g", {0, 0, 0}, {0, 0, 0}, {}, std::nullopt});
+    s.particles.push_back({1e-3, 1e-5, "g", {0, 0.01, 0}, {0, 0, 0}, {}, std::nullopt});
+    const Compiled c = compile(s);
+    ASSERT_TRUE(c.ok()) << c.problems[0].what;
+    State st = c.state;
+    bool failed = false;
+    for (int n = 0; n < 200 && !failed; ++n) {
+      const std::string before = io::encode_checkpoint(c.model, {st, {}, 0.0});
+      try {
+        step(c.model, st);
+      } catch (const UnstableError& e) {
+        failed = true;
+        EXPECT_EQ(st.step, 100) << "failed in step " << st.step + 1;
+        EXPECT_NE(std::string(e.what()).find("particle 1 moves 0.0001005 m"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("more than half the neighbour skin"), std::string::npos) << e.what();
+        EXPECT_TRUE(io::encode_checkpoint(c.model, {st, {}, 0.0}) == before);
+      }
+    }
+    EXPECT_TRUE(failed);
+  }
+}
+
 }  // namespace
 }  // namespace fracdem

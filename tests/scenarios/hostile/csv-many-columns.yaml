@@ -1,0 +1,5 @@
+dimension: 2
+time: {end: 0.01, step: 1.0e-6}
+contact: {law: spring-dashpot, contact_time: 1.0e-4, restitution: 0.5}
+generate:
+  - file: many-columns.csv

@@ -1,0 +1,5 @@
+dimension: 1
+time: {end: 0.01, step: 1.0e-6}
+contact: {law: spring-dashpot, contact_time: 1.0e-4, restitution: 0.5, friction: 0.5}
+particles:
+  - {radius: 0.001, mass: 1.0e-5, position: [0.01], velocity: [-0.1]}

@@ -1,0 +1,5 @@
+dimension: 2
+time: {end: 0.01, step: 1.0e-6}
+contact: {law: spring-dashpot, contact_time: 1.0e-4, restitution: 0.5}
+particles:
+  - {radius: 0.001, mass: 1.0e10, position: [0.0, 0.0], velocity: [1.0e150, 0.0]}
