@@ -7,7 +7,18 @@ function(fracdem_test name)
   target_link_libraries(${name} PRIVATE fracdem_internal GTest::gtest GTest::gtest_main fracdem_warnings)
   target_compile_definitions(${name} PRIVATE FRACDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+# Its tests for ctest; those matching `threaded` (a gtest filter) start `processors` threads, and
+# say so, so that ctest -j does not run them beside others on the cores they take.
+function(fracdem_discover name)
+  cmake_parse_arguments(arg "" "THREADED;PROCESSORS" "" ${ARGN})
+  if(arg_THREADED)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${arg_THREADED}" PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${arg_THREADED}"
+                         PROPERTIES TIMEOUT 600 PROCESSORS ${arg_PROCESSORS})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 fracdem_test(test_fractional
@@ -17,6 +28,7 @@ fracdem_test(test_fractional
   fractional/test_caputo_convergence.cpp
   fractional/test_caputo_fast.cpp
 )
+fracdem_discover(test_fractional)
 
 fracdem_test(test_simulation
   simulation/test_impact.cpp
@@ -28,20 +40,24 @@ fracdem_test(test_simulation
   simulation/test_step.cpp
   simulation/test_friction.cpp
 )
+fracdem_discover(test_simulation THREADED "Threads.*" PROCESSORS 4)
 
 fracdem_test(test_eventdriven
   eventdriven/test_collision.cpp
   eventdriven/test_hard_spheres.cpp
 )
+fracdem_discover(test_eventdriven)
 
 # heap allocations are counted by replacing operator new: its own executable
 fracdem_test(test_alloc simulation/test_alloc.cpp)
+fracdem_discover(test_alloc THREADED "Alloc.*" PROCESSORS 2)
 
 fracdem_test(test_engine
   model/test_compile.cpp
   model/test_checks.cpp
   neighbor/test_pairs.cpp
 )
+fracdem_discover(test_engine THREADED "Pairs.ListMatchesBruteForce" PROCESSORS 3)
 
 fracdem_test(test_io
   io/test_scenario.cpp
@@ -51,6 +67,7 @@ fracdem_test(test_io
   io/test_json.cpp
   model/test_calibrate.cpp
 )
+fracdem_discover(test_io)
 
 # The command line, end to end (tests/cli/test_cli.py); Debian's python3 with a VTK module (python3-vtk9's
 # or ParaView's).
@@ -86,6 +103,11 @@ foreach(case hostile csv_columns inserts summary calibrate_range empty_output)
                    --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
   set_tests_properties(inputs.${case} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The commands of README.md and the docs, run as written on a copy of the tracked files.
+add_test(NAME docs.readme COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_docs.py readme
+                                  --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.readme PROPERTIES TIMEOUT 600)
 
 # Fuzz targets (tests/fuzz/README.md): the stored corpus replays through each target in make test;
 # make fuzz builds them with clang and libFuzzer (FRACDEM_FUZZ) and grows the corpus.

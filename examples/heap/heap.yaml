@@ -23,4 +23,4 @@ insert:
     seed: 3
 remove:
   - {point: [0.0, 0.0, -0.005], normal: [0.0, 0.0, 1.0]}
-output: {every: 0.02, formats: [csv, vtk], checkpoint_every: 0.2}
+output: {directory: out/heap, every: 0.02, formats: [csv, vtk], checkpoint_every: 0.2}

@@ -58,7 +58,7 @@ def main():
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(7, 3.2))
+        fig, ax = plt.subplots(figsize=(7, 2.8))
         side = np.abs(y - cy) < 0.004
         ax.scatter((x[side] - cx) * 1000, z[side] * 1000, s=6, c=z[side], cmap="viridis", linewidths=0)
         rr = np.linspace(0.0, R, 50)
@@ -67,9 +67,10 @@ def main():
         ax.set_aspect("equal")
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("z (mm)")
-        ax.set_title(f"poured heap, mu = 0.5, mu_r = 0.1: angle of repose {angle:.1f} deg (slice |y| < 4 mm)")
+        ax.set_title(f"poured heap: angle of repose {angle:.1f} deg\n(a slice |y| < 4 mm through its axis)",
+                     fontsize=10)
         fig.tight_layout()
-        fig.savefig(a.png, dpi=130)
+        fig.savefig(a.png, dpi=130, bbox_inches="tight")
         print(f"wrote {a.png}")
 
 

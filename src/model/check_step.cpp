@@ -200,7 +200,9 @@ void check_step(Checker& ck, const Model& m, const Particles& ps, const Present&
                              "for {}): a step of at most {:.2g} s is needed, {:.2g} s or less is "
                              "recommended",
                              m.dt, s.what, where, s.t, p.label, round_down(s.t / 10.0), round_down(s.t / 50.0)));
-        } else if (m.dt > s.t / 50.0) {
+        } else if (m.dt > s.t / 50.0 && &s == &scales.front()) {
+          // (the accuracy of a contact is its normal spring's: the tangential and rolling springs,
+          // which slip at their limits, are held to the stability bound alone)
           ck.warn("time.step", fmt::format("the step {:.4g} s is above a fiftieth of the {} {:.4g} s ({}); accuracy "
                                            "suffers ({:.2g} s or less is recommended)",
                                            m.dt, s.what, s.t, p.label, round_down(s.t / 50.0)));
