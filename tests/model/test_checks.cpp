@@ -217,7 +217,7 @@ TEST(Checks, TheFastestParticleMustNotCrossItsRadiusInAStep) {
   s.skin = 1e-3;  // with a larger skin: a warning, beyond a tenth of the radius
   const Compiled c = compile(s);
   EXPECT_TRUE(c.ok()) << all(c.problems);
-  EXPECT_TRUE(has(c.warnings, "time.step", "more than a tenth of its radius")) << all(c.warnings);
+  EXPECT_TRUE(has(c.warnings, "time.step", "more than a tenth of the radius")) << all(c.warnings);
 }
 
 TEST(Checks, OnePassReportsTheGeometryAndTheStep) {
