@@ -65,6 +65,7 @@ fracdem_test(test_io
   io/test_checkpoint_sizes.cpp
   io/test_buffered_writer.cpp
   io/test_json.cpp
+  io/test_run.cpp
   model/test_calibrate.cpp
 )
 fracdem_discover(test_io)

@@ -24,6 +24,21 @@ std::int64_t due_by(const Model& m, const Inserter& in, double t) {
   return n;
 }
 
+double work_to_come(const Model& m, const State& st, double end) {
+  const double steps = std::max(0.0, (end - st.time) / m.dt), now = static_cast<double>(st.particles.size());
+  if (m.inserters.empty()) return steps * now;
+  constexpr int kSamples = 32;
+  double sum = 0.0;
+  for (int q = 0; q < kSamples; ++q) {
+    const double t = st.time + (q + 0.5) / kSamples * (end - st.time);
+    double n = now;
+    for (std::size_t k = 0; k < m.inserters.size(); ++k)
+      n += static_cast<double>(std::max<std::int64_t>(0, due_by(m, m.inserters[k], t) - st.inserted[k]));
+    sum += n;
+  }
+  return steps * sum / kSamples;
+}
+
 namespace {
 
 // numbers for JSON, the names of those that are not finite (null) noted
@@ -83,23 +98,6 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       inserts, m.dim, st.time, st.step, r.steps, r.loop_seconds, psps, st.contacts_begun, st.contacts_ended,
       st.contacts.size(), kinetic, error, relative);
   replace_file(path, json);
-}
-
-// The particle-steps still to come to time `end`: the particles in the run now, and those the
-// inserters will add as they fall due (removals cannot be foreseen), over the steps left.
-double work_to_come(const Model& m, const State& st, double end) {
-  const double steps = std::max(0.0, (end - st.time) / m.dt), now = static_cast<double>(st.particles.size());
-  if (m.inserters.empty()) return steps * now;
-  constexpr int kSamples = 32;
-  double sum = 0.0;
-  for (int q = 0; q < kSamples; ++q) {
-    const double t = st.time + (q + 0.5) / kSamples * (end - st.time);
-    double n = now;
-    for (std::size_t k = 0; k < m.inserters.size(); ++k)
-      n += static_cast<double>(std::max<std::int64_t>(0, due_by(m, m.inserters[k], t) - st.inserted[k]));
-    sum += n;
-  }
-  return steps * sum / kSamples;
 }
 
 // contacts touching now (the progress line: no need for the full diagnostics' clusters)

@@ -58,6 +58,10 @@ Loaded load_and_compile(const std::string& path, const std::function<void(const 
 /// How many of an inserter's particles are due by time t (placed, or waiting for room).
 std::int64_t due_by(const Model& m, const Inserter& in, double t);
 
+/// The particle-steps still to come from the State to time `end`: the particles in the run now and
+/// those the inserters add as they fall due (removals cannot be foreseen), over the steps left.
+double work_to_come(const Model& m, const State& st, double end);
+
 /// Run it. Throws InputError for bad input (scenario, checkpoint), std::runtime_error for I/O.
 RunResult run(const RunOptions& options);
 

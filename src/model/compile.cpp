@@ -331,7 +331,15 @@ Built build(const Spec& spec) {
                            k, d.upper[k] - d.lower[k], 2.0 * cutoff));
     }
   }
-  if (!out.problems.empty()) return out;
+  // where the particles are can be judged while the laws have problems (one pass), not while the
+  // particles, walls or domain do
+  const auto in_place = [&](const Problem& p) {
+    for (const char* root : {"contact", "interactions", "materials", "time", "gravity", "body_forces", "integrator"})
+      if (p.where.rfind(root, 0) == 0) return true;
+    return p.where.find(".mass") != std::string::npos || p.where.find(".velocity") != std::string::npos;
+  };
+  if (!std::all_of(out.problems.begin(), out.problems.end(), in_place)) return out;
+  const std::size_t before_geometry = out.problems.size();
   // periodic axes: a position outside the box means its image inside
   const neighbor::Box box = neighbor::Box::of(m);
   for (auto& x : ps.x) x = box.wrap(x);
@@ -387,9 +395,11 @@ Built build(const Spec& spec) {
   for (std::size_t i = 0; i < np; ++i) present.add(ps.material[i], ps.mass[i], ps.radius[i], 1);
   for (const auto& in : m.inserters)
     present.add(in.material, in.mass > 0.0 ? in.mass : sphere_mass(in.radius_min, in.density), in.radius_min, in.count);
-  for (auto& in : m.interactions) in.resolve();  // (the coefficients per unit mass, once)
-  check_coefficients(ck, m, present);
-  if (out.problems.size() == geometry) check_step(ck, m, ps, present);
+  if (before_geometry == 0) {                      // (laws and masses without problems)
+    for (auto& in : m.interactions) in.resolve();  // the coefficients per unit mass, once
+    check_coefficients(ck, m, present);
+    if (out.problems.size() == geometry) check_step(ck, m, ps, present);
+  }
   if (!out.problems.empty()) return out;
 
   // the fractional operators, one per interaction (their kernels depend on a and the step)

@@ -227,6 +227,12 @@ TEST(Checks, OnePassReportsTheGeometryAndTheStep) {
   const Compiled c = compile(s);
   EXPECT_TRUE(has(c.problems, "particles[1].position", "overlap")) << all(c.problems);
   EXPECT_TRUE(has(c.problems, "time.step", "above a tenth")) << all(c.problems);
+  // and a law's problem beside the geometry's
+  s.step = 1e-6;
+  s.contact.restitution = 1.5;
+  const Compiled d = compile(s);
+  EXPECT_TRUE(has(d.problems, "particles[1].position", "overlap")) << all(d.problems);
+  EXPECT_TRUE(has(d.problems, "contact.restitution", "restitution must be in (0, 1]")) << all(d.problems);
 }
 
 }  // namespace
