@@ -3,15 +3,11 @@
 // the distance the fastest particle moves in a step, and the event-driven integrator's limits.
 #include <algorithm>
 #include <limits>
-#include <numbers>
 
 #include "model/checker.hpp"
 
 namespace fracdem::model {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A contact between the lightest (and smallest) particles of two materials, or of one material
 // and a wall (b < 0: a wall, infinitely heavy and flat).
