@@ -38,6 +38,20 @@ std::string smallest_radius_path(const Spec& spec) {
   return where;
 }
 
+// the largest coordinate the scenario gives (positions, walls, the domain, insert regions), m
+double coordinate_scale(const Spec& spec) {
+  double far = 0.0;
+  const auto see = [&](const Vec3& v) {
+    for (int k = 0; k < 3; ++k)
+      if (std::isfinite(v[k])) far = std::max(far, std::abs(v[k]));
+  };
+  for (const auto& p : spec.particles) see(p.position);
+  for (const auto& w : spec.walls) see(w.point);
+  for (const auto& in : spec.inserts) see(in.lower), see(in.upper);
+  if (spec.domain) see(spec.domain->lower), see(spec.domain->upper);
+  return far;
+}
+
 }  // namespace
 
 Built build(const Spec& spec) {
@@ -217,6 +231,10 @@ Built build(const Spec& spec) {
       wall.amplitude = vb.amplitude;
       wall.omega = 2.0 * kPi * vb.frequency;
       wall.phase = vb.phase;
+      if (!std::isfinite(wall.amplitude * wall.omega * wall.omega))
+        ck.bad(where + ".vibration.frequency",
+               fmt::format("the wall's acceleration A (2 pi f)^2 = {:.4g} m/s^2 is beyond double precision",
+                           wall.amplitude * wall.omega * wall.omega));
       if (vb.direction) {
         ck.check_vec(where + ".vibration.direction", *vb.direction, dim, "direction");
         const double dn = norm(*vb.direction);
@@ -302,6 +320,12 @@ Built build(const Spec& spec) {
            fmt::format("a radius of {} m is too small for double precision: contacts are located to a billionth of "
                        "the smallest radius ({} m here); radii from 1e-290 m work",
                        rmin, m.eps));
+  if (const double far = coordinate_scale(spec), ulp = std::nextafter(far, INFINITY) - far;
+      usable(m.eps) && m.eps < 4.0 * ulp)
+    ck.warn(spec.event_tolerance ? "event_tolerance" : smallest_radius_path(spec),
+            fmt::format("contacts are to be located to {:.3g} m, finer than positions of {:.3g} m resolve ({:.3g} m): "
+                        "they will be located to the positions' resolution",
+                        m.eps, far, ulp));
   m.skin = spec.skin.value_or(0.2 * rmax);
   if (spec.skin && !(m.skin > 0.0 && std::isfinite(m.skin)))
     ck.bad("neighbor.skin", fmt::format("the skin must be positive (m; a particle moves at most half of it in one "
