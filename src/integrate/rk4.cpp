@@ -135,7 +135,7 @@ void step(const Model& m, State& st, detail::Cache& c) {
     reach = std::max(reach, dot(c.vp[i], c.vp[i]));
   }
   reach = std::sqrt(reach) * dt;
-  if (!(reach <= 0.5 * m.skin)) contact::fail_travel(m, st, c, c.x1, c.v1, t1);
+  if (m.skin > 0.0 && !(reach <= 0.5 * m.skin)) contact::fail_travel(m, st, c, c.x1, c.v1, t1);
 
   // the list, the fused pass at the step's end (its forces are the State's f), new contacts
   const double limit = 0.25 * c.list.skin * c.list.skin;

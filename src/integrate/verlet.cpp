@@ -60,7 +60,8 @@ void step(const Model& m, State& st, detail::Cache& c) {
   bool moved = m.neighbor == NeighborKind::LinkedCells;
   double reach = 0.0;
   for (std::size_t b = 0; b < nb; ++b) moved = moved || c.blocks[b].moved, reach = std::max(reach, c.blocks[b].reach);
-  if (!(reach <= 0.5 * m.skin)) contact::fail_travel(m, st, c, c.x1, c.v1, t1);  // (or a non-finite one)
+  // (a model compiled without particles has no skin to judge by: then the list is rebuilt every step)
+  if (m.skin > 0.0 && !(reach <= 0.5 * m.skin)) contact::fail_travel(m, st, c, c.x1, c.v1, t1);
   if (moved) {
     if (const auto i = contact::first_nonfinite(c.x1, c.v1); i >= 0) contact::fail_nonfinite(m, st, c, i, t1);
     contact::rebuild(m, st, c, c.x1);

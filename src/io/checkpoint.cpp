@@ -339,12 +339,14 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m) {
                       fmt::format("this is {}, not a checkpoint file (give the checkpoint.fdc a run wrote)",
                                   type == std::filesystem::file_type::directory ? "a directory"
                                   : type == std::filesystem::file_type::fifo    ? "a named pipe"
-                                                                                : "not a regular file"));
+                                                                                : "a device or another special file"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw input_error({path, 0, 0}, "cannot read the checkpoint (is it readable?)");
-  std::string bytes(static_cast<std::size_t>(std::filesystem::file_size(path, ec)), '\0');
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw input_error({path, 0, 0}, fmt::format("cannot read the checkpoint: {}", ec.message()));
+  std::string bytes(static_cast<std::size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (ec || in.gcount() != static_cast<std::streamsize>(bytes.size()) || in.peek() != EOF)
+  if (in.gcount() != static_cast<std::streamsize>(bytes.size()) || in.peek() != EOF)
     throw input_error({path, 0, 0}, "the checkpoint changed while it was read (is a run writing it?)");
   return decode_checkpoint(bytes, path, m);
 }

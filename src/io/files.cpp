@@ -22,12 +22,21 @@ void replace_file(const std::string& path, const std::string& data) {
 
 namespace {
 // The temporary file being written, for remove_temporary_file(): the one thing a signal handler
-// must reach, so process-wide by necessity. Named before the file is created and cleared after it
-// is renamed or removed (an unlink of a name that is gone does nothing).
+// must reach, so process-wide by necessity. The name is copied into one of two static buffers
+// (alternately: a handler still reading the last name finds it whole) and published before the
+// file is created; cleared after it is renamed or removed (an unlink of a name that is gone does
+// nothing). A name too long for the buffers is not published.
+char g_names[2][4096];
 std::atomic<const char*> g_temporary{nullptr};
+std::atomic<int> g_next{0};
 
 struct TemporaryName {
-  explicit TemporaryName(const std::string& name) { g_temporary.store(name.c_str()); }
+  explicit TemporaryName(const std::string& name) {
+    if (name.size() >= sizeof g_names[0]) return;
+    char* slot = g_names[g_next.fetch_xor(1) & 1];
+    std::memcpy(slot, name.c_str(), name.size() + 1);
+    g_temporary.store(slot);
+  }
   ~TemporaryName() { g_temporary.store(nullptr); }
   TemporaryName(const TemporaryName&) = delete;
   TemporaryName& operator=(const TemporaryName&) = delete;

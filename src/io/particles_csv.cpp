@@ -16,6 +16,26 @@ namespace {
 
 constexpr std::size_t kMaxErrors = 20;  // a file wrong throughout: the first few say it
 
+// the first kMaxErrors problems, and how many more there were
+struct Problems {
+  std::vector<Diagnostic> list;
+  std::size_t more = 0;
+  void add(Diagnostic d) {
+    if (list.size() < kMaxErrors)
+      list.push_back(std::move(d));
+    else
+      ++more;
+  }
+  bool any() const { return !list.empty(); }
+  [[noreturn]] void raise(const std::string& path) {
+    if (more > 0)
+      list.push_back({{path, 0, 0},
+                      fmt::format("{} more problem{} in this file; the first {} are listed", more, more == 1 ? "" : "s",
+                                  kMaxErrors)});
+    throw InputError{std::move(list)};
+  }
+};
+
 std::vector<std::string> split(const std::string& line, std::vector<int>& columns) {
   std::vector<std::string> out;
   columns.clear();
@@ -54,7 +74,7 @@ std::vector<ParticleSpec> read_particles_csv(std::istream& in, const std::string
   std::vector<std::string> allowed = wanted;
   allowed.push_back("material");
 
-  std::vector<Diagnostic> errors;
+  Problems errors;
   std::string line;
   std::vector<int> cols;
   // lines starting with '#' are comments, anywhere; a UTF-8 byte-order mark before the header goes
@@ -74,43 +94,32 @@ std::vector<ParticleSpec> read_particles_csv(std::istream& in, const std::string
   const auto header = split(line, cols);
   std::map<std::string, std::size_t> index;
   for (std::size_t c = 0; c < header.size(); ++c) {
-    if (errors.size() >= kMaxErrors) {
-      errors.push_back({{path, header_row, cols[c]},
-                        fmt::format("more problems follow in the header's {} columns; the first {} are listed",
-                                    header.size(), kMaxErrors)});
-      throw InputError{errors};
-    }
     if (const auto seen = index.find(header[c]); seen != index.end()) {
-      errors.push_back({{path, header_row, cols[c]},
-                        fmt::format("column '{}' is given twice (columns {} and {}); give each once", header[c],
-                                    seen->second + 1, c + 1)});
+      errors.add({{path, header_row, cols[c]},
+                  fmt::format("column '{}' is given twice (columns {} and {}); give each once", header[c],
+                              seen->second + 1, c + 1)});
       continue;
     }
     if (std::find(allowed.begin(), allowed.end(), header[c]) == allowed.end()) {
       const std::string near = core::nearest(header[c], allowed);
-      errors.push_back({{path, header_row, cols[c]},
-                        near.empty()
-                            ? fmt::format("unknown column '{}' (columns: {})", header[c], fmt::join(allowed, ", "))
-                            : fmt::format("unknown column '{}' (did you mean '{}'?)", header[c], near)});
+      errors.add({{path, header_row, cols[c]},
+                  near.empty() ? fmt::format("unknown column '{}' (columns: {})", header[c], fmt::join(allowed, ", "))
+                               : fmt::format("unknown column '{}' (did you mean '{}'?)", header[c], near)});
     }
     index[header[c]] = c;
   }
   for (const auto& w : wanted)
     if (!index.count(w))
-      errors.push_back({{path, header_row, 1},
-                        fmt::format("no column '{}' (a {}-D file needs {})", w, dim, fmt::join(wanted, ", "))});
-  if (!errors.empty()) throw InputError{errors};
+      errors.add({{path, header_row, 1},
+                  fmt::format("no column '{}' (a {}-D file needs {})", w, dim, fmt::join(wanted, ", "))});
+  if (errors.any()) errors.raise(path);
 
   std::vector<ParticleSpec> out;
   while (next_line()) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    if (errors.size() >= kMaxErrors) {
-      errors.push_back({{path, row, 1}, fmt::format("more problems follow; the first {} are listed", kMaxErrors)});
-      break;
-    }
     const auto cells = split(line, cols);
     if (cells.size() != header.size()) {
-      errors.push_back({{path, row, 1}, fmt::format("{} cells, the header has {}", cells.size(), header.size())});
+      errors.add({{path, row, 1}, fmt::format("{} cells, the header has {}", cells.size(), header.size())});
       continue;
     }
     const auto number = [&](const std::string& name) {
@@ -119,9 +128,9 @@ std::vector<ParticleSpec> read_particles_csv(std::istream& in, const std::string
       const auto* first = cells[c].data();
       const auto res = std::from_chars(first, first + cells[c].size(), v);
       if (res.ec != std::errc() || res.ptr != first + cells[c].size())
-        errors.push_back({{path, row, cols[c]}, fmt::format("{} must be a number, got '{}'", name, cells[c])});
+        errors.add({{path, row, cols[c]}, fmt::format("{} must be a number, got '{}'", name, cells[c])});
       else if (!std::isfinite(v))
-        errors.push_back({{path, row, cols[c]}, fmt::format("{} must be finite, got '{}'", name, cells[c])});
+        errors.add({{path, row, cols[c]}, fmt::format("{} must be finite, got '{}'", name, cells[c])});
       return v;
     };
     ParticleSpec p;
@@ -134,7 +143,7 @@ std::vector<ParticleSpec> read_particles_csv(std::istream& in, const std::string
     if (index.count("material")) p.material = cells[index["material"]];
     out.push_back(p);
   }
-  if (!errors.empty()) throw InputError{errors};
+  if (errors.any()) errors.raise(path);
   return out;
 }
 

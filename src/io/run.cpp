@@ -56,7 +56,7 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
   for (auto k : st.inserted) inserted += k;
   std::string inserts;
   for (std::size_t k = 0; k < m.inserters.size(); ++k)
-    inserts += fmt::format("{}{{\"due\": {}, \"placed\": {}}}", k ? ", " : "", due_by(m, m.inserters[k], st.time),
+    inserts += fmt::format("{}{{\"due\": {}, \"placed\": {}}}", k ? ", " : "", due_by(m, m.inserters[k], r.inserted_by),
                            st.inserted[k]);
   const double psps = r.loop_seconds > 0 ? r.particle_steps / r.loop_seconds : 0.0;
   const char* status = r.status == RunStatus::Completed     ? "completed"
@@ -129,7 +129,7 @@ void insert_warnings(const Scenario& sc, const Compiled& c, std::vector<Problem>
                                                    "second from {} s)",
                                                    due, where, in.count, sc.end_time, in.rate, in.start)});
     // a free place for its smallest particle among the particles there at the start
-    const int tries = std::min(10 * in.attempts, 100000);
+    const int tries = static_cast<int>(std::min<std::int64_t>(10 * std::int64_t{in.attempts}, 100000));
     const bool free = insertion_room(m, st, k, tries);
     if (!free && due > 0)
       out.push_back({where + ".region", fmt::format("{}'s region has no free place at the start ({} random places "
@@ -286,6 +286,8 @@ RunResult run(const RunOptions& opt) {
     throw write_failure(e);
   }
   result.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
+  // (a particle that left the domain stopped its step before that step's insertions)
+  result.inserted_by = result.status == RunStatus::LeftDomain ? st.time - m.dt : st.time;
   try {
     // the checkpoint first: it records the outputs before the open contacts' rows. After an
     // unstable step the State is the last good one (the failed step left it as it was)
@@ -303,11 +305,11 @@ RunResult run(const RunOptions& opt) {
   }
   // inserters that could not place all that was due (summary.json has the figures too)
   for (std::size_t k = 0; k < m.inserters.size() && opt.warning; ++k)
-    if (const std::int64_t due = due_by(m, m.inserters[k], st.time); st.inserted[k] < due)
+    if (const std::int64_t due = due_by(m, m.inserters[k], result.inserted_by); st.inserted[k] < due)
       opt.warning({sc.locate(fmt::format("insert[{}]", k)),
                    fmt::format("insert[{}] placed {} of the {} particles due by t = {} s: its region had no free "
                                "place for the rest (a larger region, a lower rate, or more attempts)",
-                               k, st.inserted[k], due, st.time)});
+                               k, st.inserted[k], due, result.inserted_by)});
   return result;
 }
 

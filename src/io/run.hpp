@@ -42,6 +42,7 @@ struct RunResult {
   std::int64_t steps = 0;
   double particle_steps = 0.0;  // particles in the run, summed over the steps
   double loop_seconds = 0.0;
+  double inserted_by = 0.0;  // s: the inserters have placed what they could of the particles due by then
 };
 
 /// The most problems listed for one input; a last line says how many more there are.

@@ -432,7 +432,7 @@ int second_document(const std::string& text) {
     const bool dashes = l.substr(0, 3) == "---" && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
     if (dashes && content && separator == 0) separator = line;
     const auto first = l.find_first_not_of(" \t\r");
-    if (!dashes && first != std::string_view::npos && l[first] != '#') content = true;
+    if (!dashes && first != std::string_view::npos && l[first] != '#' && l[first] != '%') content = true;
     at = end + 1;
   }
   return separator ? separator : std::max(node_line, 1);

@@ -95,11 +95,13 @@ void check_friction(Checker& ck, const std::string& where, const LawSpec& ls, In
 }
 
 // the fractional law's own keys: a, or its calibration from (t_c, e); the history's tolerance
-void check_fractional(Checker& ck, const std::string& where, const LawSpec& ls, Interaction& in) {
+void check_fractional(Checker& ck, const std::string& where, const LawSpec& ls, Interaction& in, bool hard) {
   in.alpha = ls.alpha.value_or(std::numeric_limits<double>::quiet_NaN());
   const bool timed = in.by_contact_time && ls.contact_time && ls.restitution && in.contact_time > 0.0 &&
                      std::isfinite(in.contact_time) && in.restitution > 0.0 && in.restitution <= 1.0;
-  if (!ls.alpha && timed) {
+  if (!ls.alpha && timed && hard && in.restitution < kMinCalibratedRestitution) {
+    in.alpha = 0.0;  // (hard spheres take the restitution as it is: no calibration, nor its range)
+  } else if (!ls.alpha && timed) {
     // the restitution picks a (it depends on a alone), the contact time K
     if (in.restitution < kMinCalibratedRestitution) {
       ck.bad(where + ".restitution", calibration_range_message(in.restitution));
@@ -195,7 +197,8 @@ Interaction check_law(Checker& ck, const Spec& spec, const std::string& where, c
     mine.friction.reset(), mine.rolling_friction.reset(), mine.tangential_stiffness.reset(),
         mine.tangential_damping.reset();
   check_parameters(ck, where, mine, in);
-  if (in.kind == laws::Kind::Fractional) check_fractional(ck, where, mine, in);
+  if (in.kind == laws::Kind::Fractional)
+    check_fractional(ck, where, mine, in, spec.integrator == IntegratorKind::EventDriven);
   check_friction(ck, where, mine, in);
   return in;
 }

@@ -3,6 +3,7 @@
 // the distance the fastest particle moves in a step, and the event-driven integrator's limits.
 #include <algorithm>
 #include <limits>
+#include <numbers>
 
 #include "model/checker.hpp"
 
@@ -25,7 +26,7 @@ template <class F>
 void each_pair(const Model& m, const Present& present, F&& f) {
   const std::vector<double>&lightest = present.lightest, &smallest = present.smallest;
   const std::size_t nm = m.material_names.size(), nw = m.walls.size();
-  const auto inertia = [&](std::size_t a) { return solid_inertia(m.dim, lightest[a], smallest[a]); };
+  const auto inertia = [&](std::size_t a) { return present.least_inertia[a]; };
   for (std::size_t a = 0; a < nm; ++a) {
     if (!std::isfinite(lightest[a])) continue;
     const double ma = lightest[a], ra = smallest[a], ia = inertia(a);
@@ -77,7 +78,7 @@ void check_travel(Checker& ck, const Model& m, const Particles& ps) {
                                              "without touching it",
                                              v.radius, v.plural ? "they" : "it")
                                : fmt::format("half the neighbour skin ({:.4g} m): contacts could be missed", half_skin),
-                           round_down(limit / v.speed), half_skin < v.radius ? ", or a larger neighbor.skin" : ""));
+                           round_down(limit / v.speed), travel <= v.radius ? ", or a larger neighbor.skin" : ""));
     } else if (travel > 0.1 * v.radius && ++warned <= kNamed) {
       ck.warn(v.where,
               fmt::format("{} {} {:.4g} m in one step, more than a tenth of the radius {:.4g} m: contacts "
@@ -101,29 +102,28 @@ double round_down(double v) {
   return std::floor(v / unit * (1.0 + 1e-12)) * unit;
 }
 
-void check_mass(Checker& ck, const std::string& where, const std::string& who, double radius, double mass,
+void check_mass(Checker& ck, const MassPaths& at, const std::string& who, double radius, double mass,
                 double from_density, const Vec3& velocity, const Vec3& gravity) {
   if (!(radius > 0.0 && std::isfinite(radius))) return;  // (said already)
   if (!usable(mass)) {
     if (from_density > 0.0)
-      ck.bad(where + ".radius", fmt::format("{}: a radius of {} m at the density {} kg/m^3 gives a mass of {:.4g} kg, "
-                                            "beyond what double precision computes with (kg and m of ordinary "
-                                            "scales, or a mass given)",
-                                            who, radius, from_density, mass));
+      ck.bad(at.radius, fmt::format("{}: a radius of {} m at the density {} kg/m^3 gives a mass of {:.4g} kg, beyond "
+                                    "what double precision computes with (kg and m of ordinary scales, or a mass "
+                                    "given)",
+                                    who, radius, from_density, mass));
     else
-      ck.bad(where + ".mass", fmt::format("{}: a mass of {} kg is beyond what double precision computes with (its "
-                                          "inverse is {:.4g}); give the mass in kg at an ordinary scale",
-                                          who, mass, 1.0 / mass));
+      ck.bad(at.mass, fmt::format("{}: a mass of {} kg is beyond what double precision computes with (its inverse is "
+                                  "{:.4g}); give the mass in kg at an ordinary scale",
+                                  who, mass, 1.0 / mass));
     return;
   }
   const double kinetic = 0.5 * mass * dot(velocity, velocity), weight = mass * norm(gravity);
   if (!std::isfinite(kinetic))
-    ck.bad(where + ".velocity",
+    ck.bad(at.velocity,
            fmt::format("{}: a speed of {:.4g} m/s at {:.4g} kg is a kinetic energy beyond double precision", who,
                        norm(velocity), mass));
   if (!std::isfinite(weight))
-    ck.bad(where + ".mass",
-           fmt::format("{}: its weight ({:.4g} kg under gravity) is beyond double precision", who, mass));
+    ck.bad(at.mass, fmt::format("{}: its weight ({:.4g} kg under gravity) is beyond double precision", who, mass));
 }
 
 void check_coefficients(Checker& ck, const Model& m, const Present& present) {
@@ -174,16 +174,21 @@ void check_step(Checker& ck, const Model& m, const Particles& ps, const Present&
       };
       std::vector<Scale> scales{{tn, "shortest contact time", where + "." + coefficient_key(in)}};
       if (in.has_friction() && std::isfinite(tn) && tn > 0.0) {
-        // tn ~ pi sqrt(m_eff / k_n): the other springs' times scale from it with their stiffness and
-        // their inertia (the contact point's sliding mass, the pair's rotational inertia)
+        // a linear spring k on an inertia M swings for pi sqrt(M / k): the sliding spring on the
+        // contact point's effective mass, the rolling one on the pair's rotational inertia. Hertz's
+        // springs grow as sqrt(delta), as its normal one does: their times are the normal one's
+        // scaled by the stiffness and inertia ratios
         const double kn = in.normal_stiffness(p.m_eff);
         const auto fs = in.friction_stiffness(p.m_eff, p.r_eff);
+        const bool hertz = in.kind == laws::Kind::Hertz;
+        const auto swing = [&](double inertia, double k) {
+          return hertz ? tn * std::sqrt(inertia / p.m_eff * kn / k) : std::numbers::pi * std::sqrt(inertia / k);
+        };
         if (in.friction > 0.0)
-          scales.push_back({tn * std::sqrt(p.tangential_mass / p.m_eff * kn / fs[0]), "tangential spring's time",
+          scales.push_back({swing(p.tangential_mass, fs[0]), "tangential spring's time",
                             where + (in.tangential_stiffness > 0.0 ? ".tangential_stiffness" : ".friction")});
         if (in.rolling_friction > 0.0)
-          scales.push_back(
-              {tn * std::sqrt(p.i_eff / p.m_eff * kn / fs[1]), "rolling spring's time", where + ".rolling_friction"});
+          scales.push_back({swing(p.i_eff, fs[1]), "rolling spring's time", where + ".rolling_friction"});
       }
       for (const Scale& s : scales) {
         if (!(s.t > 0.0 && std::isfinite(s.t))) {

@@ -38,21 +38,29 @@ struct Checker {
 Interaction check_law(Checker& ck, const Spec& spec, const std::string& where, const LawSpec& merged,
                       const LawSpec& own);
 
+/// Where a particle's numbers were given, for check_mass's messages.
+struct MassPaths {
+  std::string radius, mass, velocity;
+};
 /// A particle's (or an inserter's) mass: given (`from_density` 0) or from a density, usable, and
 /// its kinetic energy and weight finite. `who` names it in the message ("particle 3").
-void check_mass(Checker& ck, const std::string& where, const std::string& who, double radius, double mass,
+void check_mass(Checker& ck, const MassPaths& at, const std::string& who, double radius, double mass,
                 double from_density, const Vec3& velocity, const Vec3& gravity);
 
-/// The particles a scenario has, at the start or poured in, per material: the smallest mass and
-/// radius (infinite where there are none), and how many there can be.
+/// The particles a scenario has, at the start or poured in, per material: the smallest mass,
+/// radius and moment of inertia (infinite where there are none), and how many there can be.
 struct Present {
-  std::vector<double> lightest, smallest;
+  std::vector<double> lightest, smallest, least_inertia;  // kg, m, kg m^2
   std::vector<std::int64_t> count;
   explicit Present(std::size_t materials)
-      : lightest(materials, INFINITY), smallest(materials, INFINITY), count(materials, 0) {}
-  void add(std::int32_t material, double mass, double radius, std::int64_t n) {
+      : lightest(materials, INFINITY),
+        smallest(materials, INFINITY),
+        least_inertia(materials, INFINITY),
+        count(materials, 0) {}
+  void add(std::int32_t material, double mass, double radius, double inertia, std::int64_t n) {
     lightest[material] = std::min(lightest[material], mass);
     smallest[material] = std::min(smallest[material], radius);
+    least_inertia[material] = std::min(least_inertia[material], inertia);
     count[material] += n;
   }
 };

@@ -38,18 +38,23 @@ std::string smallest_radius_path(const Spec& spec) {
   return where;
 }
 
-// the largest coordinate the scenario gives (positions, walls, the domain, insert regions), m
-double coordinate_scale(const Spec& spec) {
+// the largest coordinate the scenario gives (positions, walls, the domain, insert regions), m, and
+// where it is given
+std::pair<double, std::string> coordinate_scale(const Spec& spec) {
   double far = 0.0;
-  const auto see = [&](const Vec3& v) {
+  std::string where = "particles";
+  const auto see = [&](const Vec3& v, const std::string& at) {
     for (int k = 0; k < 3; ++k)
-      if (std::isfinite(v[k])) far = std::max(far, std::abs(v[k]));
+      if (std::isfinite(v[k]) && std::abs(v[k]) > far) far = std::abs(v[k]), where = at;
   };
-  for (const auto& p : spec.particles) see(p.position);
-  for (const auto& w : spec.walls) see(w.point);
-  for (const auto& in : spec.inserts) see(in.lower), see(in.upper);
-  if (spec.domain) see(spec.domain->lower), see(spec.domain->upper);
-  return far;
+  for (std::size_t i = 0; i < spec.particles.size(); ++i)
+    see(spec.particles[i].position, fmt::format("particles[{}].position", i));
+  for (std::size_t w = 0; w < spec.walls.size(); ++w) see(spec.walls[w].point, fmt::format("walls[{}].point", w));
+  for (std::size_t k = 0; k < spec.inserts.size(); ++k)
+    see(spec.inserts[k].lower, fmt::format("insert[{}].region", k)),
+        see(spec.inserts[k].upper, fmt::format("insert[{}].region", k));
+  if (spec.domain) see(spec.domain->lower, "domain.lower"), see(spec.domain->upper, "domain.upper");
+  return {far, where};
 }
 
 }  // namespace
@@ -136,9 +141,9 @@ Built build(const Spec& spec) {
       ck.bad(where + ".angular_velocity", "in 1-D particles do not rotate");
     if (p.inertia && !(*p.inertia > 0.0 && std::isfinite(*p.inertia)))
       ck.bad(where + ".inertia", fmt::format("particle {}: inertia must be positive (kg m^2), got {}", i, *p.inertia));
-    if (p.mass || (mi >= 0 && density[mi] > 0.0))
-      check_mass(ck, where, fmt::format("particle {}", i), p.radius, mass, p.mass ? 0.0 : density[mi], p.velocity,
-                 spec.gravity);
+    if ((p.mass && *p.mass > 0.0 && std::isfinite(*p.mass)) || (!p.mass && mi >= 0 && density[mi] > 0.0))
+      check_mass(ck, {where + ".radius", where + ".mass", where + ".velocity"}, fmt::format("particle {}", i), p.radius,
+                 mass, p.mass ? 0.0 : density[mi], p.velocity, spec.gravity);
     ps.push_back(p.position, p.velocity, p.radius, mass > 0.0 ? mass : 1.0, std::max(mi, 0),
                  static_cast<std::int64_t>(i));
     ps.mass.back() = mass;
@@ -174,10 +179,15 @@ Built build(const Spec& spec) {
     }
     ck.check_vec(where + ".velocity", is.velocity, dim, "velocity");
     in.velocity = is.velocity;
-    for (const double r : {is.radius_min, is.radius_max})  // the lightest and the heaviest
-      if (in.mass > 0.0 || in.density > 0.0)
-        check_mass(ck, where + ".particle", fmt::format("{}'s particles", where), r,
-                   in.mass > 0.0 ? in.mass : sphere_mass(r, in.density), in.density, is.velocity, spec.gravity);
+    // the lightest and the heaviest (one radius, or a mass given: one of them)
+    const MassPaths at{where + ".particle.radius", where + ".particle.mass", where + ".velocity"};
+    const bool one = in.mass > 0.0 || is.radius_min == is.radius_max;
+    if ((in.mass > 0.0 && std::isfinite(in.mass)) || in.density > 0.0)
+      for (const double r :
+           one ? std::vector<double>{is.radius_max} : std::vector<double>{is.radius_min, is.radius_max})
+        check_mass(ck, at, fmt::format("{}'s particles", where), r,
+                   in.mass > 0.0 ? in.mass : sphere_mass(r, in.density), in.mass > 0.0 ? 0.0 : in.density, is.velocity,
+                   spec.gravity);
     if (!(is.rate > 0.0 && std::isfinite(is.rate)))
       ck.bad(where + ".rate", fmt::format("rate must be positive (particles per second), got {}", is.rate));
     if (is.count < 1 || is.count > 1'000'000'000)
@@ -320,12 +330,13 @@ Built build(const Spec& spec) {
            fmt::format("a radius of {} m is too small for double precision: contacts are located to a billionth of "
                        "the smallest radius ({} m here); radii from 1e-290 m work",
                        rmin, m.eps));
-  if (const double far = coordinate_scale(spec), ulp = std::nextafter(far, INFINITY) - far;
-      usable(m.eps) && m.eps < 4.0 * ulp)
-    ck.warn(spec.event_tolerance ? "event_tolerance" : smallest_radius_path(spec),
+  if (const auto [far, at] = coordinate_scale(spec);
+      usable(m.eps) && m.eps < 4.0 * (std::nextafter(far, INFINITY) - far))
+    ck.warn(spec.event_tolerance ? "event_tolerance" : at,
             fmt::format("contacts are to be located to {:.3g} m, finer than positions of {:.3g} m resolve ({:.3g} m): "
-                        "they will be located to the positions' resolution",
-                        m.eps, far, ulp));
+                        "they will be located to the positions' resolution (positions nearer the origin, or a larger "
+                        "event_tolerance)",
+                        m.eps, far, std::nextafter(far, INFINITY) - far));
   m.skin = spec.skin.value_or(0.2 * rmax);
   if (spec.skin && !(m.skin > 0.0 && std::isfinite(m.skin)))
     ck.bad("neighbor.skin", fmt::format("the skin must be positive (m; a particle moves at most half of it in one "
@@ -416,9 +427,15 @@ Built build(const Spec& spec) {
 
   // the laws' coefficients and the step, for the lightest and smallest particles of each material
   Present present(nm);
-  for (std::size_t i = 0; i < np; ++i) present.add(ps.material[i], ps.mass[i], ps.radius[i], 1);
-  for (const auto& in : m.inserters)
-    present.add(in.material, in.mass > 0.0 ? in.mass : sphere_mass(in.radius_min, in.density), in.radius_min, in.count);
+  for (std::size_t i = 0; i < np; ++i) {
+    const auto& given = spec.particles[i].inertia;
+    present.add(ps.material[i], ps.mass[i], ps.radius[i], given ? *given : solid_inertia(dim, ps.mass[i], ps.radius[i]),
+                1);
+  }
+  for (const auto& in : m.inserters) {
+    const double mass = in.mass > 0.0 ? in.mass : sphere_mass(in.radius_min, in.density);
+    present.add(in.material, mass, in.radius_min, solid_inertia(dim, mass, in.radius_min), in.count);
+  }
   if (before_geometry == 0) {                      // (laws and masses without problems)
     for (auto& in : m.interactions) in.resolve();  // the coefficients per unit mass, once
     check_coefficients(ck, m, present);

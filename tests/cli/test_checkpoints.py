@@ -103,7 +103,7 @@ def case_not_a_file():
     src = cube(tmp, "s.yaml", 4, 1.0e-5, 1.0e-5)
     pipe = os.path.join(tmp, "pipe.fdc")
     os.mkfifo(pipe)
-    for target, want in ((pipe, "a named pipe"), (tmp, "a directory"), ("/dev/null", "not a regular file")):
+    for target, want in ((pipe, "a named pipe"), (tmp, "a directory"), ("/dev/null", "a device or another special file")):
         t0 = time.monotonic()
         r = run(["run", src, "-o", os.path.join(tmp, "out"), "--resume", target], timeout=20)
         took = time.monotonic() - t0

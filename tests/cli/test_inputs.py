@@ -81,7 +81,7 @@ def case_csv_columns():
         "contact: {law: spring-dashpot, contact_time: 1.0e-4, restitution: 0.5}\ngenerate:\n  - file: wide.csv\n")
     r = run(["check", "s.yaml"], cwd=tmp, timeout=120)
     lines = r.stderr.splitlines()
-    if r.returncode != 2 or len(lines) != 21 or "more problems follow in the header's 1000004 columns" not in lines[-1]:
+    if r.returncode != 2 or len(lines) != 21 or "999980 more problems in this file; the first 20 are listed" not in lines[-1]:
         fail(f"exit {r.returncode}, {len(lines)} lines, the last {lines[-1:]!r}")
     print(f"a million columns: {len(lines)} lines ({len(r.stderr)} bytes) on stderr")
 

@@ -81,7 +81,8 @@ TEST(BufferedWriter, AFailedWriteIsReported) {
   BufferedWriter w(f, 16);
   const std::string big(1 << 16, 'x');
   w.raw(big.data(), big.size());
-  EXPECT_FALSE(w.flush() && std::fflush(f) == 0);
+  EXPECT_FALSE(w.flush());  // (the piece is longer than the capacity: written at once, and refused)
+  EXPECT_FALSE(w.ok());
   std::fclose(f);
 }
 

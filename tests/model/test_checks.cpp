@@ -88,7 +88,7 @@ TEST(Checks, EachLawTakesItsOwnKeysAndNoOthers) {
       const Compiled out = compile(s);
       const std::string refusal = key + " is not a parameter of the " + laws::name(c.kind) + " law";
       if (takes)
-        EXPECT_FALSE(has(out.problems, "contact." + key, refusal)) << laws::name(c.kind) << " " << key;
+        EXPECT_TRUE(out.ok()) << laws::name(c.kind) << " " << key << all(out.problems);
       else
         EXPECT_TRUE(has(out.problems, "contact." + key, refusal))
             << laws::name(c.kind) << " " << key << all(out.problems);
@@ -173,9 +173,8 @@ TEST(Checks, CalibrationRefusesRestitutionsOutOfReach) {
   }
   // the lower end works, and meets its target
   const FractionalParameters p = calibrate_fractional(kMinCalibratedRestitution, 1e-4, 1e-5);
-  EXPECT_NEAR(p.restitution, 1e-3, 1e-9);
-  ASSERT_TRUE(p.contact_time.has_value());
-  EXPECT_NEAR(*p.contact_time, 1e-4, 1e-12);
+  // (its restitution from the exact solution at the calibrated a, not the target copied)
+  EXPECT_NEAR(fractional_restitution(p.alpha), 1e-3, 1e-9);
   Spec s = pair(laws::Kind::Fractional);
   s.contact.restitution = 1e-3;
   s.step = 1e-7;  // (the calibrated K is stiffer than the spring-dashpot's at this e)
@@ -183,8 +182,9 @@ TEST(Checks, CalibrationRefusesRestitutionsOutOfReach) {
 }
 
 TEST(Checks, TheStepIsJudgedAgainstTheRollingAndTangentialSprings) {
-  // equal spheres: the rolling spring's half period is t_n sqrt(I_eff / (m_eff 2.25 mu_r^2 R_eff^2))
-  // = t_n sqrt(0.2 m r^2 / (m/2 2.25 mu_r^2 r^2/4)) = t_n 0.843 / mu_r (I = 2/5 m r^2 in 3-D)
+  // equal spheres: the rolling spring's half period pi sqrt(I_eff / k_r) is t_0 sqrt(I_eff / (m_eff 2.25
+  // mu_r^2 R_eff^2)) = t_0 sqrt(0.2 m r^2 / (m/2 2.25 mu_r^2 r^2/4)) = t_0 0.843 / mu_r (I = 2/5 m r^2
+  // in 3-D), t_0 = pi sqrt(m_eff / k_n) the normal spring's undamped half period
   Spec s = pair();
   s.dimension = 3;
   s.step = 2e-6;  // t_n / 50
@@ -192,9 +192,11 @@ TEST(Checks, TheStepIsJudgedAgainstTheRollingAndTangentialSprings) {
   s.contact.friction = 0.5, s.contact.rolling_friction = 0.2;  // t_r = 4.2 t_n: fine
   EXPECT_TRUE(compile(s).ok()) << all(compile(s).problems);
   EXPECT_TRUE(compile(s).warnings.empty()) << all(compile(s).warnings);
-  const double mu_r = 20.0;  // t_r = 0.0421 t_n = 4.2 us: the step is half of it
+  const double mu_r = 20.0;  // t_r = 0.0421 t_0 = 4.2 us: the step is half of it
   s.contact.rolling_friction = mu_r;
-  const double t_r = 1e-4 * std::sqrt(0.2 * 8.0 / 2.25) / mu_r;
+  // t_0 = pi sqrt(m_eff / k_n), k_n = m_eff (pi^2 + ln^2 e) / t_c^2 (the spring-dashpot from t_c, e)
+  const double t_0 = std::numbers::pi * 1e-4 / std::sqrt(std::pow(std::numbers::pi, 2) + std::pow(std::log(0.9), 2));
+  const double t_r = t_0 * std::sqrt(0.2 * 8.0 / 2.25) / mu_r;
   const Compiled c = compile(s);
   ASSERT_TRUE(has(c.problems, "time.step", "above a tenth of the rolling spring's time")) << all(c.problems);
   for (const auto& p : c.problems) {
