@@ -9,20 +9,13 @@ the built CLI at build/bin/fracdem; then every complete `fracdem ...` command qu
 and docs/ (a command with a placeholder, FILE, DIR, S.yaml, CK, is a synopsis, not a command).
 Each must exit 0; the heap's picture must land in out/heap/, and nothing outside out/ be written.
 """
-import argparse
 import os
 import re
 import shutil
 import subprocess
-import sys
 import tempfile
 
-ARGS = None
-
-
-def fail(msg):
-    print("FAIL:", msg)
-    sys.exit(1)
+from harness import ARGS, fail, main
 
 
 def tree(folder):
@@ -71,16 +64,5 @@ def case_readme():
     print(f"{len(commands)} commands of README.md and {len(quoted)} quoted in the docs run as written")
 
 
-def main():
-    global ARGS
-    ap = argparse.ArgumentParser()
-    ap.add_argument("case")
-    ap.add_argument("--fracdem", required=True)
-    ap.add_argument("--root", required=True)
-    ARGS = ap.parse_args()
-    ARGS.fracdem, ARGS.root = os.path.abspath(ARGS.fracdem), os.path.abspath(ARGS.root)
-    globals()["case_" + ARGS.case]()
-
-
 if __name__ == "__main__":
-    main()
+    main(globals())

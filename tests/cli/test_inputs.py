@@ -11,24 +11,12 @@ relative energy error of a pour from rest is measured against a scale that is no
 calibrate_range (calibrate refuses a restitution it cannot reach, naming the range), empty_output
 (-o "" refused).
 """
-import argparse
 import json
 import os
 import shutil
-import subprocess
-import sys
 import tempfile
 
-ARGS = None
-
-
-def fail(msg):
-    print("FAIL:", msg)
-    sys.exit(1)
-
-
-def run(args, timeout=600, **kw):
-    return subprocess.run([ARGS.fracdem] + args, capture_output=True, text=True, timeout=timeout, **kw)
+from harness import ARGS, fail, main, run
 
 
 def strict_json(path):
@@ -179,16 +167,5 @@ def case_empty_output():
     print('-o "" refused, nothing written')
 
 
-def main():
-    global ARGS
-    ap = argparse.ArgumentParser()
-    ap.add_argument("case")
-    ap.add_argument("--fracdem", required=True)
-    ap.add_argument("--root", required=True)
-    ARGS = ap.parse_args()
-    ARGS.fracdem, ARGS.root = os.path.abspath(ARGS.fracdem), os.path.abspath(ARGS.root)
-    globals()["case_" + ARGS.case]()
-
-
 if __name__ == "__main__":
-    main()
+    main(globals())

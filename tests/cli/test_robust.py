@@ -11,7 +11,6 @@ lock (a second run into a directory in use is refused), stale_frames (a shorter 
 frame of the longer one), full_disk (a write that fails leaves whole records and no temporary),
 arguments (bad command lines), big_scenario (a scenario over the size limit).
 """
-import argparse
 import csv
 import json
 import os
@@ -19,12 +18,12 @@ import resource
 import shutil
 import signal
 import subprocess
-import sys
 import tempfile
 import time
 import xml.etree.ElementTree as ET
 
-ARGS = None
+from harness import ARGS, fail, main, run
+
 
 # 24 discs in a 2-D box under gravity: a few hundred steps per millisecond of simulated time
 BOX = """name: box
@@ -42,15 +41,6 @@ generate:
     velocity: {{uniform: [-0.2, 0.2], seed: 5}}
 output: {{{output}}}
 """
-
-
-def fail(msg):
-    print("FAIL:", msg)
-    sys.exit(1)
-
-
-def run(args, timeout=600, **kw):
-    return subprocess.run([ARGS.fracdem] + args, capture_output=True, text=True, timeout=timeout, **kw)
 
 
 def box(folder, name, end, output="every: 1.0e-3, formats: [csv, vtk], checkpoint_every: 0.004"):
@@ -367,16 +357,5 @@ def case_big_scenario():
     print(f"a {os.path.getsize(path) / 1e6:.0f} MB scenario refused in {took:.2f} s, pointing to a CSV file")
 
 
-def main():
-    global ARGS
-    ap = argparse.ArgumentParser()
-    ap.add_argument("case")
-    ap.add_argument("--fracdem", required=True)
-    ap.add_argument("--root", required=True)
-    ARGS = ap.parse_args()
-    ARGS.fracdem, ARGS.root = os.path.abspath(ARGS.fracdem), os.path.abspath(ARGS.root)
-    globals()["case_" + ARGS.case]()
-
-
 if __name__ == "__main__":
-    main()
+    main(globals())
