@@ -28,10 +28,22 @@ def tree(folder):
     return out
 
 
+def tracked_files():
+    """The repository's files: git's list, or (no git, or a tree git will not read) every file but
+    the build and output folders'."""
+    listed = subprocess.run(["git", "-C", ARGS.root, "ls-files", "-z"], capture_output=True)
+    if listed.returncode == 0 and listed.stdout:
+        return [f for f in listed.stdout.decode().split("\0") if f]
+    out = []
+    for base, dirs, files in os.walk(ARGS.root):
+        dirs[:] = [d for d in dirs if not (d.startswith("build") or d in ("out", ".git"))]
+        out += [os.path.relpath(os.path.join(base, f), ARGS.root) for f in files]
+    return out
+
+
 def case_readme():
     clone = tempfile.mkdtemp()
-    listed = subprocess.run(["git", "-C", ARGS.root, "ls-files", "-z"], capture_output=True, check=True).stdout
-    for rel in filter(None, listed.decode().split("\0")):
+    for rel in tracked_files():
         src = os.path.join(ARGS.root, rel)
         if os.path.isfile(src):
             os.makedirs(os.path.dirname(os.path.join(clone, rel)), exist_ok=True)
