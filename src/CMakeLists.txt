@@ -13,6 +13,7 @@ add_library(fracdem STATIC
   model/compile.cpp
   model/check_law.cpp
   model/check_step.cpp
+  model/check_placement.cpp
   model/calibrate.cpp
   neighbor/grid.cpp
   neighbor/list.cpp

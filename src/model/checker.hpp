@@ -9,6 +9,7 @@
 
 #include "fmt/format.h"
 #include "model/build.hpp"
+#include "neighbor/box.hpp"
 
 namespace fracdem::model {
 
@@ -72,6 +73,11 @@ void check_coefficients(Checker& ck, const Model& m, const Present& present);
 /// The step against the shortest time scale of every contact spring (normal, tangential, rolling)
 /// for the lightest particles, and against the distance the fastest particle moves in one step.
 void check_step(Checker& ck, const Model& m, const Particles& ps, const Present& present);
+
+/// Where the particles are at the start (their positions in the box already): inside a bounded
+/// domain, in front of every wall, overlapping no other (beyond the event tolerance); the insert
+/// regions inside the domain.
+void check_placement(Checker& ck, const Model& m, const Particles& ps, const neighbor::Box& box);
 
 /// The event-driven integrator's hard spheres: what of the model they can keep, and what not.
 void check_hard_spheres(Checker& ck, const Spec& spec, const Model& m, Particles& ps);
