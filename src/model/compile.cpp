@@ -321,10 +321,16 @@ Built build(const Spec& spec) {
     if (r > 0.0) rmin = std::min(rmin, r), rmax = std::max(rmax, r);
   for (const auto& in : m.inserters)
     if (in.radius_min > 0.0) rmin = std::min(rmin, in.radius_min), rmax = std::max(rmax, in.radius_max);
-  if (!std::isfinite(rmin)) rmin = 1.0;  // no valid radius: reported already
+  const bool sized = std::isfinite(rmin);
+  if (!sized) rmin = 1.0;  // no valid radius: reported already
   m.eps = spec.event_tolerance.value_or(1e-9 * rmin);
   if (spec.event_tolerance && !(m.eps > 0.0 && std::isfinite(m.eps)))
     ck.bad("event_tolerance", fmt::format("the event tolerance must be positive (m), got {}", m.eps));
+  else if (spec.event_tolerance && sized && m.eps > 0.01 * rmin)
+    ck.bad("event_tolerance", fmt::format("the event tolerance {} m is not small against the smallest radius {} m: "
+                                          "contacts would begin and end that far from touching (give at most a "
+                                          "hundredth of it; the default is a billionth)",
+                                          m.eps, rmin));
   else if (!usable(m.eps))
     ck.bad(smallest_radius_path(spec),
            fmt::format("a radius of {} m is too small for double precision: contacts are located to a billionth of "
