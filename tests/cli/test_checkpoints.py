@@ -117,7 +117,13 @@ def case_second_signal():
         err = []
         reader = threading.Thread(target=lambda: err.append(p.stderr.read()))
         reader.start()
-        time.sleep(1.0 + 0.2 * attempt)  # well into the run
+        # well into the run: after its first checkpoint
+        deadline = time.monotonic() + 120
+        while not os.path.exists(os.path.join(out, "checkpoint.fdc")) and p.poll() is None:
+            if time.monotonic() > deadline:
+                fail(f"try {attempt}: no checkpoint after 120 s")
+            time.sleep(0.01)
+        time.sleep(0.1 * attempt)
         p.send_signal(signal.SIGTERM)
         tmpfile = os.path.join(out, "checkpoint.fdc.tmp")
         deadline = time.monotonic() + 30
