@@ -58,6 +58,8 @@ struct LawSpec {
 
   /// Fields set here win; the others come from `base`.
   LawSpec merged_over(const LawSpec& base) const;
+  /// This law with the parameters `kind` does not take (laws::params) cleared.
+  LawSpec only_params_of(laws::Kind kind) const;
 };
 
 /// A sinusoidal displacement of a wall: x(t) = A sin(2 pi f t + phase) along `direction`.

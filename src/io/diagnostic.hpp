@@ -1,5 +1,6 @@
 #pragma once
 // A problem in the user's input, with where it is: FILE:LINE:COL: message.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct Diagnostic {
   Diagnostic() = default;
   Diagnostic(Location w, std::string m) : where(std::move(w)), message(std::move(m)) {}
 };
+
+/// The most problems listed for one input (a file wrong throughout: the first few say it); a
+/// last line says how many more there are.
+inline constexpr std::size_t kMaxProblems = 20;
 
 /// "FILE:LINE:COL: message" (or "FILE: message" without a position).
 std::string format(const Diagnostic& d);

@@ -14,14 +14,12 @@
 namespace fracdem::io {
 namespace {
 
-constexpr std::size_t kMaxErrors = 20;  // a file wrong throughout: the first few say it
-
-// the first kMaxErrors problems, and how many more there were
+// the first kMaxProblems problems, and how many more there were
 struct Problems {
   std::vector<Diagnostic> list;
   std::size_t more = 0;
   void add(Diagnostic d) {
-    if (list.size() < kMaxErrors)
+    if (list.size() < kMaxProblems)
       list.push_back(std::move(d));
     else
       ++more;
@@ -31,7 +29,7 @@ struct Problems {
     if (more > 0)
       list.push_back({{path, 0, 0},
                       fmt::format("{} more problem{} in this file; the first {} are listed", more, more == 1 ? "" : "s",
-                                  kMaxErrors)});
+                                  kMaxProblems)});
     throw InputError{std::move(list)};
   }
 };

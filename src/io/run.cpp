@@ -108,10 +108,6 @@ std::int64_t touching(const State& st) {
   return n;
 }
 
-}  // namespace
-
-namespace {
-
 // What an inserter will do, where the scenario tells: particles due after time.end, or a region
 // with no free place at the start (full, or behind a wall), would place fewer than asked.
 void insert_warnings(const Scenario& sc, const Compiled& c, std::vector<Problem>& out) {

@@ -45,9 +45,6 @@ struct RunResult {
   double inserted_by = 0.0;  // s: the inserters have placed what they could of the particles due by then
 };
 
-/// The most problems listed for one input; a last line says how many more there are.
-inline constexpr std::size_t kMaxProblems = 20;
-
 struct Loaded {
   Scenario scenario;
   Compiled compiled;

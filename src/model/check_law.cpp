@@ -184,15 +184,7 @@ Interaction check_law(Checker& ck, const Spec& spec, const std::string& where, c
   in.no_tension = ls.no_tension.value_or(false);
   check_keys(ck, spec, where, own, in.kind);
   // the rest is judged on the law's own parameters (a key it does not take is refused above)
-  LawSpec mine = ls;
-  const unsigned takes = laws::params(in.kind);
-  const auto keep = [&](auto& field, unsigned param) {
-    if (!(takes & param)) field.reset();
-  };
-  keep(mine.alpha, laws::kAlpha), keep(mine.stiffness, laws::kStiffness), keep(mine.damping, laws::kDamping);
-  keep(mine.unloading_stiffness, laws::kUnloadingStiffness), keep(mine.contact_time, laws::kContactTime);
-  keep(mine.restitution, laws::kRestitution), keep(mine.history, laws::kHistory);
-  keep(mine.history_tolerance, laws::kHistoryTolerance);
+  LawSpec mine = ls.only_params_of(in.kind);
   if (spec.dimension == 1)  // (refused above where not 0)
     mine.friction.reset(), mine.rolling_friction.reset(), mine.tangential_stiffness.reset(),
         mine.tangential_damping.reset();

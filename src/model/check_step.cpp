@@ -11,7 +11,7 @@ namespace fracdem::model {
 namespace {
 
 // A contact between the lightest (and smallest) particles of two materials, or of one material
-// and a wall (b < 0: a wall, infinitely heavy and flat).
+// and a wall (infinitely heavy and flat).
 struct Pair {
   std::int32_t law;
   double m_eff, r_eff, i_eff;  // kg, m, kg m^2
@@ -24,15 +24,14 @@ std::string law_path(std::int32_t law) { return law == 0 ? "contact" : fmt::form
 // every pair of materials present (at the start or poured in) and every material-wall pair
 template <class F>
 void each_pair(const Model& m, const Present& present, F&& f) {
-  const std::vector<double>&lightest = present.lightest, &smallest = present.smallest;
+  const std::vector<double>&lightest = present.lightest, &smallest = present.smallest, &inertia = present.least_inertia;
   const std::size_t nm = m.material_names.size(), nw = m.walls.size();
-  const auto inertia = [&](std::size_t a) { return present.least_inertia[a]; };
   for (std::size_t a = 0; a < nm; ++a) {
     if (!std::isfinite(lightest[a])) continue;
-    const double ma = lightest[a], ra = smallest[a], ia = inertia(a);
+    const double ma = lightest[a], ra = smallest[a], ia = inertia[a];
     for (std::size_t b = a; b < nm; ++b) {
       if (!std::isfinite(lightest[b]) || (a == b && present.count[a] < 2)) continue;
-      const double mb = lightest[b], rb = smallest[b], ib = inertia(b);
+      const double mb = lightest[b], rb = smallest[b], ib = inertia[b];
       f(Pair{m.pair_law[a * nm + b], ma * mb / (ma + mb), ra * rb / (ra + rb), ia * ib / (ia + ib),
              1.0 / (1.0 / ma + 1.0 / mb + ra * ra / ia + rb * rb / ib),
              fmt::format("{}-{} contacts", m.material_names[a], m.material_names[b])});
@@ -47,29 +46,29 @@ void each_pair(const Model& m, const Present& present, F&& f) {
 std::string coefficient_key(const Interaction& in) { return in.by_contact_time ? "contact_time" : "stiffness"; }
 
 // How far the fastest particles move in one step (said at the step, which the integrator gives
-// its meaning): more than their radius, they could pass through
-// a particle without touching it; more than half the neighbour list's skin, contacts could be
-// missed (the run would stop at its first step); more than a tenth of the radius, a contact's
-// begin is located in a step that covers much of its approach.
+// its meaning): more than their radius, they could pass through a particle without touching it;
+// more than half the neighbour list's skin, contacts could be missed (the run would stop at its
+// first step); more than a tenth of the radius, a contact's begin is located in a step that covers
+// much of its approach.
 void check_travel(Checker& ck, const Model& m, const Particles& ps) {
   struct Mover {
-    std::string where, who;
+    std::string who;
     bool plural;
     double radius, speed;
   };
   std::vector<Mover> movers;
   for (std::size_t i = 0; i < ps.size(); ++i)
-    movers.push_back({"time.step", fmt::format("particle {}", i), false, ps.radius[i], norm(ps.v[i])});
+    movers.push_back({fmt::format("particle {}", i), false, ps.radius[i], norm(ps.v[i])});
   for (std::size_t k = 0; k < m.inserters.size(); ++k)
-    movers.push_back({"time.step", fmt::format("insert[{}]'s particles", k), true, m.inserters[k].radius_min,
-                      norm(m.inserters[k].velocity)});
+    movers.push_back(
+        {fmt::format("insert[{}]'s particles", k), true, m.inserters[k].radius_min, norm(m.inserters[k].velocity)});
   constexpr std::size_t kNamed = 10;
   std::size_t refused = 0, warned = 0;
   for (const Mover& v : movers) {
     const double travel = v.speed * m.dt, half_skin = 0.5 * m.skin, limit = std::min(v.radius, half_skin);
     if (travel > limit) {
       if (++refused <= kNamed)
-        ck.bad(v.where,
+        ck.bad("time.step",
                fmt::format("{} {} {:.4g} m in one step ({:.4g} m/s for {:.4g} s), more than {}; a step of at "
                            "most {:.2g} s{}",
                            v.who, v.plural ? "move" : "moves", travel, v.speed, m.dt,
@@ -80,7 +79,7 @@ void check_travel(Checker& ck, const Model& m, const Particles& ps) {
                                : fmt::format("half the neighbour skin ({:.4g} m): contacts could be missed", half_skin),
                            round_down(limit / v.speed), travel <= v.radius ? ", or a larger neighbor.skin" : ""));
     } else if (travel > 0.1 * v.radius && ++warned <= kNamed) {
-      ck.warn(v.where,
+      ck.warn("time.step",
               fmt::format("{} {} {:.4g} m in one step, more than a tenth of the radius {:.4g} m: contacts "
                           "begin late in their approach ({:.2g} s or less is recommended)",
                           v.who, v.plural ? "move" : "moves", travel, v.radius, round_down(0.1 * v.radius / v.speed)));

@@ -39,17 +39,7 @@ LawSpec LawSpec::merged_over(const LawSpec& base) const {
   take(r.tangential_damping, tangential_damping);
   take(r.rolling_friction, rolling_friction);
   // another law does not inherit the default law's parameters that it does not take
-  if (kind && base.kind && *kind != *base.kind) {
-    const unsigned takes = laws::params(*kind);
-    const auto drop = [&](auto& field, const auto& own, unsigned param) {
-      if (!own && !(takes & param)) field.reset();
-    };
-    drop(r.alpha, alpha, laws::kAlpha), drop(r.stiffness, stiffness, laws::kStiffness);
-    drop(r.damping, damping, laws::kDamping),
-        drop(r.unloading_stiffness, unloading_stiffness, laws::kUnloadingStiffness);
-    drop(r.contact_time, contact_time, laws::kContactTime), drop(r.restitution, restitution, laws::kRestitution);
-    drop(r.history, history, laws::kHistory), drop(r.history_tolerance, history_tolerance, laws::kHistoryTolerance);
-  }
+  if (kind && base.kind && *kind != *base.kind) r = r.only_params_of(*kind);
   // giving (k, c) in an override replaces an inherited (t_c, e), and the other way round
   if (stiffness || damping) {
     if (!contact_time) r.contact_time.reset();
@@ -59,6 +49,19 @@ LawSpec LawSpec::merged_over(const LawSpec& base) const {
     if (!stiffness) r.stiffness.reset();
     if (!damping) r.damping.reset();
   }
+  return r;
+}
+
+LawSpec LawSpec::only_params_of(laws::Kind k) const {
+  LawSpec r = *this;
+  const unsigned takes = laws::params(k);
+  const auto keep = [&](auto& field, unsigned param) {
+    if (!(takes & param)) field.reset();
+  };
+  keep(r.alpha, laws::kAlpha), keep(r.stiffness, laws::kStiffness), keep(r.damping, laws::kDamping);
+  keep(r.unloading_stiffness, laws::kUnloadingStiffness), keep(r.contact_time, laws::kContactTime);
+  keep(r.restitution, laws::kRestitution), keep(r.history, laws::kHistory);
+  keep(r.history_tolerance, laws::kHistoryTolerance);
   return r;
 }
 
