@@ -78,14 +78,20 @@ class Contacts {
   std::int32_t find(std::int32_t a, std::int32_t b) const;
 
   // a fractional contact's memory: a History, or a young or an old slot of contiguous doubles
-  // (fractional::Caputo's young and old slots)
+  // (fractional::Caputo's young and old slots). A contact of the vector overlap keeps one per
+  // component of zeta, side by side: component c is history_of(k, c), and its young or old slot
+  // starts c times its operator's stride into the contact's (memory_component).
   Memory memory_kind(std::size_t k) const { return static_cast<Memory>(rec[k].memory & 3); }
   std::size_t memory_slot(std::size_t k) const { return static_cast<std::size_t>(rec[k].memory >> 2); }
   bool has_history(std::size_t k) const { return memory_kind(k) == Memory::General; }
   bool has_young(std::size_t k) const { return memory_kind(k) == Memory::Young; }
   bool has_old(std::size_t k) const { return memory_kind(k) == Memory::Old; }
-  fractional::History& history_of(std::size_t k) { return histories_[memory_slot(k)]; }
-  const fractional::History& history_of(std::size_t k) const { return histories_[memory_slot(k)]; }
+  fractional::History& history_of(std::size_t k, int c = 0) {
+    return histories_[memory_slot(k) * history_group_ + static_cast<std::size_t>(c)];
+  }
+  const fractional::History& history_of(std::size_t k, int c = 0) const {
+    return histories_[memory_slot(k) * history_group_ + static_cast<std::size_t>(c)];
+  }
   double* young_of(std::size_t k) { return young_.data() + memory_slot(k) * young_stride_; }
   const double* young_of(std::size_t k) const { return young_.data() + memory_slot(k) * young_stride_; }
   double* old_of(std::size_t k) { return old_.data() + memory_slot(k) * old_stride_; }
@@ -94,9 +100,10 @@ class Contacts {
 
  private:
   friend class contact::Table;
-  std::size_t live_ = 0;                  // slots in use
-  std::vector<std::int32_t> free_slots_;  // a stack
-  std::vector<fractional::History> histories_;
+  std::size_t live_ = 0;                        // slots in use
+  std::vector<std::int32_t> free_slots_;        // a stack
+  std::vector<fractional::History> histories_;  // history_group_ per General memory
+  std::size_t history_group_ = 1;
   std::vector<std::int32_t> free_histories_;
   std::vector<double> young_;  // young slots, young_stride_ doubles each
   std::size_t young_stride_ = 0;

@@ -41,6 +41,11 @@ struct Problem {
 /// law's: `stiffness` is Hertz's coefficient of delta^1.5, Walton-Braun's loading k1); every field
 /// optional so that an override changes only what it names (merged_over fills the rest from the
 /// default law).
+/// What the fractional law's Caputo derivative acts on (docs/model.md, "The fractional law"): the
+/// scalar overlap, its force along the current normal (central), or the paper's vector overlap
+/// zeta = delta e of eqs. 4-5, component by component (not central where the normal turns).
+enum class Overlap : std::uint8_t { Normal = 0, Vector = 1 };
+
 struct LawSpec {
   std::optional<laws::Kind> kind;
   std::optional<double> alpha;                // fractional order, [0, 1]
@@ -51,6 +56,7 @@ struct LawSpec {
   std::optional<double> restitution;          // e in (0, 1]
   std::optional<fractional::Scheme> history;
   std::optional<double> history_tolerance;
+  std::optional<Overlap> overlap;  // fractional: normal (the default) or vector
   std::optional<bool> no_tension;  // the contact also ends when P reaches zero
   // friction (beside any normal law): absent or 0 everywhere, particles do not rotate
   std::optional<double> friction;              // Coulomb mu
@@ -176,6 +182,8 @@ struct Interaction {
   double tangential_stiffness = 0.0;                 // given kt; 0: the default (friction_stiffness)
   double tangential_damping = 0.0;                   // N s/m
   std::shared_ptr<const fractional::Caputo> caputo;  // fractional only
+  Overlap overlap = Overlap::Normal;                 // fractional only
+  int components = 1;  // histories per contact: 1, or the dimension for the vector overlap
 
   /// The law's two coefficients for a pair of effective mass m_eff (kg):
   /// fractional {K, -}, spring-dashpot {k, c}, Hertz {k, c}, Walton-Braun {k1, k2}. Call resolve()
@@ -268,6 +276,8 @@ struct Model {
   bool rotation = false;               // some interaction has friction: particles carry angular velocity
   bool damped = false;                 // some law's force depends on the overlap's rate (a dashpot)
   int friction_offset = 0;             // where the friction state starts in a contact's state
+  int vector_offset = -1;              // where a vector-overlap contact keeps its committed force
+                                       // vector (3 doubles) in its state; -1: no interaction has one
   int friction_half = 0;               // doubles of one half of it: 6 (the tangential spring and
                                        // force), or 12 where some law has rolling resistance
   std::uint64_t particles_digest = 0;  // of the initial particles (checkpoints belong to one set)

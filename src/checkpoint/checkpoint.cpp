@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "contact/memory.hpp"
 #include "contact/table.hpp"
 #include "core/hash.hpp"
 #include "fmt/core.h"
@@ -69,6 +70,7 @@ std::uint64_t model_fingerprint(const Model& m) {
     if (in.caputo) {
       w.put(static_cast<int>(in.caputo->scheme()));
       if (const auto* k = in.caputo->kernel()) w.put(k->tolerance()), w.put(k->horizon_steps());
+      if (in.overlap == Overlap::Vector) w.put(std::uint8_t{2});  // (the normal form hashes as before)
     }
   }
   w.vec(m.pair_law), w.vec(m.wall_law);
@@ -126,15 +128,19 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
     }
     // the history: 0 none, 1 a History (an old slot is written as the History it packs), 2 a young
     // slot (its intervals, first length, f0 and values)
+    // (the vector overlap's components one after the other)
     const Memory where = ct.memory_kind(k);
     w.template put<std::uint8_t>(where == Memory::Young ? 2 : where == Memory::None ? 0 : 1);
-    if (where == Memory::Young) {
-      const double* y = ct.young_of(k);
-      const auto mi = static_cast<std::size_t>(y[0]);
-      for (std::size_t q = 0; q < 3 + mi; ++q) w.put(y[q]);
-    } else if (where != Memory::None) {
-      if (where == Memory::Old) m.interactions[ct.rec[k].law].caputo->old_unpack(ct.old_of(k), unpacked);
-      const auto& h = where == Memory::Old ? unpacked : ct.history_of(k);
+    const Interaction& in = m.interactions[ct.rec[k].law];
+    for (int c = 0; where != Memory::None && c < in.components; ++c) {
+      if (where == Memory::Young) {
+        const double* y = ct.young_of(k) + c * in.caputo->young_stride();
+        const auto mi = static_cast<std::size_t>(y[0]);
+        for (std::size_t q = 0; q < 3 + mi; ++q) w.put(y[q]);
+        continue;
+      }
+      if (where == Memory::Old) in.caputo->old_unpack(ct.old_of(k) + c * in.caputo->old_stride(), unpacked);
+      const auto& h = where == Memory::Old ? unpacked : ct.history_of(k, c);
       w.put(h.f0), w.vec(h.h), w.vec(h.f), w.template put<std::uint8_t>(h.compressed),
           w.template put<std::uint8_t>(h.irregular), w.put(h.merged), w.put(h.f_merged), w.vec(h.soe);
     }
@@ -264,30 +270,46 @@ void read_counters(Reader& r, const Model& m, State& st) {
   if (st.inserted.size() != m.inserters.size()) r.fail("the inserters differ");
 }
 
-// a contact's fractional history: young (a slot of the direct sum) or old (packed where it fits)
+// a contact's fractional history: young (a slot of the direct sum) or old (packed where it fits),
+// one per component of the vector overlap, on one time grid
 void read_history(Reader& r, const Model& m, Contacts& ct, std::int32_t k, std::int16_t law) {
   const auto history_kind = r.get<std::uint8_t>();
-  const bool fractional = laws::traits(m.interactions[law].kind).memory;
-  const std::size_t stride = fractional ? m.interactions[law].caputo->young_stride() : 0;
+  const Interaction& in = m.interactions[law];
+  const bool fractional = laws::traits(in.kind).memory;
+  const std::size_t stride = fractional ? in.caputo->young_stride() : 0;
   if ((history_kind != 0) != fractional || history_kind > 2 || (history_kind == 2 && stride == 0))
     r.fail("a contact's history is missing or out of place");
   if (history_kind == 2) {
-    double* y = contact::Table(ct).attach_young(k);
-    y[0] = r.get<double>(), y[1] = r.get<double>(), y[2] = r.get<double>();
-    if (!(y[0] >= 0.0 && y[0] + 3.0 <= static_cast<double>(stride) && y[0] == std::floor(y[0])))
-      r.fail("a young history's length is out of range");
-    for (std::size_t s = 0; s < static_cast<std::size_t>(y[0]); ++s) y[3 + s] = r.get<double>();
+    double* y0 = contact::Table(ct).attach_young(k);
+    for (int c = 0; c < in.components; ++c) {
+      double* y = y0 + c * stride;
+      y[0] = r.get<double>(), y[1] = r.get<double>(), y[2] = r.get<double>();
+      if (!(y[0] >= 0.0 && y[0] + 3.0 <= static_cast<double>(stride) && y[0] == std::floor(y[0])) ||
+          (c > 0 && (y[0] != y0[0] || y[1] != y0[1])))
+        r.fail("a young history's length is out of range");
+      for (std::size_t s = 0; s < static_cast<std::size_t>(y[0]); ++s) y[3 + s] = r.get<double>();
+    }
   } else if (history_kind == 1) {
-    fractional::History& h = contact::Table(ct).attach_history(k);
-    h.f0 = r.get<double>(), h.h = r.vec<double>(), h.f = r.vec<double>(), h.compressed = r.get<std::uint8_t>() != 0;
-    h.irregular = r.get<std::uint8_t>() != 0;
-    h.merged = r.get<std::int64_t>(), h.f_merged = r.get<double>(), h.soe = r.vec<double>();
-    if (h.h.size() != h.f.size()) r.fail("a history's intervals and values differ in number");
-    const fractional::Caputo& op = *m.interactions[law].caputo;
-    if (h.compressed && (!op.kernel() || h.soe.size() != op.kernel()->size()))
-      r.fail("a fast history does not fit this model's kernel");
-    if (op.packable(h)) {  // where the engine keeps it (the same sums)
-      op.old_pack(h, contact::Table(ct).exchange_history_for_old(k));
+    const fractional::Caputo& op = *in.caputo;
+    contact::Table(ct).attach_history(k);
+    for (int c = 0; c < in.components; ++c) {
+      fractional::History& h = ct.history_of(static_cast<std::size_t>(k), c);
+      h.f0 = r.get<double>(), h.h = r.vec<double>(), h.f = r.vec<double>(), h.compressed = r.get<std::uint8_t>() != 0;
+      h.irregular = r.get<std::uint8_t>() != 0;
+      h.merged = r.get<std::int64_t>(), h.f_merged = r.get<double>(), h.soe = r.vec<double>();
+      if (h.h.size() != h.f.size()) r.fail("a history's intervals and values differ in number");
+      if (h.compressed && (!op.kernel() || h.soe.size() != op.kernel()->size()))
+        r.fail("a fast history does not fit this model's kernel");
+      const fractional::History& h0 = ct.history_of(static_cast<std::size_t>(k), 0);
+      if (c > 0 &&
+          (h.h != h0.h || h.merged != h0.merged || h.compressed != h0.compressed || h.irregular != h0.irregular))
+        r.fail("a contact's history components lie on different time grids");
+    }
+    if (op.packable(ct.history_of(static_cast<std::size_t>(k), 0))) {  // where the engine keeps it (the same sums)
+      std::array<fractional::History, contact::kMaxComponents> hs;
+      for (int c = 0; c < in.components; ++c) hs[c] = ct.history_of(static_cast<std::size_t>(k), c);
+      double* y = contact::Table(ct).exchange_history_for_old(k);
+      for (int c = 0; c < in.components; ++c) op.old_pack(hs[c], y + c * op.old_stride());
     }
   }
 }

@@ -45,11 +45,12 @@ template <class L>
   const int p = pr.p, q = 1 - p;
   r.overlap[q] = g.overlap;
   if (r.status == ContactStatus::Touching && g.overlap > 0.0) [[likely]] {
-    const double P = L::force(m, ct, k, g, pr.dt);
+    const Force fc = L::force(m, ct, k, g, pr.dt);
+    const double P = fc.P;
     if (!(P <= 0.0 && r.no_tension)) [[likely]] {
       const double P0 = r.force[p], d0 = r.overlap[p];
       r.force[q] = P;
-      const Vec3 f = g.e * P;
+      const Vec3 f = fc.F;
       F[k] = f;
       if (pr.trapezoid) {
         out.work += 0.5 * (P0 + P) * (g.overlap - d0);
@@ -82,7 +83,7 @@ template <class L>
   } else if (r.status == ContactStatus::Tension && g.overlap > 0.0) {
     // released by the no-tension rule, still overlapping: it acts again once the pair presses
     // (its force turns positive: its history went on meanwhile)
-    if (L::force(m, ct, k, g, pr.dt) > 0.0) {
+    if (L::force(m, ct, k, g, pr.dt).P > 0.0) {
       detail::Event e;
       e.k = static_cast<std::int32_t>(k), e.kind = detail::Event::Engage, e.active0 = false;
       out.events.push_back(e);
@@ -159,6 +160,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
     const double near = in.chord ? 2.0 * in.reach : 0.0;  // 0: no transit is looked for
     const std::array<Vec3, 2>* grown = in.grown;
     const bool trapezoid = in.trapezoid;
+    const bool vector = m.vector_offset >= 0;  // some interaction has the vector overlap
     const double* radius = ps.radius.data();
     const Vec3* w1 = c.end.w1.data();
     Vec3* F = sc.F.data();
@@ -168,19 +170,25 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
       const double ri = radius[i];
       Vec3 own;    // the force of i's own contacts on it (-P e), in row order
       Vec3 own_t;  // their torque on it (Rot)
-      // friction of contact k (acting on at the step's end) from its end state g
-      const auto friction = [&](std::int32_t k, const Geometry& g, const Partners& pp) {
-        detail::Tangent& tg = sc.tangent[k];
-        double* half = friction_half(m, ct, k, q);
-        if (!acts_on(ct.rec[k], g.overlap, q)) {
-          tangent_none(m, tg, half);
-          return;
+      // friction of contact k (acting on at the step's end) from its end state g, and the part of a
+      // vector-overlap force off the normal (its torques where particles rotate, its work)
+      const auto tangential = [&](std::int32_t k, const Geometry& g, const Partners& pp) {
+        const bool acts = acts_on(ct.rec[k], g.overlap, q);
+        double w = 0.0;
+        if constexpr (Rot) {
+          detail::Tangent& tg = sc.tangent[k];
+          double* half = friction_half(m, ct, k, q);
+          if (!acts) return tangent_none(m, tg, half);
+          const Vec3* springs = grown ? grown[k].data() : nullptr;  // RK4: the springs grew by its stages
+          w = tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, pr.dt, tg, half, springs);
+          if (vector) [[unlikely]]
+            off_normal_torques(F[k], ct.rec[k].force[q], g, pp, tg);
+          own -= tg.F;
+          own_t += tg.Ti;
         }
-        const Vec3* springs = grown ? grown[k].data() : nullptr;  // RK4: the springs grew by its stages
-        const double w = tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, pr.dt, tg, half, springs);
+        if (vector && acts) [[unlikely]]
+          w += off_normal_work(F[k], ct.rec[k].force[q], committed_vector(m, ct, k), g, pp, pr.dt);
         if (trapezoid) out.work += w;
-        own -= tg.F;
-        own_t += tg.Ti;
       };
       for (std::int32_t s = c.list.row_upper(i), e = c.list.row_end(i); s < e; ++s) {
         const std::int32_t j = partner[s];
@@ -202,7 +210,9 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
         fold_maxima<L>(m, ct, k);
         const Geometry g = pair_geometry(ri, radius[j], d, v[j] - vi);
         own -= end_state<L>(m, ct, F, k, g, std::min(ri, radius[j]), -1, pr, out);
-        if constexpr (Rot) friction(k, g, pair_partners(ri, radius[j], g.overlap, u[j] - u[i], w1[i], w1[j]));
+        if (Rot || vector)
+          tangential(k, g,
+                     pair_partners(ri, radius[j], g.overlap, u[j] - u[i], Rot ? w1[i] : Vec3{}, Rot ? w1[j] : Vec3{}));
       }
       for (std::size_t w = 0; w < nw; ++w) {
         const std::int32_t k = wall_contact[i * nw + w];
@@ -214,7 +224,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
         fold_maxima<L>(m, ct, k);
         const Geometry g = wall_geometry(m.walls[w], t1, ri, xi, vi);
         own -= end_state<L>(m, ct, F, k, g, ri, static_cast<std::int32_t>(w), pr, out);
-        if constexpr (Rot) friction(k, g, wall_partners(m.walls[w], t1, ri, g.overlap, u[i], w1[i]));
+        if (Rot || vector) tangential(k, g, wall_partners(m.walls[w], t1, ri, g.overlap, u[i], Rot ? w1[i] : Vec3{}));
       }
       sc.own[i] = own;
       if constexpr (Rot) sc.own_t[i] = own_t;

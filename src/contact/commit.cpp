@@ -6,7 +6,9 @@
 #include <utility>
 
 #include "contact/law.hpp"
+#include "contact/memory.hpp"
 #include "contact/rebuild.hpp"
+#include "contact/state_geometry.hpp"
 #include "contact/table.hpp"
 #include "core/parallel.hpp"
 #include "fractional/caputo.hpp"
@@ -79,38 +81,42 @@ double history_step(const Scratch& sc, std::size_t k, double dt) {
   return sc.in_event[k] == 2 ? dt - sc.events[sc.event_of[k]].h0() : dt;
 }
 
+// the samples contact k's memory takes at the step's end: the overlap, or (the vector overlap) the
+// components of zeta = delta e with e from the end positions
+int samples(const Model& m, const State& st, const Workspace& c, std::size_t k, const Interaction& in, double* f) {
+  const Contacts& ct = st.contacts;
+  const double d = ct.rec[k].overlap[next(ct)];
+  if (in.overlap == Overlap::Normal) {
+    f[0] = d;
+    return 1;
+  }
+  const Vec3 e = state_geometry(m, st, c, c.end.x1, c.end.v1, st.time + m.dt, k).e;
+  for (int q = 0; q < in.components; ++q) f[q] = d * e[q];
+  return in.components;
+}
+
 // the histories that outgrew their pool (pass.promote), moved to another, in slot order
-void promote_histories(const Model& m, State& st, Scratch& sc, std::size_t nb) {
+void promote_histories(const Model& m, State& st, const Workspace& c, Scratch& sc, std::size_t nb) {
   Contacts& ct = st.contacts;
-  const int q = next(ct);
   for (std::size_t b = 0; b < nb; ++b)
     for (const auto k : sc.promote[b]) {
-      const double h = history_step(sc, k, m.dt);
-      const fractional::Caputo& op = *m.interactions[ct.rec[k].law].caputo;
-      fractional::History& hist = sc.promoted;
-      if (ct.has_young(k)) {
-        op.young_promote(ct.young_of(k), h, ct.rec[k].overlap[q], hist);
-      } else {
-        op.old_unpack(ct.old_of(k), hist);
-        op.commit(hist, h, ct.rec[k].overlap[q]);
-      }
-      Table(ct).detach_memory(k);
-      if (op.packable(hist))
-        op.old_pack(hist, Table(ct).attach_old(k));
-      else
-        std::swap(Table(ct).attach_history(k), hist);
+      const Interaction& in = m.interactions[ct.rec[k].law];
+      double f[kMaxComponents];
+      samples(m, st, c, k, in, f);
+      memory_promote(in, ct, k, history_step(sc, k, m.dt), f, sc.promoted);
     }
 }
 
 // every fractional history takes the overlap at t0 + dt (each its own; a fresh contact's first
 // interval is [t*, t0 + dt]). A young one that outgrows its slot is compressed into an old slot
 // (or a History, if irregular), an old one given an irregular interval becomes a History: in a
-// serial pass after (the pools are shared), in slot order.
-void commit_histories(const Model& m, State& st, Scratch& sc) {
+// serial pass after (the pools are shared), in slot order. A vector-overlap contact also keeps the
+// force vector it ends the step with.
+void commit_histories(const Model& m, State& st, Workspace& c) {
   Contacts& ct = st.contacts;
+  Scratch& sc = c.pass;
   if (Table(ct).no_memory()) return;
   const double dt = m.dt;
-  const int q = next(ct);
   constexpr std::size_t kSlots = 4096;
   const std::size_t nb = (ct.capacity() + kSlots - 1) / kSlots;
   if (sc.promote.size() < nb) sc.promote.resize(nb);
@@ -119,22 +125,17 @@ void commit_histories(const Model& m, State& st, Scratch& sc) {
     const std::size_t end = std::min(ct.capacity(), (b + 1) * kSlots);
     for (std::size_t k = b * kSlots; k < end; ++k) {
       if (k + kAhead < end) prefetch_memory(ct, k + kAhead);
-      const Memory where = ct.memory_kind(k);
-      if (where == Memory::None || !ct.is_live(k)) continue;
+      if (ct.memory_kind(k) == Memory::None || !ct.is_live(k)) continue;
+      const Interaction& in = m.interactions[ct.rec[k].law];
+      if (in.overlap == Overlap::Vector) put3(ct.state(k) + m.vector_offset, sc.F[k]);
       const double h = history_step(sc, k, dt);
       if (!(h > 0.0)) continue;
-      const fractional::Caputo& op = *m.interactions[ct.rec[k].law].caputo;
-      const double f = ct.rec[k].overlap[q];
-      if (where == Memory::Young) {
-        if (!op.young_commit(ct.young_of(k), h, f)) sc.promote[b].push_back(static_cast<std::int32_t>(k));
-      } else if (where == Memory::Old) {
-        if (!op.old_commit(ct.old_of(k), h, f)) sc.promote[b].push_back(static_cast<std::int32_t>(k));
-      } else {
-        op.commit(ct.history_of(k), h, f);
-      }
+      double f[kMaxComponents];
+      samples(m, st, c, k, in, f);
+      if (!memory_commit(in, ct, k, h, f)) sc.promote[b].push_back(static_cast<std::int32_t>(k));
     }
   });
-  promote_histories(m, st, sc, nb);
+  promote_histories(m, st, c, sc, nb);
 }
 
 // confirmed ends, in row order (their list slots cleared in parallel: each has its own)
@@ -165,7 +166,7 @@ void commit_particles(const Model& m, State& st, StepEnd& end) {
 
 void commit(const Model& m, State& st, Workspace& c) {
   commit_events(m, st, c);
-  commit_histories(m, st, c.pass);
+  commit_histories(m, st, c);
   for (const auto& e : c.pass.events) c.pass.in_event[e.k] = 0;
   st.contacts.parity = next(st.contacts);
   commit_ends(m, st, c);

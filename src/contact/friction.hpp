@@ -111,6 +111,33 @@ inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, c
   return work;
 }
 
+/// The committed force vector of contact k (of the vector overlap: its law state), or zero.
+inline Vec3 committed_vector(const Model& m, const Contacts& ct, std::size_t k) {
+  if (m.interactions[ct.rec[k].law].overlap != Overlap::Vector) return Vec3{};
+  return at3(ct.state(k) + m.vector_offset);
+}
+
+/// The part of a vector-overlap contact's force F (on the partner) off its normal, F - P e (the
+/// paper's eq. 5 once the normal has turned), acts at the contact point as a tangential force does.
+/// Its torques, added to t:
+inline void off_normal_torques(const Vec3& F, double P, const Geometry& g, const Partners& p, detail::Tangent& t) {
+  const Vec3 G = cross(g.e, F - g.e * P);
+  t.Ti -= G * p.ai;
+  t.Tj -= G * p.aj;
+}
+/// The power it takes from the particles at the slip velocity of p.
+inline double off_normal_power(const Vec3& F, double P, const Geometry& g, const Partners& p) {
+  Vec3 vt, wr;
+  slip(p, g.e, vt, wr);
+  return -dot(F - g.e * P, vt);
+}
+/// The work it takes over h, trapezoidal beside the committed force F0.
+inline double off_normal_work(const Vec3& F, double P, const Vec3& F0, const Geometry& g, const Partners& p, double h) {
+  Vec3 vt, wr;
+  slip(p, g.e, vt, wr);
+  return -0.5 * h * dot(F0 - g.e * dot(F0, g.e) + F - g.e * P, vt);
+}
+
 /// Contact k acts on no more (released, or never touching this step): no friction, springs at zero.
 inline void tangent_none(const Model& m, detail::Tangent& t, double* out) {
   t = detail::Tangent{};

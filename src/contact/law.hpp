@@ -1,10 +1,11 @@
 #pragma once
-// The normal force P of one contact from its law (laws/list.hpp), reading the law's committed
+// The force of one contact from its law (laws/list.hpp), reading the law's committed
 // per-contact state. Templated on the law's kind so that a loop over contacts that all
 // follow one law dispatches once (HOOMD's evaluator habit); AnyLaw switches per contact.
 #include <algorithm>
 
 #include "contact/geometry.hpp"
+#include "contact/memory.hpp"
 #include "fracdem/contacts.hpp"
 #include "fracdem/model.hpp"
 #include "fractional/caputo.hpp"
@@ -12,26 +13,50 @@
 
 namespace fracdem::contact {
 
-/// P for contact k in trial geometry g, `h` after its newest committed history sample (used by
-/// a law with memory: at h = 0 the force is the committed one), for contacts that all follow law L.
+/// A contact's force: F on the partner (on i, -F), and P, its component along the normal e (what the
+/// no-tension rule, friction's Coulomb bound and the outputs read). A central law gives F = P e; the
+/// vector overlap (the paper's eq. 5 for zeta = delta e) a force off the normal where e has turned.
+struct Force {
+  double P = 0.0;
+  Vec3 F;
+};
+
+/// The vector overlap's force: K D^a zeta, component by component (`of` the law's value type).
+template <class Of>
+Force vector_force(const Model& m, const Interaction& it, const Contacts& c, std::size_t k, const Geometry& g, double h,
+                   const Of& law) {
+  if (!(h > 0.0)) {
+    const double* s = c.state(k) + m.vector_offset;
+    return {c.force(k), Vec3{s[0], s[1], s[2]}};
+  }
+  const fractional::Caputo& op = *it.caputo;
+  const Vec3 zeta = g.e * g.overlap;
+  Vec3 F;
+  for (int q = 0; q < it.components; ++q)
+    F[q] = law.force(laws::ForceInput{.caputo = memory_evaluate(op, c, k, q, h, zeta[q])});
+  return {dot(F, g.e), F};
+}
+
+/// The force of contact k in trial geometry g, `h` after its newest committed history sample (used
+/// by a law with memory: at h = 0 the force is the committed one), for contacts that all follow law L.
 template <class L>
 struct Law {
   static constexpr bool kPeak = L::kPeak;      // a peak of the load cycle to keep (fold_maxima)
   static constexpr bool kMemory = L::kMemory;  // a history in a pool (prefetch_memory)
-  static double force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
+  static Force force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
     laws::ForceInput in{.overlap = g.overlap, .rate = g.rate};
     if constexpr (L::kMemory) {
-      if (!(h > 0.0)) return c.force(k);
-      const fractional::Caputo& op = *m.interactions[c.rec[k].law].caputo;
-      const Memory where = c.memory_kind(k);
-      in.caputo = where == Memory::Young ? op.young_evaluate(c.young_of(k), h, g.overlap)
-                  : where == Memory::Old ? op.old_evaluate(c.old_of(k), h, g.overlap)
-                                         : op.evaluate(c.history_of(k), h, g.overlap);
+      const Interaction& it = m.interactions[c.rec[k].law];
+      if (it.overlap == Overlap::Vector) [[unlikely]]
+        return vector_force(m, it, c, k, g, h, L::of(c.rec[k].coef));
+      if (!(h > 0.0)) return {c.force(k), g.e * c.force(k)};
+      in.caputo = memory_evaluate(*it.caputo, c, k, 0, h, g.overlap);
     }
     // the peak: the stored one (committed overlaps before the last step), the last committed
     // overlap, and the trial one
     if constexpr (L::kPeak) in.peak = std::max({c.state(k)[0], c.overlap(k), g.overlap});
-    return L::of(c.rec[k].coef).force(in);
+    const double P = L::of(c.rec[k].coef).force(in);
+    return {P, g.e * P};
   }
   /// Fold the committed overlap d into the law's lagged state (a law with kPeak).
   static void fold(const Model&, const ContactRecord&, double* state, double d) {
@@ -43,7 +68,7 @@ struct Law {
 struct AnyLaw {
   static constexpr bool kPeak = true;
   static constexpr bool kMemory = true;
-  static double force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
+  static Force force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
     return laws::visit(m.interactions[c.rec[k].law].kind, [&]<class L>() { return Law<L>::force(m, c, k, g, h); });
   }
   static void fold(const Model& m, const ContactRecord& r, double* state, double d) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "contact/friction.hpp"
+#include "contact/memory.hpp"
 #include "contact/rebuild.hpp"
 #include "contact/table.hpp"
 #include "core/parallel.hpp"
@@ -64,11 +65,7 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
   // the fractional ones' histories (a pool shared by all: in order)
   for (const auto k : sc.created) {
     const Interaction& in = m.interactions[ct.rec[k].law];
-    if (!laws::traits(in.kind).memory) continue;  // (the fractional law's history)
-    if (in.caputo->young_stride() > 0)
-      in.caputo->young_begin(Table(ct).attach_young(k), 0.0);  // delta(t*) = 0
-    else
-      in.caputo->begin(Table(ct).attach_history(k), 0.0);
+    if (laws::traits(in.kind).memory) memory_begin(in, ct, k);  // (the fractional law's history)
   }
   if (sc.in_event.size() < ct.capacity()) sc.in_event.resize(ct.capacity(), 0);
   if (sc.event_of.size() < ct.capacity()) sc.event_of.resize(ct.capacity(), 0);

@@ -34,23 +34,25 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
     const bool on =
         ev.kind == detail::Event::Begin || ev.kind == detail::Event::Retouch || ev.kind == detail::Event::Engage;
     if (on) {
-      const double P = L::force(m, ct, k, g, dt - ev.h0());
-      if (P <= 0.0 && ct.rec[k].no_tension) {
+      const Force f = L::force(m, ct, k, g, dt - ev.h0());
+      if (f.P <= 0.0 && ct.rec[k].no_tension) {
         ev.cut = true;
       } else {
-        ct.rec[k].force[q] = P;
-        sc.F[k] = g.e * P;
+        ct.rec[k].force[q] = f.P;
+        sc.F[k] = f.F;
       }
     }
     if constexpr (Rot) {
       // friction from where the contact begins acting (a begin's spring starts there); a release
       // lets go of the force it had at the step's start
-      const Partners pp = state_partners(m, st, vs ? *vs : vr, c.end.w1, t1, k, g);
+      const Partners pp = state_partners(m, st, vs ? *vs : vr, &c.end.w1, t1, k, g);
       double* half = friction_half(m, ct, k, q);
       tangent_none(m, sc.tangent[k], half);
-      if (on && !ev.cut)
+      if (on && !ev.cut) {
         ev.work += tangent_state(m, ct, k, g, ct.rec[k].force[q], pp, dt - ev.from, sc.tangent[k], half);
-      else if (ev.active0 && release_work)
+        // (the off-normal part's work is the quadrature's: only its torques here)
+        if (m.vector_offset >= 0) off_normal_torques(sc.F[k], ct.rec[k].force[q], g, pp, sc.tangent[k]);
+      } else if (ev.active0 && release_work)
         ev.work += tangent_release_work(m, ct, k, g, pp, dt);
     }
   });

@@ -2,6 +2,7 @@
 // The contact passes' own scratch (contact/pass.hpp): what a pass found, per block of rows and per
 // contact slot, kept between the passes of one step. Arrays grow but never shrink, so a step in
 // steady state does not allocate.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -95,7 +96,7 @@ struct Scratch {
   std::vector<std::uint8_t> in_event;    // per contact slot: 1 while it is an event of this step (2: a begin)
   std::vector<std::int32_t> event_of;    // per contact slot: its event's index in `events` while in_event
   std::vector<std::vector<std::int32_t>> promote;  // per block of slots: histories to move to another pool
-  fractional::History promoted;                    // scratch for one of them
+  std::array<fractional::History, 3> promoted;     // scratch for one of them (a History per component)
 };
 
 /// The step's end as the integrator forms it and commit takes it into the State: positions,

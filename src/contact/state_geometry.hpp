@@ -27,14 +27,15 @@ inline double smaller_radius(const State& st, std::size_t k) {
   return ct.j[k] >= 0 ? std::min(r[ct.i[k]], r[ct.j[k]]) : r[ct.i[k]];
 }
 
-/// Friction's view of contact k in geometry g at velocities v, angular velocities w, time t.
-inline Partners state_partners(const Model& m, const State& st, const std::vector<Vec3>& v, const std::vector<Vec3>& w,
+/// Friction's view of contact k in geometry g at velocities v, angular velocities w (null: none), time t.
+inline Partners state_partners(const Model& m, const State& st, const std::vector<Vec3>& v, const std::vector<Vec3>* w,
                                double t, std::size_t k, const Geometry& g) {
   const Contacts& ct = st.contacts;
   const Particles& ps = st.particles;
   const std::int32_t i = ct.i[k], j = ct.j[k];
-  if (j < 0) return wall_partners(m.walls[wall_of(j)], t, ps.radius[i], g.overlap, v[i], w[i]);
-  return pair_partners(ps.radius[i], ps.radius[j], g.overlap, v[j] - v[i], w[i], w[j]);
+  const Vec3 wi = w ? (*w)[i] : Vec3{};
+  if (j < 0) return wall_partners(m.walls[wall_of(j)], t, ps.radius[i], g.overlap, v[i], wi);
+  return pair_partners(ps.radius[i], ps.radius[j], g.overlap, v[j] - v[i], wi, w ? (*w)[j] : Vec3{});
 }
 
 }  // namespace fracdem::contact

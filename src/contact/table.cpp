@@ -34,8 +34,10 @@ void Table::lay_out(const Model& m) {
   c_.state_size = m.contact_state_size;
   for (const auto& in : m.interactions)
     if (in.caputo) {
-      c_.young_stride_ = std::max(c_.young_stride_, in.caputo->young_stride());
-      c_.old_stride_ = std::max(c_.old_stride_, in.caputo->old_stride());
+      const auto n = static_cast<std::size_t>(in.components);  // (the vector overlap's, side by side)
+      c_.young_stride_ = std::max(c_.young_stride_, n * in.caputo->young_stride());
+      c_.old_stride_ = std::max(c_.old_stride_, n * in.caputo->old_stride());
+      c_.history_group_ = std::max(c_.history_group_, n);
     }
 }
 
@@ -122,14 +124,14 @@ std::int32_t take_slot(std::vector<double>& pool, std::size_t stride, std::vecto
 fractional::History& Table::attach_history(std::int32_t k) {
   std::int32_t q;
   if (c_.free_histories_.empty()) {
-    c_.histories_.emplace_back();
-    q = static_cast<std::int32_t>(c_.histories_.size()) - 1;
+    q = static_cast<std::int32_t>(c_.histories_.size() / c_.history_group_);
+    c_.histories_.resize(c_.histories_.size() + c_.history_group_);
   } else {
     q = c_.free_histories_.back();  // its vectors keep their capacity: no allocation
     c_.free_histories_.pop_back();
   }
   c_.rec[k].memory = tag(q, Memory::General);
-  return c_.histories_[q];
+  return c_.history_of(static_cast<std::size_t>(k));
 }
 
 double* Table::attach_young(std::int32_t k) {

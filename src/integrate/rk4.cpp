@@ -36,10 +36,17 @@ double stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, in
     }
     if (!ct.is_live(k) || !ct.touching(k)) return;
     const contact::Geometry g = contact::state_geometry(m, st, c, r.X, r.V, tau, k);
-    const double F = g.overlap > 0.0 ? L::force(m, ct, k, g, kStageTime[s] * m.dt) : 0.0;
-    sc.F[k] = g.e * F;
+    const contact::Force f =
+        g.overlap > 0.0 ? L::force(m, ct, k, g, kStageTime[s] * m.dt) : contact::Force{0.0, g.e * 0.0};
+    const double F = f.P;
+    sc.F[k] = f.F;
     r.stage_force[k][s] = sc.F[k];
     r.stage_work[k][s] = F * g.rate;
+    const bool vector = m.vector_offset >= 0 && g.overlap > 0.0;  // the vector overlap's part off the normal
+    if (vector) [[unlikely]] {
+      const contact::Partners pp = contact::state_partners(m, st, r.V, Rot ? &r.W : nullptr, tau, k, g);
+      r.stage_work[k][s] += contact::off_normal_power(f.F, F, g, pp);
+    }
     r.stage_wall[k][s] = 0.0;
     if (ct.j[k] < 0) {
       const Wall& w = m.walls[wall_of(ct.j[k])];
@@ -53,8 +60,10 @@ double stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, in
       const Vec3 grown[2] = {prev[0] * h, prev[1] * h};
       Vec3 rates[3];
       detail::Tangent& t = sc.tangent[k];
-      contact::tangent_state(m, ct, k, g, F, contact::state_partners(m, st, r.V, r.W, tau, k, g), h, t, nullptr, grown,
-                             rates);
+      const contact::Partners pp = contact::state_partners(m, st, r.V, &r.W, tau, k, g);
+      contact::tangent_state(m, ct, k, g, F, pp, h, t, nullptr, grown, rates);
+      if (vector) [[unlikely]]
+        contact::off_normal_torques(f.F, F, g, pp, t);
       r.stage_rates[k] = {rates[0], rates[1]};
       r.grown[k][0] += rates[0] * w6, r.grown[k][1] += rates[1] * w6;
       r.friction_work[k] += w6 * rates[2].x;

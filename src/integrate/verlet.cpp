@@ -14,10 +14,13 @@ namespace {
 
 using contact::Geometry;
 
-// The contact's force vector at t0 as the previous step gathered it (P0 e0), zero if not touching.
+// The contact's force vector at t0 as the previous step gathered it (P0 e0, or the vector overlap's
+// committed one), zero if not touching.
 Vec3 start_force(const Model& m, const State& st, const contact::Workspace& c, const detail::Event& e, double t0) {
   if (!e.active0) return Vec3{};
   const auto& ps = st.particles;
+  if (m.vector_offset >= 0 && m.interactions[st.contacts.rec[e.k].law].overlap == Overlap::Vector)
+    return contact::committed_vector(m, st.contacts, e.k);  // (the vector overlap's, off the normal too)
   return contact::state_geometry(m, st, c, ps.x, ps.v, t0, e.k).e * st.contacts.force(e.k);
 }
 

@@ -16,7 +16,7 @@ struct Fractional {
   static constexpr Kind kKind = Kind::Fractional;
   static constexpr const char* kName = "fractional";
   static constexpr unsigned kKeys = key::kAlpha | key::kStiffness | key::kDamping | key::kContactTime |
-                                    key::kRestitution | key::kHistory | key::kHistoryTolerance;
+                                    key::kRestitution | key::kHistory | key::kHistoryTolerance | key::kOverlap;
   static constexpr int kStateSize = 0;   // its memory is a History or a pool slot, not law state
   static constexpr bool kMemory = true;  // the force needs the Caputo derivative
   static constexpr bool kPeak = false;
@@ -86,6 +86,7 @@ struct Fractional {
              "with alpha > 0 the damping must be positive: K = c^alpha k^(1-alpha) would be 0"
              " (a restitution of 1 gives c = 0)");
     }
+    in.overlap = ls.overlap.value_or(Overlap::Normal);
     const double tol = ls.history_tolerance.value_or(1e-9);
     if (!(tol >= 1e-13 && tol <= 1e-3))
       ck.bad(where + ".history_tolerance", fmt::format("history_tolerance must be in [1e-13, 1e-3], got {}", tol));

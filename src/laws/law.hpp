@@ -35,7 +35,7 @@ struct ForceInput {
 namespace key {
 inline constexpr unsigned kAlpha = 1u << 0, kStiffness = 1u << 1, kDamping = 1u << 2, kUnloadingStiffness = 1u << 3,
                           kContactTime = 1u << 4, kRestitution = 1u << 5, kHistory = 1u << 6,
-                          kHistoryTolerance = 1u << 7;
+                          kHistoryTolerance = 1u << 7, kOverlap = 1u << 8;
 }
 
 /// What one binary contact under an interaction gives, from the law's exact solution.

@@ -471,9 +471,15 @@ void Builder::operators() {
   for (std::size_t k = 0; k < m.interactions.size(); ++k) laws::prepare(m.interactions[k], specs[k], m.dt);
   for (auto& in : m.interactions) {
     m.contact_state_size = std::max(m.contact_state_size, laws::state_size(in.kind));
+    in.components = in.overlap == Overlap::Vector ? dim : 1;
     m.rotation = m.rotation || in.has_friction();
     m.damped =
         m.damped || laws::damped(in.kind, in.coefficients(1.0)) || (in.friction > 0.0 && in.tangential_damping > 0.0);
+  }
+  // the vector overlap's committed force vector, after the laws' own state
+  if (std::ranges::any_of(m.interactions, [](const Interaction& in) { return in.overlap == Overlap::Vector; })) {
+    m.vector_offset = m.contact_state_size;
+    m.contact_state_size += 3;
   }
 }
 

@@ -28,6 +28,7 @@ std::vector<Key> keys_of(const LawSpec& ls) {
           {"restitution", key::kRestitution, num(ls.restitution), on(ls.restitution)},
           {"history", key::kHistory, ls.history.has_value(), ls.history.has_value()},
           {"history_tolerance", key::kHistoryTolerance, num(ls.history_tolerance), on(ls.history_tolerance)},
+          {"overlap", key::kOverlap, ls.overlap.has_value(), ls.overlap.has_value()},
           {"no_tension", 0, ls.no_tension.has_value(), ls.no_tension.value_or(false)},
           {"friction", 0, num(ls.friction), on(ls.friction)},
           {"tangential_stiffness", 0, num(ls.tangential_stiffness), num(ls.tangential_stiffness)},
@@ -58,7 +59,8 @@ void check_keys(Checker& ck, const Spec& spec, const std::string& where, const L
       ck.bad(at, fmt::format("in 1-D nothing slides or rolls: {} has nothing to act on (remove it; friction acts "
                              "in 2-D and 3-D)",
                              name));
-    } else if (hard && (name == "alpha" || name == "history" || name == "history_tolerance" || name == "no_tension")) {
+    } else if (hard && (name == "alpha" || name == "history" || name == "history_tolerance" || name == "overlap" ||
+                        name == "no_tension")) {
       // (stiffness, damping and friction are named by check_hard_spheres, with what to give instead)
       ck.bad(at, fmt::format("the event-driven integrator's collisions take restitution and contact_time alone: "
                              "remove {}",

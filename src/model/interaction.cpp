@@ -21,6 +21,7 @@ LawSpec LawSpec::merged_over(const LawSpec& base) const {
   take(r.restitution, restitution);
   take(r.history, history);
   take(r.history_tolerance, history_tolerance);
+  take(r.overlap, overlap);
   take(r.no_tension, no_tension);
   take(r.friction, friction);
   take(r.tangential_stiffness, tangential_stiffness);
@@ -50,7 +51,7 @@ LawSpec LawSpec::only_params_of(laws::Kind k) const {
   keep(r.alpha, key::kAlpha), keep(r.stiffness, key::kStiffness), keep(r.damping, key::kDamping);
   keep(r.unloading_stiffness, key::kUnloadingStiffness), keep(r.contact_time, key::kContactTime);
   keep(r.restitution, key::kRestitution), keep(r.history, key::kHistory);
-  keep(r.history_tolerance, key::kHistoryTolerance);
+  keep(r.history_tolerance, key::kHistoryTolerance), keep(r.overlap, key::kOverlap);
   return r;
 }
 

@@ -31,6 +31,7 @@ const Keys kLawKeys{"law",
                     "unloading_stiffness",
                     "history",
                     "history_tolerance",
+                    "overlap",
                     "no_tension",
                     "friction",
                     "tangential_stiffness",
@@ -183,6 +184,9 @@ struct Parser {
                                                {"direct-linear", fractional::Scheme::DirectLinear},
                                                {"fast", fractional::Scheme::Fast}});
     ls.history_tolerance = number(n, "history_tolerance", path + ".history_tolerance");
+    if (n["overlap"])
+      ls.overlap =
+          choice<Overlap>(n["overlap"], path + ".overlap", {{"normal", Overlap::Normal}, {"vector", Overlap::Vector}});
     if (n["no_tension"]) ls.no_tension = boolean(n["no_tension"], path + ".no_tension");
     ls.friction = number(n, "friction", path + ".friction");
     ls.tangential_stiffness = number(n, "tangential_stiffness", path + ".tangential_stiffness");
