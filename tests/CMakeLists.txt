@@ -39,6 +39,7 @@ fracdem_test(test_simulation
   simulation/test_population.cpp
   simulation/test_step.cpp
   simulation/test_friction.cpp
+  simulation/test_vector_overlap.cpp
 )
 fracdem_discover(test_simulation THREADED "Threads.*" PROCESSORS 4)
 

@@ -9,7 +9,7 @@
 namespace fracdem::io {
 namespace {
 
-Compiled cohesive_pair() {
+Compiled cohesive_pair(Overlap form = Overlap::Normal, fractional::Scheme scheme = fractional::Scheme::Fast) {
   Spec s;
   s.dimension = 2;
   s.step = 1e-6;
@@ -17,9 +17,11 @@ Compiled cohesive_pair() {
   s.contact.alpha = 0.6;
   s.contact.contact_time = 1e-4;
   s.contact.restitution = 0.9;
+  s.contact.history = scheme;
+  s.contact.overlap = form;
   s.walls.push_back({"floor", {0, 0, 0}, {0, 1, 0}, std::nullopt});
-  s.particles.push_back({1e-3, 1e-5, "g", {0, 1.001e-3, 0}, {0, -0.1, 0}, {}, std::nullopt});
-  s.particles.push_back({1e-3, 1e-5, "g", {0, 3.2e-3, 0}, {0, -0.2, 0}, {}, std::nullopt});
+  s.particles.push_back({1e-3, 1e-5, "g", {0, 1.001e-3, 0}, {0.02, -0.1, 0}, {}, std::nullopt});
+  s.particles.push_back({1e-3, 1e-5, "g", {0.3e-3, 3.2e-3, 0}, {0, -0.2, 0}, {}, std::nullopt});
   return compile(s);
 }
 
@@ -32,6 +34,19 @@ std::string message(const std::string& bytes, const Model& m) {
   return "accepted";
 }
 
+// both continue identically from the checkpoint of `a`
+void expect_exact_round_trip(const Compiled& c, State& a) {
+  Checkpoint ck{a, {}, 0.0};
+  ck.output.frames = 3, ck.output.frame_times = {0.0, 1e-3, 2e-3}, ck.output.contacts = 123;
+  const std::string bytes = encode_checkpoint(c.model, ck);
+  Checkpoint back = decode_checkpoint(bytes, "ck.fdc", c.model);
+  EXPECT_TRUE(encode_checkpoint(c.model, back) == bytes);
+  EXPECT_EQ(back.output.frame_times, ck.output.frame_times);
+  State b = back.state;
+  for (int n = 0; n < 3000; ++n) step(c.model, a), step(c.model, b);
+  EXPECT_TRUE(encode_checkpoint(c.model, {a, {}, 0.0}) == encode_checkpoint(c.model, {b, {}, 0.0}));
+}
+
 TEST(Checkpoint, RoundTripIsExactAndResumesBitForBit) {
   const Compiled c = cohesive_pair();
   ASSERT_TRUE(c.ok());
@@ -40,16 +55,30 @@ TEST(Checkpoint, RoundTripIsExactAndResumesBitForBit) {
   ASSERT_EQ(a.contacts.size(), 2u);
   for (const auto k : a.contacts.ordered())  // both fast histories compressed, in old slots
     ASSERT_TRUE(a.contacts.has_old(k));
-  Checkpoint ck{a, {}, 0.0};
-  ck.output.frames = 3, ck.output.frame_times = {0.0, 1e-3, 2e-3}, ck.output.contacts = 123;
-  const std::string bytes = encode_checkpoint(c.model, ck);
-  Checkpoint back = decode_checkpoint(bytes, "ck.fdc", c.model);
-  EXPECT_TRUE(encode_checkpoint(c.model, back) == bytes);
-  EXPECT_EQ(back.output.frame_times, ck.output.frame_times);
-  // both continue identically
-  State b = back.state;
-  for (int n = 0; n < 3000; ++n) step(c.model, a), step(c.model, b);
-  EXPECT_TRUE(encode_checkpoint(c.model, {a, {}, 0.0}) == encode_checkpoint(c.model, {b, {}, 0.0}));
+  expect_exact_round_trip(c, a);
+}
+
+TEST(Checkpoint, VectorOverlapHistoriesResumeBitForBit) {
+  // one history per component of zeta, in each of the three places a history lives
+  struct Case {
+    fractional::Scheme scheme;
+    int steps;
+    Memory where;
+  };
+  for (const Case& cs :
+       {Case{fractional::Scheme::Fast, 3000, Memory::Old}, Case{fractional::Scheme::Fast, 40, Memory::Young},
+        Case{fractional::Scheme::DirectL1, 300, Memory::General}}) {
+    const Compiled c = cohesive_pair(Overlap::Vector, cs.scheme);
+    ASSERT_TRUE(c.ok());
+    State a = c.state;
+    for (int n = 0; n < cs.steps; ++n) step(c.model, a);
+    ASSERT_GE(a.contacts.size(), 1u);
+    for (const auto k : a.contacts.ordered()) ASSERT_EQ(a.contacts.memory_kind(k), cs.where);
+    expect_exact_round_trip(c, a);
+    // and a model of the normal form does not take it
+    const Compiled n = cohesive_pair(Overlap::Normal, cs.scheme);
+    EXPECT_THROW(decode_checkpoint(encode_checkpoint(c.model, {a, {}, 0.0}), "ck.fdc", n.model), InputError);
+  }
 }
 
 TEST(Checkpoint, RefusesDamage) {

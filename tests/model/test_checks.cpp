@@ -56,12 +56,13 @@ TEST(Checks, EachLawTakesItsOwnKeysAndNoOthers) {
   };
   const std::vector<Case> cases{
       {laws::Kind::Fractional,
-       {"alpha", "stiffness", "damping", "contact_time", "restitution", "history", "history_tolerance"}},
+       {"alpha", "stiffness", "damping", "contact_time", "restitution", "history", "history_tolerance", "overlap"}},
       {laws::Kind::SpringDashpot, {"stiffness", "damping", "contact_time", "restitution"}},
       {laws::Kind::Hertz, {"stiffness", "damping"}},
       {laws::Kind::WaltonBraun, {"stiffness", "unloading_stiffness", "contact_time", "restitution"}}};
   const std::vector<std::string> keys{"alpha",        "stiffness",   "damping", "unloading_stiffness",
-                                      "contact_time", "restitution", "history", "history_tolerance"};
+                                      "contact_time", "restitution", "history", "history_tolerance",
+                                      "overlap"};
   for (const auto& c : cases)
     for (const auto& key : keys) {
       Spec s = pair(c.kind);
@@ -86,6 +87,7 @@ TEST(Checks, EachLawTakesItsOwnKeysAndNoOthers) {
       }
       if (key == "history") l.history = fractional::Scheme::DirectL1;
       if (key == "history_tolerance") l.history_tolerance = 1e-8;
+      if (key == "overlap") l.overlap = Overlap::Vector;
       const bool takes = std::find(c.takes.begin(), c.takes.end(), key) != c.takes.end();
       const Compiled out = compile(s);
       const std::string refusal = key + " is not a parameter of the " + laws::name(c.kind) + " law";
@@ -134,6 +136,9 @@ TEST(Checks, KeysTheRunCannotUseAreRefused) {
   s.contact.history = fractional::Scheme::Fast;
   expect_refused(s, "contact.history", "the event-driven integrator's collisions take restitution and contact_time");
   s.contact.history.reset();
+  s.contact.overlap = Overlap::Vector;
+  expect_refused(s, "contact.overlap", "the event-driven integrator's collisions take restitution and contact_time");
+  s.contact.overlap.reset();
   EXPECT_TRUE(compile(s).ok()) << all(compile(s).problems);
 }
 

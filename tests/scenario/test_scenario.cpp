@@ -29,7 +29,7 @@ contact:
   history_tolerance: 1.0e-10
   no_tension: true
 interactions:
-  - {between: [grain, plate], alpha: 0.5}
+  - {between: [grain, plate], alpha: 0.5, overlap: vector}
   - {between: [grain, glass], law: spring-dashpot, stiffness: 5000.0, damping: 0.01}
 walls:
   - {name: plate, point: [0.0, 0.0], normal: [0.0, 1.0], vibration: {amplitude: 1.0e-4, frequency: 50.0, phase: 0.1}}
@@ -66,6 +66,8 @@ TEST(Scenario, ReadsEveryKey) {
   EXPECT_TRUE(*s.contact.no_tension);
   ASSERT_EQ(s.interactions.size(), 2u);
   EXPECT_EQ(*s.interactions[1].law.kind, laws::Kind::SpringDashpot);
+  EXPECT_EQ(*s.interactions[0].law.overlap, Overlap::Vector);
+  EXPECT_FALSE(s.contact.overlap.has_value());
   EXPECT_DOUBLE_EQ(s.walls[0].vibration->frequency, 50.0);
   EXPECT_EQ(s.materials.size(), 2u);
   EXPECT_EQ(s.particles.size(), 2u + 12u + 20u);
@@ -149,6 +151,7 @@ contact:
   law: fractional
   alfa: 0.3
   restitution: high
+  overlap: sideways
 particles:
   - {radius: 0.001, position: [0.0, 0.0], colour: red}
 )";
@@ -164,7 +167,8 @@ particles:
         "bad.yaml:3:10: gravity has 3 components, the dimension is 2 (give 2 numbers)",
         "bad.yaml:6:3: unknown key 'alfa' in contact (did you mean 'alpha'?)",
         "bad.yaml:7:16: contact.restitution must be a number, got 'high'",
-        "bad.yaml:9:43: unknown key 'colour' in particles[0] (valid keys: material, radius, mass, position, velocity, "
+        "bad.yaml:8:12: contact.overlap 'sideways' is not one of normal, vector",
+        "bad.yaml:10:43: unknown key 'colour' in particles[0] (valid keys: material, radius, mass, position, velocity, "
         "angular_velocity, inertia)",
     };
     EXPECT_EQ(got, want);
