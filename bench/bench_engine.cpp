@@ -67,7 +67,8 @@ void BM_WallImpactAccuracy(benchmark::State& state) {
 
 // 500 particles in a 2-D box with walls, a = 0.7: clusters form and their contacts last; the
 // fast history keeps the cost per step independent of their age. Reports the time per step
-// and per contact-step in the first and last tenth of the run.
+// and per contact-step in the first and last tenth of the run. args: steps, the overlap's form
+// (0 normal, 1 vector: a history per component of zeta).
 void BM_CohesiveBox2D(benchmark::State& state) {
   const std::int64_t total = state.range(0);
   Spec s;
@@ -77,6 +78,7 @@ void BM_CohesiveBox2D(benchmark::State& state) {
   s.contact.alpha = 0.7;
   s.contact.contact_time = 1e-4;
   s.contact.restitution = 0.9;
+  s.contact.overlap = state.range(1) ? Overlap::Vector : Overlap::Normal;
   const double L = 0.1;
   s.walls = {{"bottom", {0, 0, 0}, {0, 1, 0}, std::nullopt},
              {"top", {0, L, 0}, {0, -1, 0}, std::nullopt},
@@ -177,7 +179,11 @@ void BM_HardSphereGas(benchmark::State& state) {
 BENCHMARK(BM_WallImpactAccuracy)
     ->ArgsProduct({{0, 1}, {0, 10, 35}, {25, 50, 100, 200, 400}})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CohesiveBox2D)->Arg(100'000)->Arg(1'000'000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_CohesiveBox2D)
+    ->ArgsProduct({{100'000, 1'000'000}, {0, 1}})
+    ->ArgNames({"steps", "vector"})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 BENCHMARK(BM_HardSphereGas)->ArgsProduct({{4096, 32768}, {5, 30}})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
