@@ -6,7 +6,7 @@
 name: fig3-a0.5
 dimension: 2
 time: {end: 0.06, step: 1.0e-6}
-contact: {law: fractional, alpha: 0.5, contact_time: 1.0e-4, restitution: 0.9, history: fast}
+contact: {law: fractional, alpha: 0.5, contact_time: 1.0e-4, restitution: 0.9, history: fast, overlap: vector}
 materials:
   grain: {density: 1175.0}
 particles:

@@ -6,7 +6,7 @@
 name: fig4-a0.1
 dimension: 2
 time: {end: 6.0, step: 2.0e-6}
-contact: {law: fractional, alpha: 0.1, contact_time: 1.0e-4, restitution: 0.9, history: fast}
+contact: {law: fractional, alpha: 0.1, contact_time: 1.0e-4, restitution: 0.9, history: fast, overlap: vector}
 materials:
   grain: {density: 1175.0}
 walls:
