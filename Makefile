@@ -66,7 +66,8 @@ clean:
 	@rm -rf $(BUILD_DIR) build-debug build-asan build-fuzz
 
 # the paper's figures from fracdem runs, into examples/paper/figures/ (docs/paper.md), with progress;
-# about 20 minutes on 2 cores (the alpha-against-np study is most of it)
+# about an hour on 2 cores (the sticking box at a = 0.7 under the vector overlap and the alpha-against-np
+# study are most of it)
 FIG2_ALPHAS := 0.012 0.1 0.3 0.5 0.7 0.89
 figures: build
 	@mkdir -p examples/paper/figures
@@ -78,9 +79,13 @@ figures: build
 	  $(BUILD_DIR)/bin/fracdem run examples/paper/fig3-a$$a.yaml --quiet || exit 1; done
 	@/usr/bin/python3 examples/paper/plot_fig3.py examples/paper/figures/fig3.png out/paper/fig3-a0.012 \
 	  out/paper/fig3-a0.5 out/paper/fig3-a0.91
-	@for a in 0.1 0.7; do echo "fracdem: Fig. 4, alpha = $$a (a few minutes)"; \
-	  $(BUILD_DIR)/bin/fracdem run examples/paper/fig4-a$$a.yaml || exit 1; done
+	@echo "fracdem: Fig. 3 under both forms of the law"
+	@/usr/bin/python3 examples/paper/forms.py $(BUILD_DIR)/bin/fracdem out/paper/forms examples/paper/fig3_forms.csv
+	@for f in fig4-a0.1 fig4-a0.7 fig4-a0.7-free-walls fig4-a0.7-normal; do echo "fracdem: $$f (minutes)"; \
+	  $(BUILD_DIR)/bin/fracdem run examples/paper/$$f.yaml || exit 1; done
 	@/usr/bin/python3 examples/paper/plot_fig4.py examples/paper/figures/fig4.png out/paper/fig4-a0.1 out/paper/fig4-a0.7
+	@/usr/bin/python3 examples/paper/fig4_clusters.py examples/paper/figures/fig4_walls.png \
+	  examples/paper/fig4_clusters.csv out/paper/fig4-a0.7 out/paper/fig4-a0.7-free-walls
 	@/usr/bin/python3 examples/paper/plot_restitution.py $(BUILD_DIR)/bin/fracdem examples/paper/figures/restitution.png
 	@echo "fracdem: alpha against np, 77 runs (about 17 minutes on 2 cores)"
 	@rm -rf out/paper/np_study

@@ -277,7 +277,7 @@ struct Model {
   bool damped = false;                 // some law's force depends on the overlap's rate (a dashpot)
   int friction_offset = 0;             // where the friction state starts in a contact's state
   int vector_offset = -1;              // where a vector-overlap contact keeps its committed force
-                                       // vector (3 doubles) in its state; -1: no interaction has one
+                                       // vector and normal (3 + 3 doubles) in its state; -1: none has
   int friction_half = 0;               // doubles of one half of it: 6 (the tangential spring and
                                        // force), or 12 where some law has rolling resistance
   std::uint64_t particles_digest = 0;  // of the initial particles (checkpoints belong to one set)

@@ -187,7 +187,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
           own_t += tg.Ti;
         }
         if (vector && acts) [[unlikely]]
-          w += off_normal_work(F[k], ct.rec[k].force[q], committed_vector(m, ct, k), g, pp, pr.dt);
+          w += off_normal_work(F[k], ct.rec[k].force[q], committed_off_normal(m, ct, k), g, pp, pr.dt);
         if (trapezoid) out.work += w;
       };
       for (std::int32_t s = c.list.row_upper(i), e = c.list.row_end(i); s < e; ++s) {

@@ -82,17 +82,17 @@ double history_step(const Scratch& sc, std::size_t k, double dt) {
 }
 
 // the samples contact k's memory takes at the step's end: the overlap, or (the vector overlap) the
-// components of zeta = delta e with e from the end positions
-int samples(const Model& m, const State& st, const Workspace& c, std::size_t k, const Interaction& in, double* f) {
-  const Contacts& ct = st.contacts;
-  const double d = ct.rec[k].overlap[next(ct)];
+// components of zeta = delta e, e its normal at the end positions
+void samples(const Interaction& in, double d, const Vec3& e, double* f) {
   if (in.overlap == Overlap::Normal) {
     f[0] = d;
-    return 1;
+    return;
   }
-  const Vec3 e = state_geometry(m, st, c, c.end.x1, c.end.v1, st.time + m.dt, k).e;
   for (int q = 0; q < in.components; ++q) f[q] = d * e[q];
-  return in.components;
+}
+Vec3 end_normal(const Model& m, const State& st, const Workspace& c, const Interaction& in, std::size_t k) {
+  if (in.overlap == Overlap::Normal) return Vec3{};
+  return state_geometry(m, st, c, c.end.x1, c.end.v1, st.time + m.dt, k).e;
 }
 
 // the histories that outgrew their pool (pass.promote), moved to another, in slot order
@@ -102,7 +102,7 @@ void promote_histories(const Model& m, State& st, const Workspace& c, Scratch& s
     for (const auto k : sc.promote[b]) {
       const Interaction& in = m.interactions[ct.rec[k].law];
       double f[kMaxComponents];
-      samples(m, st, c, k, in, f);
+      samples(in, ct.rec[k].overlap[next(ct)], end_normal(m, st, c, in, k), f);
       memory_promote(in, ct, k, history_step(sc, k, m.dt), f, sc.promoted);
     }
 }
@@ -127,11 +127,13 @@ void commit_histories(const Model& m, State& st, Workspace& c) {
       if (k + kAhead < end) prefetch_memory(ct, k + kAhead);
       if (ct.memory_kind(k) == Memory::None || !ct.is_live(k)) continue;
       const Interaction& in = m.interactions[ct.rec[k].law];
-      if (in.overlap == Overlap::Vector) put3(ct.state(k) + m.vector_offset, sc.F[k]);
+      const Vec3 e = end_normal(m, st, c, in, k);
+      if (in.overlap == Overlap::Vector)
+        put3(ct.state(k) + m.vector_offset, sc.F[k]), put3(ct.state(k) + m.vector_offset + 3, e);
       const double h = history_step(sc, k, dt);
       if (!(h > 0.0)) continue;
       double f[kMaxComponents];
-      samples(m, st, c, k, in, f);
+      samples(in, ct.rec[k].overlap[next(ct)], e, f);
       if (!memory_commit(in, ct, k, h, f)) sc.promote[b].push_back(static_cast<std::int32_t>(k));
     }
   });

@@ -116,6 +116,16 @@ inline Vec3 committed_vector(const Model& m, const Contacts& ct, std::size_t k) 
   if (m.interactions[ct.rec[k].law].overlap != Overlap::Vector) return Vec3{};
   return at3(ct.state(k) + m.vector_offset);
 }
+/// Its part off the normal it was committed with.
+inline Vec3 committed_off_normal(const Model& m, const Contacts& ct, std::size_t k) {
+  if (m.interactions[ct.rec[k].law].overlap != Overlap::Vector) return Vec3{};
+  const double* s = ct.state(k) + m.vector_offset;
+  const Vec3 F = at3(s), e = at3(s + 3);
+  return F - e * ct.force(k);
+}
+
+/// The velocity of the partner's contact point relative to i's.
+inline Vec3 contact_velocity(const Partners& p, const Vec3& e) { return p.vrel - cross(p.wi * p.ai + p.wj * p.aj, e); }
 
 /// The part of a vector-overlap contact's force F (on the partner) off its normal, F - P e (the
 /// paper's eq. 5 once the normal has turned), acts at the contact point as a tangential force does.
@@ -125,17 +135,14 @@ inline void off_normal_torques(const Vec3& F, double P, const Geometry& g, const
   t.Ti -= G * p.ai;
   t.Tj -= G * p.aj;
 }
-/// The power it takes from the particles at the slip velocity of p.
+/// The power it takes from the particles at the contact point's velocity of p.
 inline double off_normal_power(const Vec3& F, double P, const Geometry& g, const Partners& p) {
-  Vec3 vt, wr;
-  slip(p, g.e, vt, wr);
-  return -dot(F - g.e * P, vt);
+  return -dot(F - g.e * P, contact_velocity(p, g.e));
 }
-/// The work it takes over h, trapezoidal beside the committed force F0.
-inline double off_normal_work(const Vec3& F, double P, const Vec3& F0, const Geometry& g, const Partners& p, double h) {
-  Vec3 vt, wr;
-  slip(p, g.e, vt, wr);
-  return -0.5 * h * dot(F0 - g.e * dot(F0, g.e) + F - g.e * P, vt);
+/// The work it takes over h, trapezoidal beside the committed part off the normal o0 (each
+/// normal to the normal of its own moment), at p's velocities.
+inline double off_normal_work(const Vec3& F, double P, const Vec3& o0, const Geometry& g, const Partners& p, double h) {
+  return -0.5 * h * dot(o0 + F - g.e * P, contact_velocity(p, g.e));
 }
 
 /// Contact k acts on no more (released, or never touching this step): no friction, springs at zero.

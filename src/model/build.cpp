@@ -476,10 +476,10 @@ void Builder::operators() {
     m.damped =
         m.damped || laws::damped(in.kind, in.coefficients(1.0)) || (in.friction > 0.0 && in.tangential_damping > 0.0);
   }
-  // the vector overlap's committed force vector, after the laws' own state
+  // the vector overlap's committed force vector and normal, after the laws' own state
   if (std::ranges::any_of(m.interactions, [](const Interaction& in) { return in.overlap == Overlap::Vector; })) {
     m.vector_offset = m.contact_state_size;
-    m.contact_state_size += 3;
+    m.contact_state_size += 6;
   }
 }
 

@@ -263,17 +263,19 @@ TEST(VectorOverlap, AngularMomentumOnlyWhereParticlesRotate) {
 }
 
 TEST(VectorOverlap, EnergyBalanceClosesAsTheStepShrinks) {
+  // the work of the force's part off the normal, at the contact point, is in the balance: its
+  // error falls at least as the step squared (Verlet's trapezoidal work)
   for (const bool rotate : {false, true}) {
-    double prev = 0;
+    double err[2];
+    int n = 0;
     for (const double dt : {4e-7, 1e-7}) {
       const Compiled c = build(oblique(fractional(0.5, Overlap::Vector), dt, 0.5, IntegratorKind::Verlet, rotate));
       const State st = collide(c);
-      const double err = std::abs(diagnostics(c.model, st).energy_error) / st.initial_kinetic;
-      std::printf("rotate %d, dt %.0e: energy balance error %.3e of the kinetic energy\n", rotate, dt, err);
-      EXPECT_LT(err, 1e-3);
-      if (prev > 0) EXPECT_LT(err, prev);
-      prev = err;
+      err[n] = std::abs(diagnostics(c.model, st).energy_error) / st.initial_kinetic;
+      std::printf("rotate %d, dt %.0e: energy balance error %.3e of the kinetic energy\n", rotate, dt, err[n]);
+      EXPECT_LT(err[n++], 1e-5);
     }
+    EXPECT_GT(std::log(err[0] / err[1]) / std::log(4.0), 1.8);
   }
 }
 
