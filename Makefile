@@ -87,7 +87,7 @@ figures: build
 	@/usr/bin/python3 examples/paper/fig4_clusters.py examples/paper/figures/fig4_walls.png \
 	  examples/paper/fig4_clusters.csv out/paper/fig4-a0.7 out/paper/fig4-a0.7-free-walls
 	@/usr/bin/python3 examples/paper/plot_restitution.py $(BUILD_DIR)/bin/fracdem examples/paper/figures/restitution.png
-	@echo "fracdem: alpha against np, 77 runs (about 17 minutes on 2 cores)"
+	@echo "fracdem: alpha against np, 795 runs (about half an hour on 2 cores)"
 	@rm -rf out/paper/np_study
 	@/usr/bin/python3 examples/paper/np_study.py $(BUILD_DIR)/bin/fracdem out/paper/np_study \
-	  examples/paper/figures/np_study.png examples/paper/np_study.csv --jobs $(JOBS)
+	  examples/paper/figures/np_study.png examples/paper --jobs $(JOBS)

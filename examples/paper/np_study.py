@@ -1,24 +1,33 @@
 #!/usr/bin/python3
 """The paper's claim that alpha ~ np^0.47 keeps the fractional law in agreement with event-driven
-results, tested (docs/paper.md, "a against np").
+results, tested where multiparticle contacts happen (docs/paper.md, "a against np").
 
-For each particle count np (a square lattice in the Fig. 4 box: 10 cm, walls, r = 1.4 mm, velocities
-uniform in [-0.3, 0.3] m/s), one event-driven run at the restitution the paper's contacts are given
-(e = 0.9, its TC time the contact time 1e-4 s) and fractional runs over a range of alpha with the
-paper's K from (t_c, e). For each np the alpha whose kinetic-energy decay is closest to the
-event-driven one (the RMS of ln E_frac - ln E_ed over the frames) is the best; the exponent is the
-slope of ln alpha_best against ln np. The number of collisions per particle is the cross-check.
+Boxes (the Fig. 2 particle set: r = 1.4 mm, m = 1.35e-5 kg, velocities uniform in [-0.3, 0.3] m/s
+per axis, walls all round, no gravity), each with several seeds (initial velocities):
+  1d      columns of np rods between two walls at a line fraction of 0.3 (McNamara & Young's
+          inelastic collapse, the paper's ref. [9]), against event-driven runs with the TC rule
+          (its time the contact time 1e-4 s) and practically without it (1e-9 s);
+  2d-phi  square boxes scaled with np at a fixed packing fraction phi (three of them);
+  2d-np   np = 64 at packing fractions from dilute to dense.
+For each box, fractional runs (the paper's K from t_c = 1e-4 s and e = 0.9, the vector overlap)
+over a grid of alpha, and the event-driven reference at e = 0.9. The misfit of a run is the RMS of
+ln E_frac - ln E_ed over the frames (E the kinetic energy); the box's best alpha is the minimum of
+the misfit averaged over the seeds (a parabola in ln alpha through the grid's best point and its
+neighbours), its uncertainty the spread of that minimum over bootstrap resamples of the seeds.
+Beside the energy: collisions (contacts) per particle, the clumping of the density (the variance
+over mean of the particle counts in cells of four diameters, over the run's second half), and for
+the fractional runs the fraction of particles in clusters and of contacts lasting over twice the
+binary contact's duration.
 
-    /usr/bin/python3 examples/paper/np_study.py FRACDEM WORKDIR OUT.png OUT.csv [--jobs N] [--seed S]
-                     [--sides 4,6,...] [--alphas 0.02,...] [--end T]
+    /usr/bin/python3 examples/paper/np_study.py FRACDEM WORKDIR OUT.png OUT_DIR [--jobs N] [--small]
 
---seed draws another initial state (the velocities; the lattice is the same): the exponent's
-spread between initial states, beside its standard error within one. --sides, --alphas and --end
-run a smaller study (the test suite's).
+writes OUT_DIR/np_study.csv (one row per box and reference) and OUT_DIR/np_study_misfit.csv (every
+run's misfit). --small runs a reduced study (the test suite's pipeline check).
 """
 import argparse
 import concurrent.futures
 import csv
+import json
 import math
 import os
 import subprocess
@@ -27,171 +36,283 @@ import time
 
 import numpy as np
 
-SIDES = [4, 6, 8, 12, 16, 24, 32]  # np = 16 ... 1024
-ALPHAS = [0.02, 0.035, 0.05, 0.065, 0.08, 0.1, 0.15, 0.2, 0.3, 0.45]
-END, STEP, EVERY = 3.0, 2.0e-6, 0.01  # the step of Fig. 4: a fiftieth of the contact time
+R, MASS, BINARY = 0.0014, 1.35e-5, {}  # BINARY: alpha -> the binary contact's duration, s
+ALPHAS = [0.02, 0.035, 0.05, 0.065, 0.08, 0.1, 0.15, 0.25]
+SEEDS = [1, 2, 3, 4, 5]
+STEP, FRAMES = 2.0e-6, 200
 
 
-def scenario(side, alpha, out, seed, end):
-    """The box with side x side particles; alpha None: the event-driven reference."""
-    s = 0.1 / side
-    if alpha is None:
-        head = ("integrator: event-driven\n"
-                "contact: {law: spring-dashpot, contact_time: 1.0e-4, restitution: 0.9}\n")
-        step = 0.01  # (only how often frames can be written and partner lists renewed)
+def boxes(small):
+    """(series, dim, np, phi, end) of every box."""
+    if small:
+        return [("1d", 1, 4, 0.3, 0.3), ("1d", 1, 8, 0.3, 0.3), ("2d-phi", 2, 16, 0.3, 0.3)]
+    out = [("1d", 1, n, 0.3, 1.0) for n in (4, 8, 16, 32, 64, 128)]
+    ends = {0.1: 2.0, 0.3: 1.0, 0.55: 0.5}
+    out += [("2d-phi", 2, n, phi, ends[phi]) for phi in (0.1, 0.3, 0.55) for n in (16, 64, 256)]
+    out += [("2d-np", 2, 64, 0.02, 6.0), ("2d-np", 2, 64, 0.45, 0.5)]
+    return out
+
+
+def box_size(dim, n, phi):
+    return n * 2 * R / phi if dim == 1 else math.sqrt(n * math.pi * R * R / phi)
+
+
+def scenario(box, ref, alpha, seed, out):
+    """ref: 'ed' (TC rule at 1e-4 s), 'ed0' (at 1e-9 s: practically none) or None (fractional)."""
+    _, dim, n, phi, end = box
+    L = box_size(dim, n, phi)
+    if ref:
+        tc = "1.0e-4" if ref == "ed" else "1.0e-9"
+        head = f"integrator: event-driven\ncontact: {{law: spring-dashpot, contact_time: {tc}, restitution: 0.9}}\n"
+        step = end / FRAMES
     else:
-        head = f"contact: {{law: fractional, alpha: {alpha}, contact_time: 1.0e-4, restitution: 0.9, history: fast}}\n"
+        head = (f"contact: {{law: fractional, alpha: {alpha}, contact_time: 1.0e-4, restitution: 0.9, "
+                "history: fast, overlap: vector}\n")
         step = STEP
+    if dim == 1:
+        walls = (f"  - {{name: left, point: [0.0], normal: [1.0]}}\n"
+                 f"  - {{name: right, point: [{L!r}], normal: [-1.0]}}\n")
+        side, counts, origin, spacing = n, f"[{n}]", f"[{L / n / 2!r}]", L / n
+    else:
+        walls = (f"  - {{name: bottom, point: [0.0, 0.0], normal: [0.0, 1.0]}}\n"
+                 f"  - {{name: top, point: [0.0, {L!r}], normal: [0.0, -1.0]}}\n"
+                 f"  - {{name: left, point: [0.0, 0.0], normal: [1.0, 0.0]}}\n"
+                 f"  - {{name: right, point: [{L!r}, 0.0], normal: [-1.0, 0.0]}}\n")
+        side = int(round(math.sqrt(n)))
+        spacing = L / side
+        counts, origin = f"[{side}, {side}]", f"[{spacing / 2!r}, {spacing / 2!r}]"
     return f"""# generated by examples/paper/np_study.py
-name: np{side * side}-{'ed' if alpha is None else f'a{alpha}'}
-dimension: 2
-time: {{end: {end}, step: {step}}}
-{head}materials:
-  grain: {{density: 1175.0}}
-walls:
-  - {{name: bottom, point: [0.0, 0.0], normal: [0.0, 1.0]}}
-  - {{name: top, point: [0.0, 0.1], normal: [0.0, -1.0]}}
-  - {{name: left, point: [0.0, 0.0], normal: [1.0, 0.0]}}
-  - {{name: right, point: [0.1, 0.0], normal: [-1.0, 0.0]}}
-generate:
-  - lattice: {{kind: cubic, spacing: {s!r}, counts: [{side}, {side}], origin: [{s / 2!r}, {s / 2!r}]}}
-    particle: {{material: grain, radius: 0.0014, mass: 1.35e-5}}
+name: np-study
+dimension: {dim}
+time: {{end: {end}, step: {step!r}}}
+{head}walls:
+{walls}generate:
+  - lattice: {{kind: cubic, spacing: {spacing!r}, counts: {counts}, origin: {origin}}}
+    particle: {{radius: {R}, mass: {MASS}}}
     velocity: {{uniform: [-0.3, 0.3], seed: {seed}}}
-output: {{directory: {out}, every: {EVERY}, formats: [csv]}}
+output: {{directory: {out}, every: {end / FRAMES!r}, formats: [csv]}}
 """
 
 
-def run(fracdem, work, side, alpha, seed, end):
-    tag = f"np{side * side}-" + ("ed" if alpha is None else f"a{alpha}")
-    out = os.path.join(work, tag)
+def tag(box, ref, alpha, seed):
+    series, dim, n, phi, _ = box
+    return f"{series}-np{n}-phi{phi}-" + (ref if ref else f"a{alpha}") + f"-s{seed}"
+
+
+def run(fracdem, work, box, ref, alpha, seed):
+    name = tag(box, ref, alpha, seed)
+    out = os.path.join(work, name)
     if os.path.exists(os.path.join(out, "summary.json")):
-        return tag, 0.0  # done by an earlier call
-    path = os.path.join(work, tag + ".yaml")
+        return name, 0.0  # done by an earlier call
+    path = os.path.join(work, name + ".yaml")
     with open(path, "w") as f:
-        f.write(scenario(side, alpha, out, seed, end))
+        f.write(scenario(box, ref, alpha, seed, out))
     t0 = time.time()
     subprocess.run([fracdem, "run", path, "--quiet"], check=True)
-    return tag, time.time() - t0
+    return name, time.time() - t0
 
 
-def energy(folder):
+def observe(folder, box):
+    """What one run shows: frame times and kinetic energies, collisions per particle, clumping,
+    and (fractional) clustered fraction and long-contact fraction."""
+    _, dim, n, phi, _ = box
     rows = list(csv.DictReader(open(os.path.join(folder, "energy.csv"))))
-    return np.array([float(r["t"]) for r in rows]), np.array([float(r["kinetic"]) for r in rows])
-
-
-def collisions(folder):
-    import json
+    t = np.array([float(r["t"]) for r in rows])
+    e = np.array([float(r["kinetic"]) for r in rows])
     s = json.load(open(os.path.join(folder, "summary.json")))
-    return s["contacts_begun"] / s["particles"]
+    out = {"t": t, "E": e, "collisions": s["contacts_begun"] / s["particles"]}
+    # clumping: counts in cells of about four diameters, variance over mean, second half of the run
+    L = box_size(dim, n, phi)
+    cells = max(2, int(L / (8 * R)))
+    traj = list(csv.DictReader(open(os.path.join(folder, "trajectory.csv"))))
+    times = sorted({float(r["t"]) for r in traj})
+    late = set(times[len(times) // 2:])
+    counts = {}
+    for r in traj:
+        tt = float(r["t"])
+        if tt not in late:
+            continue
+        cx = min(cells - 1, int(float(r["x"]) / L * cells))
+        cy = min(cells - 1, int(float(r["y"]) / L * cells)) if dim == 2 else 0
+        counts.setdefault(tt, np.zeros(cells ** dim))[cx + cells * cy] += 1
+    disp = [c.var() / c.mean() for c in counts.values()]
+    out["clumping"] = float(np.mean(disp))
+    clusters = os.path.join(folder, "clusters.csv")
+    if os.path.exists(clusters):
+        per = {}
+        for r in csv.DictReader(open(clusters)):
+            per[float(r["t"])] = per.get(float(r["t"]), 0) + len(r["members"].split())
+        out["clustered"] = float(np.mean([per.get(tt, 0) / n for tt in times]))
+    return out
 
 
-def best_alpha(misfit):
-    """The grid's minimum, refined by a parabola in ln alpha through it and its neighbours."""
-    k = int(np.argmin(misfit))
-    if k == 0 or k == len(ALPHAS) - 1:
-        return ALPHAS[k], True
-    x = np.log(ALPHAS[k - 1:k + 2])
-    c = np.polyfit(x, misfit[k - 1:k + 2], 2)
-    return (math.exp(-c[1] / (2 * c[0])) if c[0] > 0 else ALPHAS[k]), False
+def misfit(a, b):
+    m = min(len(a["E"]), len(b["E"]))
+    d = np.log(a["E"][1:m]) - np.log(b["E"][1:m])
+    return float(np.sqrt(np.mean(d * d)))
+
+
+def best_alpha(alphas, curve):
+    """The grid's minimum of a misfit curve, refined by a parabola in ln alpha through it and its
+    neighbours; and whether it lies at the grid's edge."""
+    k = int(np.argmin(curve))
+    if k == 0 or k == len(alphas) - 1:
+        return alphas[k], True
+    x = np.log(alphas[k - 1:k + 2])
+    c = np.polyfit(x, curve[k - 1:k + 2], 2)
+    return (math.exp(-c[1] / (2 * c[0])) if c[0] > 0 else alphas[k]), False
+
+
+def bootstrap(alphas, grid, draws=1000, rng=None):
+    """The best alpha of the seed-averaged misfit (grid: seeds x alphas) and its spread over
+    resamples of the seeds (standard deviation of the resampled minima)."""
+    rng = rng or np.random.default_rng(12345)
+    best, edge = best_alpha(alphas, grid.mean(axis=0))
+    picks = [best_alpha(alphas, grid[rng.integers(0, len(grid), len(grid))].mean(axis=0))[0] for _ in range(draws)]
+    return best, edge, float(np.std(np.log(picks)))  # the spread in ln alpha
+
+
+def long_contacts(folder, alpha):
+    """The fraction of a run's ended contacts that lasted over twice the binary contact's duration."""
+    rows = [r for r in csv.DictReader(open(os.path.join(folder, "contacts.csv"))) if r["end"]]
+    if not rows or alpha not in BINARY:
+        return float("nan")
+    return sum(float(r["end"]) - float(r["begin"]) > 2 * BINARY[alpha] for r in rows) / len(rows)
+
+
+def fit_exponent(ns, alphas, spreads):
+    """Weighted least squares of ln alpha on ln np (weights from the bootstrap spreads)."""
+    x, y = np.log(ns), np.log(alphas)
+    w = 1.0 / np.maximum(np.array(spreads), 1e-3) ** 2
+    W = w.sum()
+    xm, ym = (w * x).sum() / W, (w * y).sum() / W
+    sxx = (w * (x - xm) ** 2).sum()
+    slope = (w * (x - xm) * (y - ym)).sum() / sxx
+    return float(slope), float(math.sqrt(1.0 / sxx))
 
 
 def main():
-    global SIDES, ALPHAS
+    global ALPHAS, SEEDS
     ap = argparse.ArgumentParser()
-    ap.add_argument("fracdem"), ap.add_argument("work"), ap.add_argument("png"), ap.add_argument("table")
+    ap.add_argument("fracdem"), ap.add_argument("work"), ap.add_argument("png"), ap.add_argument("outdir")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
-    ap.add_argument("--seed", type=int, default=2024)
-    ap.add_argument("--sides", default=",".join(map(str, SIDES)))
-    ap.add_argument("--alphas", default=",".join(map(str, ALPHAS)))
-    ap.add_argument("--end", type=float, default=END)
+    ap.add_argument("--small", action="store_true")
     args = ap.parse_args()
-    SIDES = [int(v) for v in args.sides.split(",")]
-    ALPHAS = [float(v) for v in args.alphas.split(",")]
-    if len(SIDES) < 2 or len(ALPHAS) < 3:
-        sys.exit("np_study: give at least 2 sides and 3 alphas")
-    os.makedirs(args.work, exist_ok=True)
-    jobs = [(s, None) for s in SIDES] + [(s, a) for s in reversed(SIDES) for a in ALPHAS]  # the longest first
+    if args.small:
+        ALPHAS, SEEDS = [0.02, 0.05, 0.1], [1, 2]
+    os.makedirs(args.work, exist_ok=True), os.makedirs(args.outdir, exist_ok=True)
+    m_eff, tc, e0 = 0.5 * MASS, 1e-4, 0.9  # the paper's k and c for a pair (Pournin & Liebling)
+    k = m_eff * (math.pi ** 2 + math.log(e0) ** 2) / tc ** 2
+    c = -2 * m_eff * math.log(e0) / tc
+    for a in ALPHAS:  # the binary contact's duration at each alpha
+        p = subprocess.run([args.fracdem, "calibrate", "--alpha", str(a), "--stiffness", repr(k), "--damping", repr(c),
+                            "--mass", str(MASS), "--mass2", str(MASS), "--json"], capture_output=True, text=True)
+        ct = json.loads(p.stdout).get("contact_time") if p.returncode == 0 else None
+        if ct:
+            BINARY[a] = ct
+    all_boxes = boxes(args.small)
+    jobs = []
+    for box in all_boxes:
+        refs = ["ed", "ed0"] if box[1] == 1 else ["ed"]
+        jobs += [(box, r, None, s) for r in refs for s in SEEDS]
+        jobs += [(box, None, a, s) for a in ALPHAS for s in SEEDS]
+    jobs.sort(key=lambda j: -(j[0][2] * j[0][4] * (0.01 if j[1] else 1.0)))  # the longest first
     started = time.time()
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-        futures = [pool.submit(run, args.fracdem, args.work, s, a, args.seed, args.end) for s, a in jobs]
+        futures = [pool.submit(run, args.fracdem, args.work, *j) for j in jobs]
         for k, f in enumerate(concurrent.futures.as_completed(futures)):
-            tag, seconds = f.result()
-            print(f"np study: {k + 1}/{len(jobs)} {tag} ({seconds:.0f} s; {time.time() - started:.0f} s in all)",
-                  flush=True)
+            name, seconds = f.result()
+            if (k + 1) % 25 == 0 or k + 1 == len(jobs):
+                print(f"np study: {k + 1}/{len(jobs)} runs ({time.time() - started:.0f} s)", flush=True)
 
-    rows, fits = [], []
-    curves = {}
-    for side in SIDES:
-        n = side * side
-        t, e_ed = energy(os.path.join(args.work, f"np{n}-ed"))
-        mask = t > 0
-        misfit = []
-        for a in ALPHAS:
-            tf, e_f = energy(os.path.join(args.work, f"np{n}-a{a}"))
-            m = min(len(tf), len(t))
-            d = np.log(e_f[1:m]) - np.log(e_ed[1:m])
-            misfit.append(float(np.sqrt(np.mean(d * d))))
-        misfit = np.array(misfit)
-        a_best, edge = best_alpha(misfit)
-        c_ed = collisions(os.path.join(args.work, f"np{n}-ed"))
-        c_f = [collisions(os.path.join(args.work, f"np{n}-a{a}")) for a in ALPHAS]
-        rows.append({"np": n, "packing_fraction": n * math.pi * 0.0014 ** 2 / 0.01, "alpha_best": a_best,
-                     "at_grid_edge": edge, "misfit_best": float(misfit.min()),
-                     "collisions_per_particle_ed": c_ed,
-                     "contacts_per_particle_at_best": float(np.interp(a_best, ALPHAS, c_f))})
-        curves[n] = (misfit, t[mask], e_ed[mask])
-        fits.append((n, a_best))
-    with open(args.table, "w") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+    table, grid_rows, results = [], [], {}
+    for box in all_boxes:
+        series, dim, n, phi, end = box
+        obs = {(r, a, s): observe(os.path.join(args.work, tag(box, r, a, s)), box)
+               for (b, r, a, s) in jobs if b == box}
+        for ref in (["ed", "ed0"] if dim == 1 else ["ed"]):
+            grid = np.array([[misfit(obs[(None, a, s)], obs[(ref, None, s)]) for a in ALPHAS] for s in SEEDS])
+            for si, s in enumerate(SEEDS):
+                for ai, a in enumerate(ALPHAS):
+                    grid_rows.append([series, dim, n, phi, ref, a, s, f"{grid[si, ai]:.6g}"])
+            best, edge, spread = bootstrap(ALPHAS, grid)
+            per_seed = [best_alpha(ALPHAS, g)[0] for g in grid]
+            near = min(ALPHAS, key=lambda v: abs(math.log(v / best)))
+            col_ed = [obs[(ref, None, s)]["collisions"] for s in SEEDS]
+            col_f = [obs[(None, near, s)]["collisions"] for s in SEEDS]
+            clump_ed = [obs[(ref, None, s)]["clumping"] for s in SEEDS]
+            clump_f = [obs[(None, near, s)]["clumping"] for s in SEEDS]
+            clustered = [obs[(None, near, s)].get("clustered", 0.0) for s in SEEDS]
+            longc = [long_contacts(os.path.join(args.work, tag(box, None, near, s)), near) for s in SEEDS]
+            row = {"series": series, "dim": dim, "np": n, "phi": phi, "end_s": end, "reference": ref,
+                   "alpha_best": best, "ln_alpha_spread_bootstrap": spread,
+                   "alpha_best_seed_sd": float(np.std(per_seed)), "at_grid_edge": edge,
+                   "misfit_best": float(grid.mean(axis=0).min()), "misfit_best_seed_sd": float(grid[:, np.argmin(
+                       grid.mean(axis=0))].std()), "grid_alpha_used": near,
+                   "collisions_ed": float(np.mean(col_ed)), "collisions_ed_sd": float(np.std(col_ed)),
+                   "collisions_frac": float(np.mean(col_f)), "collisions_frac_sd": float(np.std(col_f)),
+                   "clumping_ed": float(np.mean(clump_ed)), "clumping_ed_sd": float(np.std(clump_ed)),
+                   "clumping_frac": float(np.mean(clump_f)), "clumping_frac_sd": float(np.std(clump_f)),
+                   "clustered_frac": float(np.mean(clustered)), "long_contacts_frac": float(np.nanmean(longc))}
+            table.append(row)
+            results.setdefault((series, ref, phi if series == "2d-phi" else None), []).append(row)
+            print(f"np study: {series} np = {n} phi = {phi} against {ref}: best alpha {best:.4f} "
+                  f"(ln spread {spread:.3f}){' at the grid edge' if edge else ''}", flush=True)
+    with open(os.path.join(args.outdir, "np_study.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(table[0]))
         w.writeheader()
-        for r in rows:
+        for r in table:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+        for (series, ref, phi), rows in sorted(results.items(), key=lambda kv: str(kv[0])):
+            if series == "2d-np" or len(rows) < 3:
+                continue
+            slope, se = fit_exponent([r["np"] for r in rows], [r["alpha_best"] for r in rows],
+                                     [r["ln_alpha_spread_bootstrap"] for r in rows])
+            f.write(f"# exponent {series} {ref} phi={phi}: {slope:.4g} +- {se:.2g}\n")
+            print(f"np study: {series} {ref} phi = {phi}: alpha_best ~ np^({slope:.3f} +- {se:.3f})")
+    with open(os.path.join(args.outdir, "np_study_misfit.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["series", "dim", "np", "phi", "reference", "alpha", "seed", "misfit"])
+        w.writerows(grid_rows)
+    plot(args.png, table)
+    print(f"np study: wrote {args.png}; {len(jobs)} runs in {time.time() - started:.0f} s")
 
-    # the exponent: least squares of ln alpha_best on ln np, with its standard error
-    x = np.log([n for n, _ in fits])
-    y = np.log([a for _, a in fits])
-    A = np.vstack([x, np.ones_like(x)]).T
-    (slope, icpt), res, _, _ = np.linalg.lstsq(A, y, rcond=None)
-    resid = y - (slope * x + icpt)
-    se = (math.sqrt(float(resid @ resid) / (len(x) - 2) / float(((x - x.mean()) ** 2).sum())) if len(x) > 2
-          else math.nan)
-    print(f"np study: alpha_best ~ np^{slope:.3f} +- {se:.3f} (standard error; the paper: 0.47)")
-    with open(args.table, "a") as f:
-        f.write(f"# exponent {slope:.6g} standard_error {se:.6g} (least squares of ln alpha_best on ln np)\n")
 
+def plot(png, table):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.4))
-    cmap = plt.get_cmap("viridis")
-    for k, side in enumerate(SIDES):
-        n = side * side
-        ax[0].plot(ALPHAS, curves[n][0], "o-", ms=3, color=cmap(k / (len(SIDES) - 1)), label=f"np = {n}")
+    styles = [("1d", "ed", None, "k", "1-D, TC rule"), ("1d", "ed0", None, "0.5", "1-D, no TC rule"),
+              ("2d-phi", "ed", 0.1, "C0", "2-D, phi = 0.1"), ("2d-phi", "ed", 0.3, "C1", "2-D, phi = 0.3"),
+              ("2d-phi", "ed", 0.55, "C2", "2-D, phi = 0.55")]
+    for series, ref, phi, colour, label in styles:
+        rows = [r for r in table if r["series"] == series and r["reference"] == ref and (phi is None or r["phi"] == phi)]
+        if not rows:
+            continue
+        ns = np.array([r["np"] for r in rows])
+        a = np.array([r["alpha_best"] for r in rows])
+        s = np.array([r["ln_alpha_spread_bootstrap"] for r in rows])
+        ax[0].errorbar(ns, a, yerr=[a - a * np.exp(-s), a * np.exp(s) - a], fmt="o-", color=colour, ms=4, capsize=2,
+                       label=label)
+        ax[2].plot(ns, [r["clustered_frac"] for r in rows], "o-", color=colour, ms=4, label=label)
+    ns = np.array([4, 256])
+    ax[0].plot(ns, 0.05 * (ns / 4) ** 0.47, "r--", lw=1, label="np^0.47 (the paper), through 0.05 at np = 4")
     ax[0].set_xscale("log"), ax[0].set_yscale("log")
-    ax[0].set_xlabel("alpha"), ax[0].set_ylabel("RMS of ln E_frac - ln E_ed")
-    ax[0].set_title("misfit of the kinetic-energy decay", fontsize=10)
-    ax[0].legend(fontsize=7)
-    ns = np.array([n for n, _ in fits])
-    ax[1].loglog(ns, [a for _, a in fits], "ko", label="best alpha (fractional vs event-driven)")
-    ax[1].loglog(ns, np.exp(icpt) * ns ** slope, "k-", lw=1, label=f"fit: np^({slope:.2f} +- {se:.2f})")
-    a16 = fits[0][1]
-    ax[1].loglog(ns, a16 * (ns / ns[0]) ** 0.47, "r--", lw=1, label="np^0.47 (the paper), through np = 16")
-    ax[1].set_xlabel("np"), ax[1].set_ylabel("alpha"), ax[1].legend(fontsize=8)
-    ax[1].set_title("the alpha that agrees best", fontsize=10)
-    for k, side in enumerate(SIDES):
-        n = side * side
-        _, t, e = curves[n]
-        colour = cmap(k / (len(SIDES) - 1))
-        ax[2].semilogy(t, e / e[0], "-", color=colour, lw=1.2, label=f"np = {n}, event-driven")
-        a = min(ALPHAS, key=lambda v: abs(math.log(v / fits[k][1])))
-        tf, ef = energy(os.path.join(args.work, f"np{n}-a{a}"))
-        ax[2].semilogy(tf[1:], ef[1:] / e[0], "--", color=colour, lw=1)
-    ax[2].set_xlabel("t (s)"), ax[2].set_ylabel("E / E(0.01 s)")
-    ax[2].set_title("kinetic energy: event-driven (solid),\nfractional at the grid alpha nearest the best (dashed)",
-                    fontsize=10)
+    ax[0].set_xlabel("np"), ax[0].set_ylabel("best alpha"), ax[0].legend(fontsize=7)
+    ax[0].set_title("the alpha whose cooling agrees best (bootstrap over 5 seeds)", fontsize=9)
+    rows = sorted([r for r in table if r["dim"] == 2 and r["np"] == 64], key=lambda r: r["phi"])
+    phis = np.array([r["phi"] for r in rows])
+    a = np.array([r["alpha_best"] for r in rows])
+    s = np.array([r["ln_alpha_spread_bootstrap"] for r in rows])
+    ax[1].errorbar(phis, a, yerr=[a - a * np.exp(-s), a * np.exp(s) - a], fmt="o-", color="k", ms=4, capsize=2)
+    ax[1].set_xlabel("packing fraction"), ax[1].set_ylabel("best alpha"), ax[1].set_yscale("log")
+    ax[1].set_title("np = 64, the packing fraction varied", fontsize=9)
+    ax[2].set_xscale("log"), ax[2].set_xlabel("np"), ax[2].set_ylabel("fraction of particles in clusters")
+    ax[2].set_title("fractional runs at the best alpha: particles in contact clusters", fontsize=9)
+    ax[2].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(args.png, dpi=110)
-    print(f"np study: wrote {args.png} and {args.table}")
+    fig.savefig(png, dpi=110)
 
 
 if __name__ == "__main__":

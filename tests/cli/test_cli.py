@@ -842,30 +842,72 @@ def case_paper_fig4_event_driven():
 
 
 def case_np_study():
-    """examples/paper/np_study.py on a small study (np = 16, 36, 64, six alphas, 1 s): for each np
-    the alpha whose cooling agrees best with the event-driven reference lies within 15% of the
-    alpha whose binary contact has the reference's restitution 0.9 (fracdem calibrate's), and the
-    fitted exponent is far from the paper's 0.47."""
+    """examples/paper/np_study.py's pipeline, never its conclusion: (1) its minimum of a misfit curve
+    recovers the minimum of a synthetic one (a parabola in ln alpha, the grid's points off it), and
+    its bootstrap over seeds gives no spread for identical seeds and one for scattered seeds; (2) the
+    1-D column's event-driven reference (its TC rule on and practically off) has the collisions of an
+    independent brute-force hard-rod run from the same initial state; (3) the reduced study runs end
+    to end and writes a row per box and reference, and every run's misfit."""
+    import importlib.util
+    import numpy as np
+    spec = importlib.util.spec_from_file_location("np_study", os.path.join(ARGS.root, "examples", "paper",
+                                                                           "np_study.py"))
+    nps = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(nps)
+    alphas = [0.02, 0.035, 0.05, 0.065, 0.08, 0.1]
+    for want in (0.041, 0.058, 0.07):
+        curve = np.array([0.3 + 2.0 * math.log(a / want) ** 2 for a in alphas])
+        got, edge = nps.best_alpha(alphas, curve)
+        if abs(got / want - 1) > 1e-9 or edge:
+            fail(f"best_alpha of a parabola with its minimum at {want}: {got} (edge {edge})")
+    curve = np.array([0.3 + 2.0 * math.log(a / 0.058) ** 2 for a in alphas])
+    best, _, spread = nps.bootstrap(alphas, np.tile(curve, (5, 1)))
+    if abs(best / 0.058 - 1) > 1e-9 or spread > 1e-12:
+        fail(f"bootstrap of identical seeds: {best}, spread {spread}")
+    rng = np.random.default_rng(3)
+    noisy = np.array([[0.3 + 2.0 * math.log(a / (0.058 * math.exp(0.1 * rng.standard_normal()))) ** 2
+                       for a in alphas] for _ in range(5)])
+    best, _, spread = nps.bootstrap(alphas, noisy)
+    if not (0.01 < spread < 0.3) or abs(math.log(best / 0.058)) > 0.2:
+        fail(f"bootstrap of scattered seeds (ln spread 0.1 / sqrt 5): {best}, spread {spread}")
     tmp = tempfile.mkdtemp()
-    target = json.loads(run(["calibrate", "--restitution", "0.9", "--contact-time", "1e-4", "--mass", "6.75e-6",
-                             "--json"]).stdout)["alpha"]
-    table = os.path.join(tmp, "np.csv")
+    box = ("1d", 1, 8, 0.3, 2.0)
+    for ref, tc in (("ed", 1e-4), ("ed0", 1e-9)):
+        out = os.path.join(tmp, ref)
+        path = out + ".yaml"
+        with open(path, "w") as f:
+            f.write(nps.scenario(box, ref, None, 3, out))
+        if run(["run", path, "--quiet"]).returncode != 0:
+            fail(f"the 1-D column's {ref} run failed")
+        first = sorted((r for r in read_csv(os.path.join(out, "trajectory.csv"))[1:] if float(r[0]) == 0.0),
+                       key=lambda r: int(r[1]))
+        L = nps.box_size(1, 8, 0.3)
+        walls = [("left", np.array([0.0]), np.array([1.0])), ("right", np.array([L]), np.array([-1.0]))]
+        count = 40
+        want = hard_sphere_reference([[float(r[2])] for r in first], [[float(r[5])] for r in first], nps.R, nps.MASS,
+                                     walls, 0.9, tc, count)
+        got = read_csv(os.path.join(out, "contacts.csv"))[1:count + 1]
+        if len(got) < count:
+            fail(f"{ref}: {len(got)} collisions, fewer than {count}")
+        for k, ((t, i, j), row) in enumerate(zip(want, got)):
+            same = (int(row[0]) == i and row[1] == str(j)) if isinstance(j, str) else \
+                {int(row[0]), int(row[1]) if row[1].isdigit() else -1} == {i, j}
+            if not same or abs(float(row[2]) - t) > 1e-9:
+                fail(f"{ref}: collision {k}: fracdem {row[:3]}, brute force {(i, j, t)}")
     p = subprocess.run(["/usr/bin/python3", os.path.join(ARGS.root, "examples", "paper", "np_study.py"), ARGS.fracdem,
-                        os.path.join(tmp, "work"), os.path.join(tmp, "np.png"), table, "--jobs", "2",
-                        "--sides", "4,6,8", "--alphas", "0.02,0.035,0.05,0.065,0.08,0.1", "--end", "1.0"],
+                        os.path.join(tmp, "work"), os.path.join(tmp, "np.png"), tmp, "--jobs", "2", "--small"],
                        capture_output=True, text=True, timeout=600)
     if p.returncode != 0 or not os.path.exists(os.path.join(tmp, "np.png")):
         fail(f"np_study.py failed: {p.stderr[-2000:]}")
-    lines = open(table).read().splitlines()
-    rows = list(csv.DictReader([l for l in lines if not l.startswith("#")]))
-    exponent = float(lines[-1].split()[2])
-    for r in rows:
-        if abs(float(r["alpha_best"]) - target) > 0.15 * target or r["at_grid_edge"] != "False":
-            fail(f"np = {r['np']}: best alpha {r['alpha_best']}, the binary restitution's {target:.4f}")
-    if abs(exponent) > 0.2:
-        fail(f"exponent {exponent}")
-    print(f"np study (small): best alpha {', '.join(r['alpha_best'] for r in rows)} for np = "
-          f"{', '.join(r['np'] for r in rows)}, against {target:.4f}; exponent {exponent:.3f}")
+    rows = list(csv.DictReader([l for l in open(os.path.join(tmp, "np_study.csv")) if not l.startswith("#")]))
+    keys = {(r["series"], r["np"], r["reference"]) for r in rows}
+    if keys != {("1d", "4", "ed"), ("1d", "4", "ed0"), ("1d", "8", "ed"), ("1d", "8", "ed0"), ("2d-phi", "16", "ed")}:
+        fail(f"np_study.csv rows {sorted(keys)}")
+    grid = read_csv(os.path.join(tmp, "np_study_misfit.csv"))
+    if len(grid) != 1 + 5 * 3 * 2:  # rows: (box, reference) x alphas x seeds
+        fail(f"np_study_misfit.csv has {len(grid) - 1} rows, want 30")
+    print(f"np study pipeline: minima and bootstrap on synthetic misfits, the 1-D references' first {count} "
+          f"collisions against brute force, the reduced study's {len(rows)} rows")
 
 
 def main():
