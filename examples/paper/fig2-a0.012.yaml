@@ -13,6 +13,7 @@ contact:
   contact_time: 1.0e-4
   restitution: 0.9
   history: fast
+  overlap: vector   # the paper's eq. 5 (in 1-D the same as the normal form)
 walls:
   - {name: plate, point: [0.0], normal: [1.0]}
 materials:
