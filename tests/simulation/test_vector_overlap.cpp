@@ -192,6 +192,12 @@ double pass_error(double dt, fractional::Scheme scheme) {
     worst = std::max(worst, norm(f - F));
     peak = std::max(peak, norm(F));
   }
+  // the outputs' contact force: its normal part along e and the rest as its tangential force
+  const auto cf = contact_forces(c.model, st);
+  EXPECT_EQ(cf.size(), 1u);
+  const Vec3 d = st.particles.x[1] - st.particles.x[0], e = d * (1.0 / norm(d));
+  EXPECT_LT(norm(e * cf[0].normal + cf[0].tangential - st.particles.f[1]), 1e-12 * norm(st.particles.f[1]));
+  EXPECT_GT(norm(cf[0].tangential), 0.05 * norm(st.particles.f[1]));  // the contact has turned
   return worst / peak;
 }
 
