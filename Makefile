@@ -66,8 +66,7 @@ clean:
 	@rm -rf $(BUILD_DIR) build-debug build-asan build-fuzz
 
 # the paper's figures from fracdem runs, into examples/paper/figures/ (docs/paper.md), with progress;
-# about an hour on 2 cores (the sticking box at a = 0.7 under the vector overlap and the alpha-against-np
-# study are most of it)
+# about an hour on 2 cores (the alpha-against-np study is most of it)
 FIG2_ALPHAS := 0.012 0.1 0.3 0.5 0.7 0.89
 figures: build
 	@mkdir -p examples/paper/figures
@@ -87,7 +86,7 @@ figures: build
 	@/usr/bin/python3 examples/paper/fig4_clusters.py examples/paper/figures/fig4_walls.png \
 	  examples/paper/fig4_clusters.csv out/paper/fig4-a0.7 out/paper/fig4-a0.7-free-walls
 	@/usr/bin/python3 examples/paper/plot_restitution.py $(BUILD_DIR)/bin/fracdem examples/paper/figures/restitution.png
-	@echo "fracdem: alpha against np, 795 runs (about half an hour on 2 cores)"
+	@echo "fracdem: alpha against np, 1095 runs (about 40 minutes on 2 cores)"
 	@rm -rf out/paper/np_study
 	@/usr/bin/python3 examples/paper/np_study.py $(BUILD_DIR)/bin/fracdem out/paper/np_study \
 	  examples/paper/figures/np_study.png examples/paper --jobs $(JOBS)

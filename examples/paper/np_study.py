@@ -4,9 +4,9 @@ results, tested where multiparticle contacts happen (docs/paper.md, "a against n
 
 Boxes (the Fig. 2 particle set: r = 1.4 mm, m = 1.35e-5 kg, velocities uniform in [-0.3, 0.3] m/s
 per axis, walls all round, no gravity), each with several seeds (initial velocities):
-  1d      columns of np rods between two walls at a line fraction of 0.3 (McNamara & Young's
-          inelastic collapse, the paper's ref. [9]), against event-driven runs with the TC rule
-          (its time the contact time 1e-4 s) and practically without it (1e-9 s);
+  1d      columns of np rods between two walls at line fractions of 0.3 (1 s) and 0.5 (6 s: McNamara
+          & Young's inelastic collapse, the paper's ref. [9]), against event-driven runs with the TC
+          rule (its time the contact time 1e-4 s) and practically without it (1e-9 s);
   2d-phi  square boxes scaled with np at a fixed packing fraction phi (three of them);
   2d-np   np = 64 at packing fractions from dilute to dense.
 For each box, fractional runs (the paper's K from t_c = 1e-4 s and e = 0.9, the vector overlap)
@@ -46,7 +46,7 @@ def boxes(small):
     """(series, dim, np, phi, end) of every box."""
     if small:
         return [("1d", 1, 4, 0.3, 0.3), ("1d", 1, 8, 0.3, 0.3), ("2d-phi", 2, 16, 0.3, 0.3)]
-    out = [("1d", 1, n, 0.3, 1.0) for n in (4, 8, 16, 32, 64, 128)]
+    out = [("1d", 1, n, phi, end) for phi, end in ((0.3, 1.0), (0.5, 6.0)) for n in (4, 8, 16, 32, 64, 128)]
     ends = {0.1: 2.0, 0.3: 1.0, 0.55: 0.5}
     out += [("2d-phi", 2, n, phi, ends[phi]) for phi in (0.1, 0.3, 0.55) for n in (16, 64, 256)]
     out += [("2d-np", 2, 64, 0.02, 6.0), ("2d-np", 2, 64, 0.45, 0.5)]
@@ -255,7 +255,7 @@ def main():
                    "clumping_frac": float(np.mean(clump_f)), "clumping_frac_sd": float(np.std(clump_f)),
                    "clustered_frac": float(np.mean(clustered)), "long_contacts_frac": float(np.nanmean(longc))}
             table.append(row)
-            results.setdefault((series, ref, phi if series == "2d-phi" else None), []).append(row)
+            results.setdefault((series, ref, phi if series != "2d-np" else None), []).append(row)
             print(f"np study: {series} np = {n} phi = {phi} against {ref}: best alpha {best:.4f} "
                   f"(ln spread {spread:.3f}){' at the grid edge' if edge else ''}", flush=True)
     with open(os.path.join(args.outdir, "np_study.csv"), "w", newline="") as f:
@@ -283,7 +283,8 @@ def plot(png, table):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.4))
-    styles = [("1d", "ed", None, "k", "1-D, TC rule"), ("1d", "ed0", None, "0.5", "1-D, no TC rule"),
+    styles = [("1d", "ed", 0.3, "k", "1-D, 0.3, 1 s, TC rule"), ("1d", "ed0", 0.3, "0.6", "1-D, 0.3, 1 s, no TC rule"),
+              ("1d", "ed", 0.5, "C3", "1-D, 0.5, 6 s, TC rule"), ("1d", "ed0", 0.5, "C4", "1-D, 0.5, 6 s, no TC rule"),
               ("2d-phi", "ed", 0.1, "C0", "2-D, phi = 0.1"), ("2d-phi", "ed", 0.3, "C1", "2-D, phi = 0.3"),
               ("2d-phi", "ed", 0.55, "C2", "2-D, phi = 0.55")]
     for series, ref, phi, colour, label in styles:
@@ -295,7 +296,6 @@ def plot(png, table):
         s = np.array([r["ln_alpha_spread_bootstrap"] for r in rows])
         ax[0].errorbar(ns, a, yerr=[a - a * np.exp(-s), a * np.exp(s) - a], fmt="o-", color=colour, ms=4, capsize=2,
                        label=label)
-        ax[2].plot(ns, [r["clustered_frac"] for r in rows], "o-", color=colour, ms=4, label=label)
     ns = np.array([4, 256])
     ax[0].plot(ns, 0.05 * (ns / 4) ** 0.47, "r--", lw=1, label="np^0.47 (the paper), through 0.05 at np = 4")
     ax[0].set_xscale("log"), ax[0].set_yscale("log")
@@ -308,8 +308,17 @@ def plot(png, table):
     ax[1].errorbar(phis, a, yerr=[a - a * np.exp(-s), a * np.exp(s) - a], fmt="o-", color="k", ms=4, capsize=2)
     ax[1].set_xlabel("packing fraction"), ax[1].set_ylabel("best alpha"), ax[1].set_yscale("log")
     ax[1].set_title("np = 64, the packing fraction varied", fontsize=9)
-    ax[2].set_xscale("log"), ax[2].set_xlabel("np"), ax[2].set_ylabel("fraction of particles in clusters")
-    ax[2].set_title("fractional runs at the best alpha: particles in contact clusters", fontsize=9)
+    for ref, key, style, label in (("ed", "collisions_ed", "o-", "event-driven, TC rule"),
+                                   ("ed0", "collisions_ed", "s:", "event-driven, no TC rule"),
+                                   ("ed", "collisions_frac", "^--", "fractional at the best alpha")):
+        rows = [r for r in table if r["series"] == "1d" and r["phi"] == 0.5 and r["reference"] == ref]
+        ax[2].errorbar([r["np"] for r in rows], [r[key] for r in rows], yerr=[r[key + "_sd"] for r in rows], fmt=style,
+                       ms=4, capsize=2, label=label)
+    if any(r["series"] == "1d" and r["phi"] == 0.5 for r in table):
+        ax[2].set_xscale("log"), ax[2].set_yscale("log")
+    ax[2].set_xlabel("np")
+    ax[2].set_ylabel("collisions (contacts) per particle")
+    ax[2].set_title("1-D columns, line fraction 0.5, 6 s: inelastic collapse", fontsize=9)
     ax[2].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(png, dpi=110)
