@@ -66,29 +66,11 @@ Geometry path_geometry(const Model& m, const State& st, double t0, std::size_t k
   return pair_geometry(ps.radius[i], ps.radius[j], motion.position(s), motion.velocity(s));
 }
 
-/// The slip velocity of contact k's partner at s on the path, in the plane normal to g.e: the
-/// path's relative velocity, less the spins' (held at the step's start) at the contact point.
-template <class M>
-Vec3 event_slip(const Model& m, const State& st, double t, std::size_t k, const M& motion, double s,
-                const Geometry& g) {
-  const Contacts& ct = st.contacts;
-  const Particles& ps = st.particles;
-  const std::int32_t i = ct.i[k], j = ct.j[k];
-  // (a wall's motion is the particle's own)
-  Vec3 v = j < 0 ? m.walls[wall_of(j)].velocity(t) - motion.velocity(s) : motion.velocity(s);
-  if (ps.rotating) {
-    const double ai = j < 0 ? ps.radius[i] - g.overlap : ps.radius[i] - 0.5 * g.overlap;
-    const Vec3 spin = j < 0 ? ps.w[i] * ai : ps.w[i] * ai + ps.w[j] * (ps.radius[j] - 0.5 * g.overlap);
-    v -= cross(spin, g.e);
-  }
-  return v - g.e * dot(v, g.e);
-}
-
 // 4-point Gauss-Legendre on [-1, 1]: exact for polynomials of degree 7
 inline constexpr double kGaussX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
 inline constexpr double kGaussW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
 
-/// Event e's force integrated over [e.from, e.to]: impulse, moment, work, wall work.
+/// Event e's normal force integrated over [e.from, e.to]: impulse, moment, work, wall work.
 template <class L, class M>
 void integrate_event(const Model& m, const State& st, const M& motion, double t0, detail::Event& e) {
   const std::size_t k = static_cast<std::size_t>(e.k);
@@ -100,13 +82,11 @@ void integrate_event(const Model& m, const State& st, const M& motion, double t0
   for (int q = 0; q < 4; ++q) {
     const double s = mid + half * kGaussX[q], w = half * kGaussW[q];
     const Geometry g = path_geometry(m, st, t0, k, motion, s);
-    const Force f = L::force(m, ct, k, g, s - e.h0());
-    const double P = f.P;
-    e.impulse += f.F * w;
-    e.moment += f.F * (w * (dt - s));
+    // (the normal part: the vector overlap's part off it is sampled at the step's ends, as friction is)
+    const double P = L::force(m, ct, k, g, s - e.h0()).P;
+    e.impulse += g.e * (w * P);
+    e.moment += g.e * (w * (dt - s) * P);
     e.work += w * P * g.rate;
-    if (m.vector_offset >= 0) [[unlikely]]  // the part off the normal, at the contact point's slip
-      e.work -= w * dot(f.F - g.e * P, event_slip(m, st, t0 + s, k, motion, s, g));
     if (ct.j[k] < 0) {
       const Wall& wl = m.walls[wall_of(ct.j[k])];
       e.wall_work += w * P * dot(wl.normal, wl.velocity(t0 + s));

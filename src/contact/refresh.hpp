@@ -31,6 +31,7 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
     ct.rec[k].overlap[q] = g.overlap;
     ct.rec[k].force[q] = 0.0;
     sc.F[k] = Vec3{};
+    ev.end_normal = Vec3{};
     const bool on =
         ev.kind == detail::Event::Begin || ev.kind == detail::Event::Retouch || ev.kind == detail::Event::Engage;
     if (on) {
@@ -40,7 +41,17 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
       } else {
         ct.rec[k].force[q] = f.P;
         sc.F[k] = f.F;
+        ev.end_normal = g.e * f.P;
       }
+    }
+    // the vector overlap's part off the normal is sampled at the step's ends, as friction is: its
+    // work over the part of the step it acts (a release: the start's over the step)
+    if (m.vector_offset >= 0 && release_work) [[unlikely]] {
+      const Partners pp = state_partners(m, st, vs ? *vs : vr, Rot ? &c.end.w1 : nullptr, t1, k, g);
+      if (on && !ev.cut)
+        ev.work += off_normal_work(sc.F[k], ct.rec[k].force[q], committed_off_normal(m, ct, k), g, pp, dt - ev.from);
+      else if (ev.active0)
+        ev.work += off_normal_work(Vec3{}, 0.0, committed_off_normal(m, ct, k), g, pp, dt);
     }
     if constexpr (Rot) {
       // friction from where the contact begins acting (a begin's spring starts there); a release

@@ -34,18 +34,20 @@ double stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, in
       sc.tangent[k] = detail::Tangent{};
       if (s == 0) r.grown[k] = {}, r.friction_work[k] = 0.0, r.stage_rates[k] = {};
     }
+    if (m.vector_offset >= 0 && s == 0) r.off_work[k] = 0.0;
     if (!ct.is_live(k) || !ct.touching(k)) return;
     const contact::Geometry g = contact::state_geometry(m, st, c, r.X, r.V, tau, k);
     const contact::Force f =
         g.overlap > 0.0 ? L::force(m, ct, k, g, kStageTime[s] * m.dt) : contact::Force{0.0, g.e * 0.0};
     const double F = f.P;
     sc.F[k] = f.F;
-    r.stage_force[k][s] = sc.F[k];
+    r.stage_force[k][s] = g.e * F;  // (the normal part: what an event's quadrature replaces)
     r.stage_work[k][s] = F * g.rate;
-    const bool vector = m.vector_offset >= 0 && g.overlap > 0.0;  // the vector overlap's part off the normal
+    // the vector overlap's part off the normal: its power, of every contact the stages see
+    const bool vector = m.vector_offset >= 0 && g.overlap > 0.0;
     if (vector) [[unlikely]] {
       const contact::Partners pp = contact::state_partners(m, st, r.V, Rot ? &r.W : nullptr, tau, k, g);
-      r.stage_work[k][s] += contact::off_normal_power(f.F, F, g, pp);
+      r.off_work[k] += w6 * contact::off_normal_power(f.F, F, g, pp);
     }
     r.stage_wall[k][s] = 0.0;
     if (ct.j[k] < 0) {
@@ -99,6 +101,7 @@ double stages(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
   r.stage_force.resize(std::max(r.stage_force.size(), cap));
   r.stage_work.resize(std::max(r.stage_work.size(), cap));
   r.stage_wall.resize(std::max(r.stage_wall.size(), cap));
+  if (m.vector_offset >= 0) r.off_work.resize(std::max(r.off_work.size(), cap));
   if constexpr (Rot) {
     c.pass.tangent.resize(std::max(c.pass.tangent.size(), cap));
     r.stage_rates.resize(std::max(r.stage_rates.size(), cap));
@@ -194,6 +197,7 @@ Work stage_work(const Model& m, const State& st, const contact::Workspace& c, co
   const auto stages_of = [&](std::int32_t k, double& w, double& ww) {
     if constexpr (Rot)  // friction's, of every contact its stages saw (events included)
       if (k >= 0 && static_cast<std::size_t>(k) < r.friction_work.size()) w += r.friction_work[k];
+    if (k >= 0 && static_cast<std::size_t>(k) < r.off_work.size()) w += r.off_work[k];  // (likewise)
     if (k < 0 || c.pass.in_event[k] || !st.contacts.touching(k)) return;
     for (int s = 0; s < 4; ++s) {
       w += kStageWeight[s] * r.stage_work[k][s] * dt / 6.0;

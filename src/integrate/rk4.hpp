@@ -18,6 +18,8 @@ struct Rk4Scratch {
   // up to over the step (the springs' growth), and friction's work
   std::vector<std::array<Vec3, 2>> stage_rates, grown;
   std::vector<double> friction_work;
+  // per contact slot, under the vector overlap: the work of its part off the normal over the stages
+  std::vector<double> off_work;
   // per particle: a stage's position, velocity, acceleration, angular velocity and acceleration,
   // and the weighted sums of the derivatives over the stages
   std::vector<Vec3> X, V, A, W, AW;

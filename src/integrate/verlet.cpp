@@ -14,13 +14,11 @@ namespace {
 
 using contact::Geometry;
 
-// The contact's force vector at t0 as the previous step gathered it (P0 e0, or the vector overlap's
-// committed one), zero if not touching.
+// The contact's normal force vector at t0 as the previous step gathered it (P0 e0), zero if not
+// touching (the vector overlap's part off the normal stays sampled at the step's ends).
 Vec3 start_force(const Model& m, const State& st, const contact::Workspace& c, const detail::Event& e, double t0) {
   if (!e.active0) return Vec3{};
   const auto& ps = st.particles;
-  if (m.vector_offset >= 0 && m.interactions[st.contacts.rec[e.k].law].overlap == Overlap::Vector)
-    return contact::committed_vector(m, st.contacts, e.k);  // (the vector overlap's, off the normal too)
   return contact::state_geometry(m, st, c, ps.x, ps.v, t0, e.k).e * st.contacts.force(e.k);
 }
 
@@ -87,7 +85,7 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
   const std::size_t nb = contact::block_count(ps.size());
   for (std::size_t b = 0; b < nb; ++b) work += sc.blocks[b].work, wall_work += sc.blocks[b].wall_work;
   for (const auto& e : sc.events) {
-    contact::push(st, end.v1, e.k, e.impulse - (start_force(m, st, c, e, t0) + sc.F[e.k]) * (0.5 * dt));
+    contact::push(st, end.v1, e.k, e.impulse - (start_force(m, st, c, e, t0) + e.end_normal) * (0.5 * dt));
     work += e.work, wall_work += e.wall_work;
   }
   contact::resum_own(m, st, c);

@@ -249,23 +249,27 @@ TEST(VectorOverlap, AngularMomentumOnlyWhereParticlesRotate) {
     const Compiled n = build(oblique(fractional(0.5, Overlap::Normal), dt, 0.5));
     EXPECT_NEAR(angular_momentum(collide(n)), L0, 1e-12 * std::abs(L0));  // the normal form is central
   }
-  // with rotation it acts at the contact point: orbit and spins together keep it
-  for (const auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
-    const Compiled c = build(oblique(fractional(0.5, Overlap::Vector), dt, 0.5, integ, true));
-    const double L0 = angular_momentum(c.state);
-    State st = c.state;
-    double worst = 0, spin = 0;
-    while (st.time < 2e-3) {
-      step(c.model, st);
-      worst = std::max(worst, std::abs(angular_momentum(st) - L0));
-      spin = std::max(spin, std::abs(st.particles.w[0].z / st.particles.inv_inertia[0]));
-      if (st.contacts_ended > 0) break;
+  // with rotation it acts at the contact point: orbit and spins together keep it, with friction
+  // beside it too (both sampled at the ends of a step where the contact begins or ends)
+  for (const double mu : {0.0, 0.5})
+    for (const auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+      LawSpec law = fractional(0.5, Overlap::Vector);
+      if (mu > 0) law.friction = mu;
+      const Compiled c = build(oblique(law, dt, 0.5, integ, true));
+      const double L0 = angular_momentum(c.state);
+      State st = c.state;
+      double worst = 0, spin = 0;
+      while (st.time < 2e-3) {
+        step(c.model, st);
+        worst = std::max(worst, std::abs(angular_momentum(st) - L0));
+        spin = std::max(spin, std::abs(st.particles.w[0].z / st.particles.inv_inertia[0]));
+        if (st.contacts_ended > 0) break;
+      }
+      std::printf("rotation, friction %.1f, integrator %d: |L - L0| <= %.3e of L0, the spins carry %.3f of it\n", mu,
+                  static_cast<int>(integ), worst / std::abs(L0), spin / std::abs(L0));
+      EXPECT_GT(spin, 0.005 * std::abs(L0));  // the spins take up what the orbit gives (1.6 % here)
+      EXPECT_LT(worst, 1e-12 * std::abs(L0));
     }
-    std::printf("rotation, integrator %d: |L - L0| <= %.3e of L0, the spins carry %.3f of it\n",
-                static_cast<int>(integ), worst / std::abs(L0), spin / std::abs(L0));
-    EXPECT_GT(spin, 0.005 * std::abs(L0));  // the spins take up what the orbit gives (1.6 % here)
-    EXPECT_LT(worst, 1e-12 * std::abs(L0));
-  }
 }
 
 TEST(VectorOverlap, EnergyBalanceClosesAsTheStepShrinks) {
