@@ -41,10 +41,14 @@ inline Partners wall_partners(const Wall& w, double t, double ri, double overlap
   return {ri - overlap, 0.0, w.velocity(t) - vi, wi, Vec3{}, ri};
 }
 
+/// The velocity of the partner's contact point relative to i's.
+inline Vec3 contact_velocity(const Partners& p, const Vec3& e) { return p.vrel - cross(p.wi * p.ai + p.wj * p.aj, e); }
+
 /// Slip velocity of the partner's contact point relative to i's, in the tangent plane, and the
 /// relative rolling velocity w_i - w_j in that plane.
+
 inline void slip(const Partners& p, const Vec3& e, Vec3& vt, Vec3& wr) {
-  const Vec3 vc = p.vrel - cross(p.wi * p.ai + p.wj * p.aj, e);
+  const Vec3 vc = contact_velocity(p, e);
   vt = vc - e * dot(vc, e);
   wr = p.wi - p.wj;
   wr -= e * dot(wr, e);
@@ -111,21 +115,13 @@ inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, c
   return work;
 }
 
-/// The committed force vector of contact k (of the vector overlap: its law state), or zero.
-inline Vec3 committed_vector(const Model& m, const Contacts& ct, std::size_t k) {
-  if (m.interactions[ct.rec[k].law].overlap != Overlap::Vector) return Vec3{};
-  return at3(ct.state(k) + m.vector_offset);
-}
-/// Its part off the normal it was committed with.
+/// The part off the normal that a vector-overlap contact k was committed with (zero for another).
 inline Vec3 committed_off_normal(const Model& m, const Contacts& ct, std::size_t k) {
   if (m.interactions[ct.rec[k].law].overlap != Overlap::Vector) return Vec3{};
   const double* s = ct.state(k) + m.vector_offset;
   const Vec3 F = at3(s), e = at3(s + 3);
   return F - e * ct.force(k);
 }
-
-/// The velocity of the partner's contact point relative to i's.
-inline Vec3 contact_velocity(const Partners& p, const Vec3& e) { return p.vrel - cross(p.wi * p.ai + p.wj * p.aj, e); }
 
 /// The part of a vector-overlap contact's force F (on the partner) off its normal, F - P e (the
 /// paper's eq. 5 once the normal has turned), acts at the contact point as a tangential force does.
