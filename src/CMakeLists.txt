@@ -12,10 +12,12 @@ add_library(fracdem STATIC
   laws/law.cpp
   core/nearest.cpp
   model/interaction.cpp
+  walls/wall.cpp
   model/build.cpp
   model/check_law.cpp
   model/check_step.cpp
   model/check_placement.cpp
+  model/check_wall.cpp
   neighbor/grid.cpp
   neighbor/list.cpp
   neighbor/order.cpp
@@ -34,12 +36,14 @@ add_library(fracdem STATIC
   simulation/step.cpp
   simulation/population.cpp
   simulation/diagnostics.cpp
+  simulation/walls.cpp
   simulation/consistency.cpp
   io/files.cpp
   io/json.cpp
   io/buffered_writer.cpp
   scenario/document.cpp
   scenario/scenario.cpp
+  scenario/parse_walls.cpp
   scenario/parse_generate.cpp
   scenario/generate.cpp
   scenario/particles_csv.cpp

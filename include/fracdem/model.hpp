@@ -15,6 +15,7 @@
 #include "fracdem/history.hpp"
 #include "fracdem/laws.hpp"
 #include "fracdem/vec.hpp"
+#include "fracdem/walls.hpp"
 
 namespace fracdem {
 namespace fractional {
@@ -68,21 +69,6 @@ struct LawSpec {
   LawSpec merged_over(const LawSpec& base) const;
   /// This law with the parameters `kind` does not take cleared (each law declares the keys it takes).
   LawSpec only_params_of(laws::Kind kind) const;
-};
-
-/// A sinusoidal displacement of a wall: x(t) = A sin(2 pi f t + phase) along `direction`.
-struct VibrationSpec {
-  double amplitude = 0.0;         // m
-  double frequency = 0.0;         // Hz
-  double phase = 0.0;             // rad
-  std::optional<Vec3> direction;  // unit; default the wall's normal
-};
-
-struct WallSpec {
-  std::string name;
-  Vec3 point;   // a point of the plane at t = 0, m
-  Vec3 normal;  // into the domain (normalised by compile)
-  std::optional<VibrationSpec> vibration;
 };
 
 /// A body force on a set of particles: F(t) = constant + amplitude sin(2 pi f t + phase), N.
@@ -205,16 +191,6 @@ struct Interaction {
 
  private:
   std::array<double, 2> resolved_{0.0, 0.0};  // per unit effective mass (from t_c, e), or the coefficients
-};
-
-struct Wall {
-  std::string name;
-  Vec3 point, normal;                                // normal unit, into the domain
-  double amplitude = 0.0, omega = 0.0, phase = 0.0;  // m, rad/s, rad
-  Vec3 direction;                                    // of the vibration, unit
-  /// Displacement and velocity of the plane at time t.
-  Vec3 offset(double t) const;
-  Vec3 velocity(double t) const;
 };
 
 struct BodyForce {

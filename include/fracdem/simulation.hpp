@@ -98,6 +98,15 @@ struct ContactForce {
 /// Every touching contact, ordered by (i, j) ids (a particle's walls first).
 std::vector<ContactForce> contact_forces(const Model& model, const State& state);
 
+/// A wall as outputs show it: its reference point (a plane's point, a plate's centre, a cylinder's
+/// axis point, a cone's apex) and its velocity, where they are now, and the force and the torque
+/// about that point the particles exert on it through their touching contacts.
+struct WallLoad {
+  Vec3 point, velocity, force, torque;
+};
+/// Every wall's, in Model::walls order.
+std::vector<WallLoad> wall_loads(const Model& model, const State& state);
+
 /// Groups of particles (by id) connected by particle-particle contacts (walls do not join groups),
 /// each sorted, groups ordered by their smallest member. Singletons are omitted.
 std::vector<std::vector<std::int64_t>> clusters(const Model& model, const State& state);

@@ -8,6 +8,7 @@
 #include "fracdem/contacts.hpp"
 #include "fracdem/events.hpp"
 #include "fracdem/particles.hpp"
+#include "fracdem/walls.hpp"
 
 namespace fracdem {
 
@@ -53,6 +54,7 @@ struct State {
   std::int64_t contacts_begun = 0, contacts_ended = 0;
   std::vector<std::int64_t> inserted;  // per Model::inserters: particles placed so far
   std::int64_t particles_removed = 0;
+  std::vector<WallState> walls;  // per Model::walls (the servo walls' motion)
 
   /// The index of particle `id` now, or -1 if it is not (or no longer) in the run.
   std::int32_t index_of(std::int64_t id) const {

@@ -74,9 +74,18 @@ std::uint64_t model_fingerprint(const Model& m) {
     }
   }
   w.vec(m.pair_law), w.vec(m.wall_law);
-  for (const auto& wl : m.walls)
+  for (const auto& wl : m.walls) {
     w.str(wl.name), w.put(wl.point), w.put(wl.normal), w.put(wl.amplitude), w.put(wl.omega), w.put(wl.phase),
         w.put(wl.direction);
+    // (a still or vibrating plane hashes as before shapes and motions existed)
+    if (wl.kind != WallKind::Plane)
+      w.put(static_cast<int>(wl.kind)), w.put(static_cast<int>(wl.side)), w.put(wl.u), w.put(wl.v), w.put(wl.half[0]),
+          w.put(wl.half[1]), w.put(wl.radius), w.put(wl.axis), w.put(wl.s0), w.put(wl.r0), w.put(wl.s1), w.put(wl.r1),
+          w.put(wl.bounded);
+    if (!wl.velocities.empty()) w.vec(wl.times), w.vec(wl.velocities), w.put(wl.start_time);
+    if (wl.rotates) w.put(wl.axis_point), w.put(wl.spin_axis), w.put(wl.rate), w.put(wl.start_time);
+    if (wl.servo) w.put(wl.target), w.put(wl.gain), w.put(wl.max_speed), w.put(wl.area);
+  }
   for (const auto& b : m.body_forces)
     w.put(b.constant), w.put(b.amplitude), w.put(b.omega), w.put(b.phase), w.vec(b.particles);
   w.put(m.domain.bounded), w.put(m.domain.lower), w.put(m.domain.upper), w.put(m.domain.periodic);
@@ -92,6 +101,11 @@ std::uint64_t model_fingerprint(const Model& m) {
 
 namespace {
 
+// whether the State's wall offsets are part of the run (a servo wall's are)
+bool servo_walls(const Model& m) {
+  return std::ranges::any_of(m.walls, [](const Wall& w) { return w.servo; });
+}
+
 template <class W>
 void encode_body(const Model& m, const State& st, const OutputRecord& o, double next_checkpoint, W& w) {
   const Particles& P = st.particles;
@@ -105,6 +119,7 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
       w.put(st.inserted_kinetic);
   w.put(st.contacts_begun), w.put(st.contacts_ended), w.put(st.particles_removed);
   w.vec(st.inserted);
+  if (servo_walls(m)) w.vec(st.walls);
   // contacts by particle pair: a canonical order, whatever their slots
   const auto order = ct.ordered();
   fractional::History unpacked;
@@ -268,6 +283,11 @@ void read_counters(Reader& r, const Model& m, State& st) {
     r.fail("the particles alive and removed do not add up to the ids given out");
   st.inserted = r.vec<std::int64_t>();
   if (st.inserted.size() != m.inserters.size()) r.fail("the inserters differ");
+  st.walls.assign(m.walls.size(), WallState{});
+  if (servo_walls(m)) {
+    st.walls = r.vec<WallState>();
+    if (st.walls.size() != m.walls.size()) r.fail("the walls differ");
+  }
 }
 
 // a contact's fractional history: young (a slot of the direct sum) or old (packed where it fits),

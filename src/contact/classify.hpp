@@ -9,6 +9,7 @@
 #include "contact/friction.hpp"
 #include "contact/geometry.hpp"
 #include "contact/law.hpp"
+#include "contact/walls.hpp"
 #include "contact/workspace.hpp"
 #include "core/parallel.hpp"
 
@@ -35,12 +36,19 @@ struct Params {
   }
 };
 
-/// One contact at the step's end (geometry g, smaller radius rmin, wall w or -1), in classify or
-/// refresh: its new overlap and force at [1 - parity] and its force vector F, or an event, an end,
-/// or a flag; the trapezoidal work of a contact that goes on goes to out. Returns F.
+/// A contact with a moving wall in the trapezoid of the wall's work: the power of its normal force
+/// per newton, -e.v_w, at the step's start and end (contact/walls.hpp).
+struct MovingWall {
+  double start, end;
+};
+
+/// One contact at the step's end (geometry g, smaller radius rmin, a moving wall or null), in
+/// classify or refresh: its new overlap and force at [1 - parity] and its force vector F, or an
+/// event, an end, or a flag; the trapezoidal work of a contact that goes on goes to out. Returns F.
 template <class L>
 [[gnu::always_inline]] inline Vec3 end_state(const Model& m, Contacts& ct, Vec3* F, std::size_t k, const Geometry& g,
-                                             double rmin, std::int32_t w, const Params& pr, detail::Block& out) {
+                                             double rmin, const MovingWall* wall, const Params& pr,
+                                             detail::Block& out) {
   ContactRecord& r = ct.rec[k];
   const int p = pr.p, q = 1 - p;
   r.overlap[q] = g.overlap;
@@ -54,11 +62,8 @@ template <class L>
       F[k] = f;
       if (pr.trapezoid) {
         out.work += 0.5 * (P0 + P) * (g.overlap - d0);
-        if (w >= 0) [[unlikely]] {
-          const Wall& wl = m.walls[w];
-          out.wall_work +=
-              0.5 * pr.dt * (P0 * dot(wl.normal, wl.velocity(pr.t0)) + P * dot(wl.normal, wl.velocity(pr.t0 + pr.dt)));
-        }
+        if (wall) [[unlikely]]  // a moving wall's work: the trapezoid of (-P e).v_w (the rest: tangential)
+          out.wall_work += 0.5 * pr.dt * (P0 * wall->start + P * wall->end);
       }
       if (g.overlap > pr.frac * rmin && out.unstable < 0) [[unlikely]] {
         out.unstable = static_cast<std::int32_t>(k);
@@ -126,6 +131,44 @@ inline bool transits(const Vec3& d, double d2, double R, const Vec3& D) {
   return a > 0.0 && a < DD && (d2 - R * R) * DD < a * a;
 }
 
+/// Particle i's walls in the fused pass (at x, rate velocity v, friction's velocity u, angular
+/// velocity w): their end states (and new contacts) into out, friction through `tangential`.
+/// Returns the force of i's wall contacts on their walls.
+template <class L, bool Rot, class Tangential>
+inline Vec3 wall_row(const Model& m, State& st, Scratch& sc, Vec3* F, const std::int32_t* contacts, std::size_t i,
+                     const Vec3& x, const Vec3& v, const Vec3& u, const Vec3& w1, const Params& pr, bool trapezoid,
+                     detail::Block& out, Tangential& tangential) {
+  Contacts& ct = st.contacts;
+  const double ri = st.particles.radius[i];
+  const bool view = Rot || m.vector_offset >= 0;  // friction, or the vector overlap's part off the normal
+  Vec3 on;
+  for (std::size_t w = 0; w < m.walls.size(); ++w) {
+    const Wall& wl = m.walls[w];
+    const std::int32_t k = contacts[w];
+    if (k < 0) {
+      if (wall_overlap(wl, sc.poses1[w], ri, x) > 0.0)
+        out.begins.push_back({static_cast<std::int32_t>(i), wall_partner(static_cast<std::int32_t>(w))});
+      continue;
+    }
+    fold_maxima<L>(m, ct, k);
+    const WallContact wc = contact::wall_contact(wl, sc.poses1[w], ri, x, v);
+    if (!(trapezoid && wl.moves())) [[likely]] {
+      on += end_state<L>(m, ct, F, k, wc.g, ri, nullptr, pr, out);
+      if (view) tangential(k, wc.g, wall_partners(wc, ri, u, w1));
+      continue;
+    }
+    // a moving wall's work over the step: the trapezoid from the contact at the step's start
+    const WallContact w0 = contact::wall_contact(wl, sc.poses0[w], ri, st.particles.x[i], st.particles.v[i]);
+    const MovingWall mw{-dot(w0.g.e, w0.vw), -dot(wc.g.e, wc.vw)};
+    on += end_state<L>(m, ct, F, k, wc.g, ri, &mw, pr, out);
+    if (view) tangential(k, wc.g, wall_partners(wc, ri, u, w1));
+    const int q = 1 - pr.p;
+    out.wall_work += moving_wall_tangential(m, ct, k, q, w0, wc, pr.dt, Rot ? &sc.tangent[k] : nullptr,
+                                            acts_on(ct.rec[k], wc.g.overlap, q) ? F[k] : Vec3{});
+  }
+  return on;
+}
+
 /// The fused pass at the step's end. Each particle's row of upper slots and its walls; its own
 /// contacts' force on it goes to pass.own. Rot: particles rotate (angular velocities end.w1):
 /// friction and torques too, the torques of i's own contacts into pass.own_t.
@@ -135,7 +178,6 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
   Contacts& ct = st.contacts;
   Scratch& sc = c.pass;
   const std::size_t n = ps.size(), nw = m.walls.size();
-  const double t1 = in.t0 + m.dt;
   const std::size_t nb = block_count(n);
   if (sc.blocks.size() < nb) sc.blocks.resize(nb);
   if (sc.F.size() < ct.capacity()) sc.F.resize(ct.capacity());
@@ -146,6 +188,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
   }
   const Params pr = Params::of(m, ct, in.t0, in.trapezoid);
   const int q = 1 - pr.p;
+  wall_poses(m, st, in.t0, sc);
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     detail::Block& out = sc.blocks[b];
     out.clear();
@@ -209,23 +252,13 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
           if (static_cast<std::size_t>(k) + kAhead < ct.capacity()) prefetch_memory(ct, k + kAhead);
         fold_maxima<L>(m, ct, k);
         const Geometry g = pair_geometry(ri, radius[j], d, v[j] - vi);
-        own -= end_state<L>(m, ct, F, k, g, std::min(ri, radius[j]), -1, pr, out);
+        own -= end_state<L>(m, ct, F, k, g, std::min(ri, radius[j]), nullptr, pr, out);
         if (Rot || vector)
           tangential(k, g,
                      pair_partners(ri, radius[j], g.overlap, u[j] - u[i], Rot ? w1[i] : Vec3{}, Rot ? w1[j] : Vec3{}));
       }
-      for (std::size_t w = 0; w < nw; ++w) {
-        const std::int32_t k = wall_contact[i * nw + w];
-        if (k < 0) {
-          if (wall_overlap(m.walls[w], t1, ri, xi) > 0.0)
-            out.begins.push_back({static_cast<std::int32_t>(i), wall_partner(static_cast<std::int32_t>(w))});
-          continue;
-        }
-        fold_maxima<L>(m, ct, k);
-        const Geometry g = wall_geometry(m.walls[w], t1, ri, xi, vi);
-        own -= end_state<L>(m, ct, F, k, g, ri, static_cast<std::int32_t>(w), pr, out);
-        if (Rot || vector) tangential(k, g, wall_partners(m.walls[w], t1, ri, g.overlap, u[i], Rot ? w1[i] : Vec3{}));
-      }
+      own -= wall_row<L, Rot>(m, st, sc, F, wall_contact + i * nw, i, xi, vi, u[i], Rot ? w1[i] : Vec3{}, pr, trapezoid,
+                              out, tangential);
       sc.own[i] = own;
       if constexpr (Rot) sc.own_t[i] = own_t;
     }

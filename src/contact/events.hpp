@@ -56,13 +56,21 @@ auto motion_of(const State& st, const Workspace& c, const Path& p, std::size_t k
   return p.relative(i, j, c.box.separation(p.x0()[i], p.x0()[j]));
 }
 
+/// Wall contact k at s on the path (t0 the step's start), from the particle's motion.
+template <class M>
+WallContact path_wall_contact(const Model& m, const State& st, double t0, std::size_t k, const M& motion, double s) {
+  const std::int32_t i = st.contacts.i[k], w = wall_of(st.contacts.j[k]);
+  return wall_contact(m.walls[w], walls::pose(m.walls[w], st.walls[w], st.time, t0 + s), st.particles.radius[i],
+                      motion.position(s), motion.velocity(s));
+}
+
 /// Contact k's geometry at s on the path (t0 the step's start), from its motion.
 template <class M>
 Geometry path_geometry(const Model& m, const State& st, double t0, std::size_t k, const M& motion, double s) {
   const Contacts& ct = st.contacts;
   const Particles& ps = st.particles;
   const std::int32_t i = ct.i[k], j = ct.j[k];
-  if (j < 0) return wall_geometry(m.walls[wall_of(j)], t0 + s, ps.radius[i], motion.position(s), motion.velocity(s));
+  if (j < 0) return path_wall_contact(m, st, t0, k, motion, s).g;
   return pair_geometry(ps.radius[i], ps.radius[j], motion.position(s), motion.velocity(s));
 }
 
@@ -81,16 +89,16 @@ void integrate_event(const Model& m, const State& st, const M& motion, double t0
   const double half = 0.5 * (e.to - e.from), mid = 0.5 * (e.to + e.from);
   for (int q = 0; q < 4; ++q) {
     const double s = mid + half * kGaussX[q], w = half * kGaussW[q];
-    const Geometry g = path_geometry(m, st, t0, k, motion, s);
+    const std::int32_t wall = wall_of(ct.j[k]);
+    const bool moving = wall >= 0 && m.walls[wall].moves();
+    const WallContact wc = moving ? path_wall_contact(m, st, t0, k, motion, s) : WallContact{};
+    const Geometry g = moving ? wc.g : path_geometry(m, st, t0, k, motion, s);
     // (the normal part: the vector overlap's part off it is sampled at the step's ends, as friction is)
     const double P = L::force(m, ct, k, g, s - e.h0()).P;
     e.impulse += g.e * (w * P);
     e.moment += g.e * (w * (dt - s) * P);
     e.work += w * P * g.rate;
-    if (ct.j[k] < 0) {
-      const Wall& wl = m.walls[wall_of(ct.j[k])];
-      e.wall_work += w * P * dot(wl.normal, wl.velocity(t0 + s));
-    }
+    if (moving) e.wall_work -= w * P * dot(g.e, wc.vw);
   }
 }
 

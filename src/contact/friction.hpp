@@ -37,8 +37,8 @@ struct Partners {
 inline Partners pair_partners(double ri, double rj, double overlap, const Vec3& vrel, const Vec3& wi, const Vec3& wj) {
   return {ri - 0.5 * overlap, rj - 0.5 * overlap, vrel, wi, wj, effective_radius(ri, rj)};
 }
-inline Partners wall_partners(const Wall& w, double t, double ri, double overlap, const Vec3& vi, const Vec3& wi) {
-  return {ri - overlap, 0.0, w.velocity(t) - vi, wi, Vec3{}, ri};
+inline Partners wall_partners(const WallContact& c, double ri, const Vec3& vi, const Vec3& wi) {
+  return {ri - c.g.overlap, 0.0, c.vw - vi, wi, Vec3{}, ri};
 }
 
 /// The velocity of the partner's contact point relative to i's.

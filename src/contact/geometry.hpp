@@ -3,6 +3,8 @@
 // towards its partner (the paper's eq. 3; for a wall, minus the wall's normal). The force on i is -P e, on the
 // partner +P e.
 #include "fracdem/model.hpp"
+#include "walls/motion.hpp"
+#include "walls/shape.hpp"
 
 namespace fracdem::contact {
 
@@ -22,20 +24,35 @@ inline Geometry pair_geometry(double ri, double rj, const Vec3& rel, const Vec3&
   return g;
 }
 
-/// A particle of radius ri at x moving at v against wall w at time t.
-inline Geometry wall_geometry(const Wall& w, double t, double ri, const Vec3& x, const Vec3& v) {
+/// A contact with a wall: its geometry, the contact point on the wall's surface and the wall's
+/// velocity there (what friction and the wall's work see).
+struct WallContact {
   Geometry g;
-  const Vec3 p = w.point + w.offset(t);
-  g.overlap = ri - dot(x - p, w.normal);
-  g.rate = -dot(v - w.velocity(t), w.normal);
-  g.e = -w.normal;
-  return g;
+  Vec3 point;  // m
+  Vec3 vw;     // m/s
+};
+
+/// A particle of radius ri at x moving at v against wall w at pose p (docs/model.md, "Walls": the
+/// rate is the particle's velocity relative to the surface at the contact point, along e).
+inline WallContact wall_contact(const Wall& w, const walls::Pose& p, double ri, const Vec3& x, const Vec3& v) {
+  const walls::Surface s = walls::nearest(w, p.to_wall(x));
+  WallContact c;
+  c.g.e = -p.to_world(s.normal);
+  c.g.overlap = ri - s.gap;
+  c.point = x + c.g.e * s.gap;
+  c.vw = p.surface_velocity(c.point);
+  c.g.rate = dot(v - c.vw, c.g.e);
+  return c;
 }
 
-/// The overlap of particle radius ri at x with wall w at time t (no rate, no normal).
-inline double wall_overlap(const Wall& w, double t, double ri, const Vec3& x) {
-  return ri - dot(x - (w.point + w.offset(t)), w.normal);
+/// The overlap of particle radius ri at x with wall w at pose p (no rate, no normal).
+inline double wall_overlap(const Wall& w, const walls::Pose& p, double ri, const Vec3& x) {
+  return ri - walls::nearest(w, p.to_wall(x)).gap;
 }
+
+/// The power of force f on the particle at the wall's velocity at the contact point (the wall's
+/// work on the particles, docs/model.md, "Energy").
+inline double wall_power(const WallContact& c, const Vec3& f) { return dot(f, c.vw); }
 
 /// m_eff of contact partners (inverse masses; a wall has infinite mass: inv_j = 0).
 inline double effective_mass(double inv_i, double inv_j) { return 1.0 / (inv_i + inv_j); }

@@ -9,6 +9,7 @@
 #include "contact/table.hpp"
 #include "fracdem/history.hpp"
 #include "fracdem/model.hpp"
+#include "walls/motion.hpp"
 
 namespace fracdem::detail {
 
@@ -98,6 +99,7 @@ struct Scratch {
   std::vector<std::int32_t> event_of;    // per contact slot: its event's index in `events` while in_event
   std::vector<std::vector<std::int32_t>> promote;  // per block of slots: histories to move to another pool
   std::array<fractional::History, 3> promoted;     // scratch for one of them (a History per component)
+  std::vector<walls::Pose> poses0, poses1;         // per wall: its pose at the step's start and end
 };
 
 /// The step's end as the integrator forms it and commit takes it into the State: positions,

@@ -46,14 +46,15 @@ double stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, in
     // the vector overlap's part off the normal: its power, of every contact the stages see
     const bool vector = m.vector_offset >= 0 && g.overlap > 0.0;
     if (vector) [[unlikely]] {
-      const contact::Partners pp = contact::state_partners(m, st, r.V, Rot ? &r.W : nullptr, tau, k, g);
+      const contact::Partners pp = contact::state_partners(m, st, r.X, r.V, Rot ? &r.W : nullptr, tau, k, g);
       r.off_work[k] += w6 * contact::off_normal_power(f.F, F, g, pp);
     }
     r.stage_wall[k][s] = 0.0;
-    if (ct.j[k] < 0) {
-      const Wall& w = m.walls[wall_of(ct.j[k])];
-      r.stage_wall[k][s] = F * dot(w.normal, w.velocity(tau));
-    }
+    const bool moving = ct.j[k] < 0 && m.walls[wall_of(ct.j[k])].moves();
+    // a moving wall's power on the particle: its normal force's, and friction's below
+    const contact::WallContact wc =
+        moving ? contact::state_wall_contact(m, st, r.X, r.V, tau, k) : contact::WallContact{};
+    if (moving) r.stage_wall[k][s] = -contact::wall_power(wc, f.F);
     if constexpr (Rot) {
       // the springs at the stage: the committed ones grown at the previous stage's rates (RK4's
       // own update of a state variable); their rates now go into the step's growth
@@ -62,10 +63,11 @@ double stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, in
       const Vec3 grown[2] = {prev[0] * h, prev[1] * h};
       Vec3 rates[3];
       detail::Tangent& t = sc.tangent[k];
-      const contact::Partners pp = contact::state_partners(m, st, r.V, &r.W, tau, k, g);
+      const contact::Partners pp = contact::state_partners(m, st, r.X, r.V, &r.W, tau, k, g);
       contact::tangent_state(m, ct, k, g, F, pp, h, t, nullptr, grown, rates);
       if (vector) [[unlikely]]
         contact::off_normal_torques(f.F, F, g, pp, t);
+      if (moving) r.stage_wall[k][s] -= contact::wall_power(wc, t.F);
       r.stage_rates[k] = {rates[0], rates[1]};
       r.grown[k][0] += rates[0] * w6, r.grown[k][1] += rates[1] * w6;
       r.friction_work[k] += w6 * rates[2].x;

@@ -271,37 +271,9 @@ void Builder::add_wall(std::size_t w) {
     ck.bad(where + ".name",
            fmt::format("wall name '{}' is also a material name; interactions could not tell them apart", wall.name));
   wall_index[wall.name] = static_cast<std::int32_t>(w);
-  ck.check_vec(where + ".point", ws.point, dim, "point");
-  ck.check_vec(where + ".normal", ws.normal, dim, "normal");
-  const double n = norm(ws.normal);
-  if (!(n > 0.0)) ck.bad(where + ".normal", "the normal must be a non-zero vector pointing into the domain");
-  wall.point = ws.point;
-  wall.normal = n > 0.0 ? ws.normal * (1.0 / n) : Vec3{};
-  wall.direction = wall.normal;
-  if (ws.vibration) {
-    const auto& vb = *ws.vibration;
-    if (!(vb.amplitude >= 0.0 && std::isfinite(vb.amplitude)))
-      ck.bad(where + ".vibration.amplitude",
-             fmt::format("amplitude must be zero or positive (m), got {}", vb.amplitude));
-    if (!(vb.frequency >= 0.0 && std::isfinite(vb.frequency)))
-      ck.bad(where + ".vibration.frequency",
-             fmt::format("frequency must be zero or positive (Hz), got {}", vb.frequency));
-    wall.amplitude = vb.amplitude;
-    wall.omega = 2.0 * kPi * vb.frequency;
-    wall.phase = vb.phase;
-    if (!std::isfinite(wall.amplitude * wall.omega * wall.omega))
-      ck.bad(where + ".vibration.frequency",
-             fmt::format("the wall's acceleration A (2 pi f)^2 = {:.4g} m/s^2 is beyond double precision",
-                         wall.amplitude * wall.omega * wall.omega));
-    if (vb.direction) {
-      ck.check_vec(where + ".vibration.direction", *vb.direction, dim, "direction");
-      const double dn = norm(*vb.direction);
-      if (!(dn > 0.0))
-        ck.bad(where + ".vibration.direction", "the direction must be a non-zero vector");
-      else
-        wall.direction = *vb.direction * (1.0 / dn);
-    }
-  }
+  const std::string name = wall.name;
+  wall = check_wall(ck, ws, where, dim, spec.start_time);
+  wall.name = name;
   m.walls.push_back(wall);
 }
 
@@ -539,6 +511,7 @@ Built build(const Spec& spec) {
   b.interactions();
   b.tolerances();
   b.domain();
+  servo_areas(b.checker(), out.model);
   if (!b.placement()) return out;
   b.coefficients_and_step();
   if (!out.problems.empty()) return out;

@@ -2,6 +2,8 @@
 // the domain, in front of every wall, overlapping nothing; and the insert regions inside the domain.
 #include "model/checker.hpp"
 #include "neighbor/list.hpp"
+#include "walls/motion.hpp"
+#include "walls/shape.hpp"
 
 namespace fracdem::model {
 
@@ -21,14 +23,15 @@ void check_placement(Checker& ck, const Model& m, const Particles& ps, const nei
                fmt::format("particle {} is outside the domain on axis {} ({} not in [{}, {}])", i, k, x[k],
                            m.domain.lower[k], m.domain.upper[k]));
     for (std::size_t w = 0; w < m.walls.size(); ++w) {
-      const double dist = dot(x - m.walls[w].point - m.walls[w].offset(m.start_time), m.walls[w].normal);
+      const Wall& wl = m.walls[w];
+      const double dist = walls::nearest(wl, walls::pose(wl, WallState{}, m.start_time, m.start_time).to_wall(x)).gap;
       if (dist <= 0.0)
         ck.bad(fmt::format("particles[{}].position", i),
                fmt::format("particle {} is behind wall '{}' (its centre is {} m on the wrong side)", i, m.walls[w].name,
                            -dist));
       else if (dist < ps.radius[i] - m.eps)  // touching to within eps is touching
         ck.bad(fmt::format("particles[{}].position", i),
-               fmt::format("particle {} overlaps wall '{}' by {} m at the start (move it at least {} m from the plane)",
+               fmt::format("particle {} overlaps wall '{}' by {} m at the start (move it at least {} m from the wall)",
                            i, m.walls[w].name, ps.radius[i] - dist, ps.radius[i]));
     }
   }

@@ -24,6 +24,13 @@ double round_down(double v);
 Interaction check_law(Checker& ck, const Spec& spec, const std::string& where, const LawSpec& merged,
                       const LawSpec& own);
 
+/// Wall `where` ("walls[2]") as the model holds it: its shape and motion checked and normalised
+/// (a servo plane's stress area comes later, from the domain: servo_areas).
+Wall check_wall(Checker& ck, const WallSpec& ws, const std::string& where, int dim, double start_time);
+/// Each servo wall's target and gain as a force: a stress over its area (a plane's: the domain's
+/// cross-section).
+void servo_areas(Checker& ck, Model& m);
+
 /// Where a particle's numbers were given, for check_mass's messages.
 struct MassPaths {
   std::string radius, mass, velocity;

@@ -84,9 +84,6 @@ std::array<double, 2> Interaction::friction_stiffness(double m_eff, double r_eff
   return {kt, 2.25 * kn * rolling_friction * rolling_friction * r_eff * r_eff};
 }
 
-Vec3 Wall::offset(double t) const { return direction * (amplitude * std::sin(omega * t + phase)); }
-Vec3 Wall::velocity(double t) const { return direction * (amplitude * omega * std::cos(omega * t + phase)); }
-
 Vec3 BodyForce::at(double t) const { return constant + amplitude * std::sin(omega * t + phase); }
 
 }  // namespace fracdem

@@ -195,46 +195,6 @@ void Parser::read_laws(const YAML::Node& root) {
   }
 }
 
-void Parser::read_walls(const YAML::Node& root) {
-  Spec& s = sc.spec;
-  if (const YAML::Node list = root["walls"]) {
-    note("walls", list);
-    if (!list.IsSequence())
-      error(list, "walls must be a list of {name, point, normal}");
-    else
-      for (std::size_t k = 0; k < list.size(); ++k) {
-        const std::string path = fmt::format("walls[{}]", k);
-        const YAML::Node w = list[k];
-        note(path, w);
-        if (!mapping(w, path, {"name", "point", "normal", "vibration"})) continue;
-        WallSpec ws;
-        if (w["name"]) ws.name = text(w["name"], path + ".name").value_or("");
-        if (w["point"])
-          ws.point = vector(w["point"], path + ".point").value_or(Vec3{});
-        else
-          error(w, fmt::format("{} has no 'point' (a point of the plane)", path));
-        if (w["normal"])
-          ws.normal = vector(w["normal"], path + ".normal").value_or(Vec3{});
-        else
-          error(w, fmt::format("{} has no 'normal' (pointing into the domain)", path));
-        if (const YAML::Node v = w["vibration"]) {
-          note(path + ".vibration", v);
-          if (mapping(v, path + ".vibration", {"amplitude", "frequency", "phase", "direction"})) {
-            VibrationSpec vs;
-            vs.amplitude = number(v, "amplitude", path + ".vibration.amplitude").value_or(0.0);
-            vs.frequency = number(v, "frequency", path + ".vibration.frequency").value_or(0.0);
-            vs.phase = number(v, "phase", path + ".vibration.phase").value_or(0.0);
-            if (v["direction"]) vs.direction = vector(v["direction"], path + ".vibration.direction");
-            if (!v["amplitude"] || !v["frequency"])
-              error(v, fmt::format("{}.vibration needs amplitude (m) and frequency (Hz)", path));
-            ws.vibration = vs;
-          }
-        }
-        s.walls.push_back(ws);
-      }
-  }
-}
-
 void Parser::read_body_forces(const YAML::Node& root) {
   Spec& s = sc.spec;
   if (const YAML::Node bf = root["body_forces"]) {

@@ -21,6 +21,7 @@ Compiled compile(const Spec& spec) {
   s.particles = std::move(b.particles);
   s.next_id = static_cast<std::int64_t>(s.particles.size());
   s.time = m.start_time;
+  s.walls.assign(m.walls.size(), WallState{});
   contact::Table(s.contacts).lay_out(m);
   s.inserted.assign(m.inserters.size(), 0);
   s.reindex();

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "contact/friction.hpp"
+#include "contact/state_geometry.hpp"
 #include "fracdem/simulation.hpp"
 #include "neighbor/box.hpp"
 
@@ -97,8 +98,7 @@ std::vector<ContactForce> contact_forces(const Model& m, const State& st) {
       f.xj = P.x[i] + sep;  // the partner's image next to i
     } else {
       f.j = j;
-      const Wall& w = m.walls[wall_of(j)];
-      f.point = P.x[i] - w.normal * (P.radius[i] - d);
+      f.point = contact::state_wall_contact(m, st, P.x, P.v, st.time, k).point;
       f.xj = f.point;
     }
     if (m.rotation) f.tangential = contact::at3(contact::friction_half(m, ct, k, ct.parity) + laws::friction::kFt);

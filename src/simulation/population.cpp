@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "contact/geometry.hpp"
+#include "contact/state_geometry.hpp"
 #include "fmt/core.h"
 #include "fracdem/simulation.hpp"
 #include "model/build.hpp"
@@ -81,8 +82,8 @@ bool Placement::overlaps(const Vec3& x, double r) const {
     for (std::size_t j = 0; j < P.size(); ++j)
       if (hit(P.x[j], P.radius[j])) return true;
   }
-  for (const auto& w : m.walls)
-    if (contact::wall_overlap(w, st.time, r, x) > 0.0) return true;
+  for (std::size_t w = 0; w < m.walls.size(); ++w)
+    if (contact::wall_overlap(m.walls[w], contact::wall_pose(m, st, w, st.time), r, x) > 0.0) return true;
   return false;
 }
 

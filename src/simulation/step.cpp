@@ -5,12 +5,14 @@
 #include "integrate/verlet.hpp"
 #include "simulation/cache.hpp"
 #include "simulation/population.hpp"
+#include "simulation/walls.hpp"
 
 namespace fracdem {
 
 void step(const Model& model, State& state) {
   if (!state.cache) state.cache.renew();
   detail::Cache& c = *state.cache;
+  walls::servo_velocities(model, state);
   switch (model.integrator) {
     case IntegratorKind::Verlet:
       integrate::verlet_step(model, state, c.contact, c.verlet);
@@ -22,6 +24,7 @@ void step(const Model& model, State& state) {
       eventdriven::step(model, state, c.eventdriven);
       break;
   }
+  walls::servo_advance(model, state, model.dt);
   population::after_step(model, state, c);
 }
 

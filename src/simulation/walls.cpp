@@ -1,0 +1,54 @@
+// What the particles exert on the walls, and the servo walls' motion from it (docs/model.md, "Walls").
+#include <algorithm>
+
+#include "contact/friction.hpp"
+#include "contact/state_geometry.hpp"
+#include "fracdem/simulation.hpp"
+#include "simulation/walls.hpp"
+
+namespace fracdem {
+
+std::vector<WallLoad> wall_loads(const Model& m, const State& st) {
+  const Contacts& ct = st.contacts;
+  const Particles& P = st.particles;
+  std::vector<WallLoad> out(m.walls.size());
+  for (std::size_t w = 0; w < m.walls.size(); ++w) {
+    const walls::Pose p = contact::wall_pose(m, st, w, st.time);
+    out[w].point = walls::reference(m.walls[w], p);
+    out[w].velocity = p.surface_velocity(out[w].point);
+  }
+  // in slot order: the same sums for every thread count (the table's order is the run's)
+  for (std::size_t k = 0; k < ct.capacity(); ++k) {
+    if (!ct.is_live(k) || ct.j[k] >= 0 || !ct.touching(k)) continue;
+    const contact::WallContact wc = contact::state_wall_contact(m, st, P.x, P.v, st.time, k);
+    Vec3 f = wc.g.e * ct.force(k);  // on the wall
+    if (m.rotation) f += contact::at3(contact::friction_half(m, ct, k, ct.parity) + laws::friction::kFt);
+    if (m.vector_offset >= 0) f += contact::committed_off_normal(m, ct, k);
+    WallLoad& l = out[wall_of(ct.j[k])];
+    l.force += f;
+    l.torque += cross(wc.point - l.point, f);
+  }
+  return out;
+}
+
+namespace walls {
+
+void servo_velocities(const Model& m, State& st) {
+  if (std::none_of(m.walls.begin(), m.walls.end(), [](const Wall& w) { return w.servo; })) return;
+  const std::vector<WallLoad> loads = wall_loads(m, st);
+  for (std::size_t w = 0; w < m.walls.size(); ++w) {
+    const Wall& wl = m.walls[w];
+    if (!wl.servo) continue;
+    const double pressing = -dot(loads[w].force, wl.normal);  // the particles push it back along -normal
+    const double speed = std::clamp(wl.gain * (wl.target - pressing), -wl.max_speed, wl.max_speed);
+    st.walls[w].velocity = wl.normal * speed;
+  }
+}
+
+void servo_advance(const Model& m, State& st, double dt) {
+  for (std::size_t w = 0; w < m.walls.size(); ++w)
+    if (m.walls[w].servo) st.walls[w].offset += st.walls[w].velocity * dt;
+}
+
+}  // namespace walls
+}  // namespace fracdem
