@@ -40,6 +40,8 @@ fracdem_test(test_simulation
   simulation/test_step.cpp
   simulation/test_friction.cpp
   simulation/test_vector_overlap.cpp
+  simulation/test_wall_shapes.cpp
+  simulation/test_wall_motion.cpp
 )
 fracdem_discover(test_simulation THREADED "Threads.*" PROCESSORS 4)
 

@@ -30,15 +30,17 @@ inline Vec3 into_plane(const Vec3& x, const Vec3& e) {
 struct Partners {
   double ai, aj;  // m (aj = 0 for a wall)
   Vec3 vrel;      // v_j - v_i, m/s
-  Vec3 wi, wj;    // rad/s (wj = 0 for a wall)
+  Vec3 wi, wj;    // rad/s (wj: a wall's own)
   double r_eff;   // m
 };
 
 inline Partners pair_partners(double ri, double rj, double overlap, const Vec3& vrel, const Vec3& wi, const Vec3& wj) {
   return {ri - 0.5 * overlap, rj - 0.5 * overlap, vrel, wi, wj, effective_radius(ri, rj)};
 }
+/// (a wall's arm is zero: its surface velocity at the contact point is c.vw already; its angular
+/// velocity is what rolling resistance is relative to)
 inline Partners wall_partners(const WallContact& c, double ri, const Vec3& vi, const Vec3& wi) {
-  return {ri - c.g.overlap, 0.0, c.vw - vi, wi, Vec3{}, ri};
+  return {ri - c.g.overlap, 0.0, c.vw - vi, wi, c.omega, ri};
 }
 
 /// The velocity of the partner's contact point relative to i's.

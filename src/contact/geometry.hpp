@@ -30,6 +30,7 @@ struct WallContact {
   Geometry g;
   Vec3 point;  // m
   Vec3 vw;     // m/s
+  Vec3 omega;  // the wall's angular velocity, rad/s
 };
 
 /// A particle of radius ri at x moving at v against wall w at pose p (docs/model.md, "Walls": the
@@ -41,6 +42,7 @@ inline WallContact wall_contact(const Wall& w, const walls::Pose& p, double ri, 
   c.g.overlap = ri - s.gap;
   c.point = x + c.g.e * s.gap;
   c.vw = p.surface_velocity(c.point);
+  c.omega = p.omega;
   c.g.rate = dot(v - c.vw, c.g.e);
   return c;
 }

@@ -27,10 +27,16 @@ inline double moving_wall_tangential(const Model& m, const Contacts& ct, std::si
                                      const WallContact& w1, double dt, const detail::Tangent* t, const Vec3& F) {
   const ContactRecord& r = ct.rec[k];
   if (!(r.status == ContactStatus::Touching && w1.g.overlap > 0.0 && !(r.force[q] <= 0.0 && r.no_tension))) return 0.0;
-  Vec3 f0, f1;  // on the wall
-  if (t) f0 += at3(friction_half(m, ct, k, ct.parity) + laws::friction::kFt), f1 += t->F;
+  Vec3 f0, f1;           // on the wall
+  double rolling = 0.0;  // a turning wall's power through the rolling torque M on the particle, M.w_wall
+  if (t) {
+    f0 += at3(friction_half(m, ct, k, ct.parity) + laws::friction::kFt), f1 += t->F;
+    if (m.friction_half == laws::friction::kRollingHalf)
+      rolling = dot(at3(friction_half(m, ct, k, ct.parity) + laws::friction::kMr), w0.omega) +
+                dot(at3(friction_half(m, ct, k, q) + laws::friction::kMr), w1.omega);
+  }
   if (m.vector_offset >= 0) f0 += committed_off_normal(m, ct, k), f1 += F - w1.g.e * r.force[q];
-  return -0.5 * dt * (wall_power(w0, f0) + wall_power(w1, f1));
+  return 0.5 * dt * (rolling - wall_power(w0, f0) - wall_power(w1, f1));
 }
 
 }  // namespace fracdem::contact

@@ -67,7 +67,8 @@ double stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, in
       contact::tangent_state(m, ct, k, g, F, pp, h, t, nullptr, grown, rates);
       if (vector) [[unlikely]]
         contact::off_normal_torques(f.F, F, g, pp, t);
-      if (moving) r.stage_wall[k][s] -= contact::wall_power(wc, t.F);
+      // (the rolling torque on the particle M = -t.Tj for a wall: its power at the wall's spin)
+      if (moving) r.stage_wall[k][s] -= contact::wall_power(wc, t.F) + dot(t.Tj, wc.omega);
       r.stage_rates[k] = {rates[0], rates[1]};
       r.grown[k][0] += rates[0] * w6, r.grown[k][1] += rates[1] * w6;
       r.friction_work[k] += w6 * rates[2].x;
