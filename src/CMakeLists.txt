@@ -49,6 +49,7 @@ add_library(fracdem STATIC
   scenario/particles_csv.cpp
   output/vtk.cpp
   output/forces.cpp
+  output/walls.cpp
   output/output.cpp
   checkpoint/checkpoint.cpp
   run/summary.cpp

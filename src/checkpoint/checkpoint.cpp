@@ -164,7 +164,7 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
   for (const auto& e : st.events)
     w.put(e.type), w.put(e.i), w.put(e.j), w.put(e.time), w.put(e.max_overlap), w.put(e.begin);
   w.put(o.frames), w.vec(o.frame_times), w.put(o.trajectory), w.put(o.energy), w.put(o.clusters), w.put(o.contacts);
-  w.put(o.forces);
+  w.put(o.forces), w.put(o.walls);
   w.put(next_checkpoint);
 }
 
@@ -217,8 +217,9 @@ Envelope check_envelope(const std::string& bytes, const std::string& path) {
     throw bad("not a fracdem checkpoint (wrong magic bytes)");
   Envelope e;
   std::memcpy(&e.version, bytes.data() + 8, 4);
-  if (e.version != kCheckpointVersion && e.version != 2)  // 2: the same without forces.csv's length
-    throw bad(fmt::format("checkpoint format version {}, this fracdem reads versions 2 and {}", e.version,
+  // 2: the same without forces.csv's length, 3 without walls.csv's
+  if (e.version != kCheckpointVersion && e.version != 2 && e.version != 3)
+    throw bad(fmt::format("checkpoint format version {}, this fracdem reads versions 2, 3 and {}", e.version,
                           kCheckpointVersion));
   std::memcpy(&e.size, bytes.data() + 16, 8);
   if (bytes.size() != 24 + e.size + 8)
@@ -381,6 +382,7 @@ void read_output_record(Reader& r, std::uint32_t version, OutputRecord& o) {
   o.trajectory = r.get<std::uint64_t>(), o.energy = r.get<std::uint64_t>(), o.clusters = r.get<std::uint64_t>();
   o.contacts = r.get<std::uint64_t>();
   if (version >= 3) o.forces = r.get<std::uint64_t>();
+  if (version >= 4) o.walls = r.get<std::uint64_t>();
 }
 
 }  // namespace

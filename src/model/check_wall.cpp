@@ -1,4 +1,4 @@
-// A wall's shape and motion, checked and normalised (docs/scenario.md, "walls").
+// A wall's shape and motion, checked and normalised (docs/scenario.md, "Walls").
 #include <cmath>
 #include <numbers>
 

@@ -9,11 +9,16 @@
 #include "fracdem/simulation.hpp"
 #include "output/forces.hpp"
 #include "output/vtk.hpp"
+#include "output/walls.hpp"
 
 namespace fracdem::io {
 namespace {
 std::string frame_name(std::int64_t k) { return fmt::format("vtk/frame_{:06d}.vtp", k); }
 std::string chain_name(std::int64_t k) { return fmt::format("vtk/chains_{:06d}.vtp", k); }
+// the walls' surfaces: one file for the run where none moves, else one per frame
+std::string walls_name(const Model* m, std::int64_t k) {
+  return m && !walls_move(*m) ? "vtk/walls.vtp" : fmt::format("vtk/walls_{:06d}.vtp", k);
+}
 
 // vtk/frame_NNNNNN.vtp or vtk/chains_NNNNNN.vtp (what this class writes there)
 bool is_frame_file(const std::string& name) {
@@ -24,7 +29,7 @@ bool is_frame_file(const std::string& name) {
     return std::all_of(name.begin() + static_cast<std::ptrdiff_t>(prefix.size()), name.end() - 4,
                        [](char c) { return c >= '0' && c <= '9'; });
   };
-  return numbered("frame_") || numbered("chains_");
+  return numbered("frame_") || numbered("chains_") || numbered("walls_") || name == "walls.vtp";
 }
 
 // A fresh run into a directory an earlier run wrote: that run's frames (a shorter run would leave
@@ -35,7 +40,9 @@ void clear_earlier(const Scenario& sc, const std::filesystem::path& dir) {
   for (fs::directory_iterator it(dir / "vtk", ec), end; !ec && it != end; it.increment(ec))
     if (is_frame_file(it->path().filename().string())) fs::remove(it->path(), ec);
   std::vector<const char*> stale;
-  if (!sc.output.csv) stale.insert(stale.end(), {"trajectory.csv", "energy.csv", "clusters.csv", "contacts.csv"});
+  if (!sc.output.csv)
+    stale.insert(stale.end(), {"trajectory.csv", "energy.csv", "clusters.csv", "contacts.csv", "walls.csv"});
+  if (sc.spec.walls.empty()) stale.push_back("walls.csv");
   if (!sc.output.vtk) stale.push_back("frames.pvd");
   if (!sc.output.forces) stale.insert(stale.end(), {"forces.csv", "chains.pvd"});
   for (const char* name : stale) fs::remove(dir / name, ec);
@@ -71,7 +78,7 @@ Holds holds_outputs(const Scenario& sc, const std::string& directory, const Outp
   };
   if (sc.output.csv) {
     probe("trajectory.csv", rec.trajectory), probe("energy.csv", rec.energy);
-    probe("clusters.csv", rec.clusters), probe("contacts.csv", rec.contacts);
+    probe("clusters.csv", rec.clusters), probe("contacts.csv", rec.contacts), probe("walls.csv", rec.walls);
   }
   if (sc.output.forces) probe("forces.csv", rec.forces);
   if ((sc.output.vtk || sc.output.forces) && rec.frames > 0) {
@@ -89,7 +96,7 @@ Holds holds_outputs(const Scenario& sc, const std::string& directory, const Outp
 
 Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputRecord* resume, bool rotation,
                  double time, double dt)
-    : sc_(sc), dir_(directory) {
+    : sc_(sc), dir_(directory), has_walls_(!sc.spec.walls.empty()) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(fs::path(dir_) / "vtk", ec);
@@ -114,6 +121,10 @@ Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputR
       clusters_.append("t,cluster,members\n");
       contacts_.append("i,j,begin,end,max_overlap\n");
     }
+    if (has_walls_) {
+      walls_.open(path("walls.csv"), rec_.walls);
+      if (!resume) walls_.append(kWallsHeader);
+    }
   }
   if (sc.output.forces) {
     forces_.open(path("forces.csv"), rec_.forces);
@@ -123,7 +134,8 @@ Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputR
     // frames written after the checkpoint belong to the abandoned future: drop them
     for (std::int64_t k = rec_.frames;; ++k) {
       const bool a = fs::remove(fs::path(dir_) / frame_name(k), ec), b = fs::remove(fs::path(dir_) / chain_name(k), ec);
-      if (!a && !b) break;
+      const bool c = fs::remove(fs::path(dir_) / walls_name(nullptr, k), ec);
+      if (!a && !b && !c) break;
     }
     write_collection(true);
   }
@@ -162,6 +174,7 @@ void Outputs::write_frame(const Model& m, const State& st) {
       fmt::format_to(std::back_inserter(groups), "{:.15g},{},{}\n", st.time, g, fmt::join(cl[g], " "));
     clusters_.append(groups);
     rec_.trajectory = trajectory_.size(), rec_.energy = energy_.size(), rec_.clusters = clusters_.size();
+    if (has_walls_) walls_.append(walls_rows(m, st)), rec_.walls = walls_.size();
   }
   if (sc_.output.forces) {
     forces_.append(forces_rows(m, st));
@@ -171,6 +184,14 @@ void Outputs::write_frame(const Model& m, const State& st) {
     namespace fs = std::filesystem;
     if (sc_.output.vtk) replace_file((fs::path(dir_) / frame_name(rec_.frames)).string(), vtp_frame(m, st));
     if (sc_.output.forces) replace_file((fs::path(dir_) / chain_name(rec_.frames)).string(), chains_vtp(m, st));
+    if (sc_.output.vtk && walls_drawn(m)) {
+      walls_file_ = walls_name(&m, rec_.frames);
+      // (a still wall's file is written once; a resumed run finds it there)
+      std::error_code ec;
+      if (walls_move(m) || !fs::exists(fs::path(dir_) / walls_file_, ec))
+        replace_file((fs::path(dir_) / walls_file_).string(), walls_vtp(m, st));
+      walls_moving_ = walls_move(m);
+    }
     rec_.frame_times.push_back(st.time);
   }
   ++rec_.frames;
@@ -182,12 +203,16 @@ void Outputs::write_collection(bool force) {
   if (!(sc_.output.vtk || sc_.output.forces) || (!force && collection_frames_ == rec_.frame_times.size())) return;
   const auto now = std::chrono::steady_clock::now();
   if (!force && collection_frames_ > 0 && now - collection_written_ < std::chrono::seconds(1)) return;
-  std::vector<std::pair<double, std::string>> frames, chains;
+  std::vector<std::pair<double, std::string>> frames, chains, walls;
   for (std::size_t k = 0; k < rec_.frame_times.size(); ++k) {
     frames.emplace_back(rec_.frame_times[k], frame_name(static_cast<std::int64_t>(k)));
     chains.emplace_back(rec_.frame_times[k], chain_name(static_cast<std::int64_t>(k)));
+    if (!walls_file_.empty())
+      walls.emplace_back(rec_.frame_times[k],
+                         walls_moving_ ? walls_name(nullptr, static_cast<std::int64_t>(k)) : walls_file_);
   }
-  if (sc_.output.vtk) replace_file((std::filesystem::path(dir_) / "frames.pvd").string(), pvd_collection(frames));
+  if (sc_.output.vtk)
+    replace_file((std::filesystem::path(dir_) / "frames.pvd").string(), pvd_collection(frames, walls));
   if (sc_.output.forces) replace_file((std::filesystem::path(dir_) / "chains.pvd").string(), pvd_collection(chains));
   collection_written_ = now;
   collection_frames_ = rec_.frame_times.size();

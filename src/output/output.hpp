@@ -1,8 +1,8 @@
 #pragma once
 // The output directory (docs/scenario.md): trajectory.csv, contacts.csv, energy.csv, clusters.csv,
-// frames.pvd + vtk/frame_NNNNNN.vtp; with `forces`, forces.csv and chains.pvd + vtk/chains_NNNNNN.vtp. Every file is
-// complete and parseable at any moment: CSV records go out a frame at a time in one write, VTK frames and the
-// collection by rename.
+// walls.csv, frames.pvd + vtk/frame_NNNNNN.vtp (+ the walls' vtk/walls[_NNNNNN].vtp); with `forces`, forces.csv and
+// chains.pvd + vtk/chains_NNNNNN.vtp. Every file is complete and parseable at any moment: CSV records go out a frame at
+// a time in one write, VTK frames and the collection by rename.
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -19,7 +19,7 @@ namespace fracdem::io {
 struct OutputRecord {
   std::int64_t frames = 0;          // frames written
   std::vector<double> frame_times;  // of the VTK frames written, for the collection
-  std::uint64_t trajectory = 0, energy = 0, clusters = 0, contacts = 0, forces = 0;  // bytes of each CSV
+  std::uint64_t trajectory = 0, energy = 0, clusters = 0, contacts = 0, forces = 0, walls = 0;  // bytes of each CSV
 };
 
 /// Whether a directory holds the outputs a checkpoint's record describes: None of them (a resumed
@@ -57,8 +57,11 @@ class Outputs {
   const Scenario& sc_;
   std::string dir_;
   OutputRecord rec_;
-  AppendFile trajectory_, energy_, clusters_, contacts_, forces_;
-  std::int64_t next_ = 0;  // the next frame's n on the grid start + n every
+  AppendFile trajectory_, energy_, clusters_, contacts_, forces_, walls_;
+  bool has_walls_ = false;     // walls.csv (the scenario has walls)
+  std::string walls_file_;     // the walls' surfaces' file of the last frame ("": none drawn)
+  bool walls_moving_ = false;  // a file per frame
+  std::int64_t next_ = 0;      // the next frame's n on the grid start + n every
   std::chrono::steady_clock::time_point collection_written_{};
   std::size_t collection_frames_ = 0;
 };

@@ -93,12 +93,15 @@ std::string vtp_frame(const Model& /*m*/, const State& st) {
   return xml;
 }
 
-std::string pvd_collection(const std::vector<std::pair<double, std::string>>& frames) {
+std::string pvd_collection(const std::vector<std::pair<double, std::string>>& frames,
+                           const std::vector<std::pair<double, std::string>>& second) {
   std::string xml =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  "
       "<Collection>\n";
   for (const auto& [t, file] : frames)
     xml += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t, file);
+  for (const auto& [t, file] : second)
+    xml += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"1\" file=\"{}\"/>\n", t, file);
   xml += "  </Collection>\n</VTKFile>\n";
   return xml;
 }

@@ -26,7 +26,9 @@ void append_block(std::string& out, const std::vector<T>& data) {
 std::string polydata_head(double time);
 inline constexpr const char* kPolydataTail = "\n  </AppendedData>\n</VTKFile>\n";
 
-/// The collection of frames (time, relative file name).
-std::string pvd_collection(const std::vector<std::pair<double, std::string>>& frames);
+/// The collection of frames (time, relative file name), and of a second part beside them (the
+/// walls' surfaces at the frames' times).
+std::string pvd_collection(const std::vector<std::pair<double, std::string>>& frames,
+                           const std::vector<std::pair<double, std::string>>& second = {});
 
 }  // namespace fracdem::io

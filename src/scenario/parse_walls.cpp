@@ -1,5 +1,5 @@
 // The scenario's walls: a shape (a plane by point and normal, or one of the kinds by its own key)
-// and at most one motion (docs/scenario.md, "walls").
+// and at most one motion (docs/scenario.md, "Walls").
 #include "scenario/parser.hpp"
 
 namespace fracdem::io::detail {

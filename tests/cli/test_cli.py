@@ -35,6 +35,11 @@ def run(args, cwd=None, timeout=600):
     return subprocess.run([ARGS.fracdem] + args, cwd=cwd, capture_output=True, text=True, timeout=timeout)
 
 
+def particle_frames(pvd):
+    """The particles' frames a collection lists (part 0; part 1 holds the walls' surfaces)."""
+    return [d for d in ET.parse(pvd).getroot().find("Collection").findall("DataSet") if d.get("part") == "0"]
+
+
 def scenario_path(*parts):
     return os.path.join(ARGS.root, "tests", "scenarios", *parts)
 
@@ -278,7 +283,7 @@ def case_pour():
     for i, ks in seen_in.items():
         if ks != list(range(ks[0], ks[-1] + 1)):
             fail(f"particle {i} leaves and comes back (frames {ks})")
-    sets = ET.parse(os.path.join(full, "frames.pvd")).getroot().find("Collection").findall("DataSet")
+    sets = particle_frames(os.path.join(full, "frames.pvd"))
     for k, ds in enumerate(sets):
         reader = vtk.vtkXMLPolyDataReader()
         reader.SetFileName(os.path.join(full, ds.get("file")))
@@ -308,7 +313,7 @@ def case_checkpoint_errors():
     want = {
         "corrupt": "checksum mismatch",
         "truncated": "truncated",
-        "version": "checkpoint format version 9, this fracdem reads versions 2 and 3",
+        "version": "checkpoint format version 9, this fracdem reads versions 2, 3 and 4",
         "empty": "not a fracdem checkpoint",
     }
     for name, data in damaged.items():
@@ -339,8 +344,7 @@ def case_vtk():
     for r in rows:
         by_time.setdefault(r[0], []).append([float(v) for v in r[2:8]])
     times = list(by_time)
-    collection = ET.parse(os.path.join(tmp, "frames.pvd")).getroot()
-    sets = collection.find("Collection").findall("DataSet")
+    sets = particle_frames(os.path.join(tmp, "frames.pvd"))
     if len(sets) != len(times):
         fail(f"{len(sets)} frames in the collection, {len(times)} in trajectory.csv")
     for k, ds in enumerate(sets):
@@ -391,7 +395,7 @@ def check_intact(folder, particles=60, killed=False):
                 [float(v) for v in row]
     pvd = os.path.join(folder, "frames.pvd")
     if os.path.exists(pvd):
-        for ds in ET.parse(pvd).getroot().find("Collection").findall("DataSet"):
+        for ds in particle_frames(pvd):
             reader = vtk.vtkXMLPolyDataReader()
             reader.SetFileName(os.path.join(folder, ds.get("file")))
             reader.Update()
@@ -571,7 +575,7 @@ def case_friction():
     spins = {int(r[1]): float(r[10]) for r in rows[1:] if r[0] == last_t}
     if sum(1 for w in spins.values() if abs(w) > 1.0) < 10:
         fail(f"few particles turn: {spins}")
-    sets = ET.parse(os.path.join(full, "frames.pvd")).getroot().find("Collection").findall("DataSet")
+    sets = particle_frames(os.path.join(full, "frames.pvd"))
     reader = vtk.vtkXMLPolyDataReader()
     reader.SetFileName(os.path.join(full, sets[-1].get("file")))
     reader.Update()

@@ -104,7 +104,8 @@ def case_resume_every():
         energy = [float(r[0]) for r in rows(os.path.join(out, "energy.csv"))[1:]]
         if abs(energy[-1] - 0.016) > 1.5e-6 or len(energy) != len(times):
             fail(f"every = {every}: energy.csv ends at {energy[-1]} with {len(energy)} rows for {len(times)} frames")
-        pvd = ET.parse(os.path.join(out, "frames.pvd")).getroot().findall(".//DataSet")
+        pvd = [d for d in ET.parse(os.path.join(out, "frames.pvd")).getroot().findall(".//DataSet")
+               if d.get("part") == "0"]
         vtk = sorted(f for f in os.listdir(os.path.join(out, "vtk")) if f.startswith("frame_"))
         if len(pvd) != len(times) or len(vtk) != len(times):
             fail(f"every = {every}: {len(pvd)} frames in frames.pvd, {len(vtk)} in vtk/, {len(times)} in the CSV")
@@ -258,9 +259,9 @@ def case_stale_frames():
             "--quiet"]), "the long run")
     ok(run(["run", box(tmp, "short.yaml", 0.003, "every: 1.0e-3, formats: [vtk]"), "-o", out, "--quiet"]),
        "the short run")
-    pvd = [d.get("file") for d in ET.parse(os.path.join(out, "frames.pvd")).getroot().findall(".//DataSet")]
+    pvd = {d.get("file") for d in ET.parse(os.path.join(out, "frames.pvd")).getroot().findall(".//DataSet")}
     vtk = sorted("vtk/" + f for f in os.listdir(os.path.join(out, "vtk")))
-    if vtk != sorted(pvd) or len(vtk) != 4:
+    if vtk != sorted(pvd) or len(vtk) != 5:  # 4 frames and the walls' surfaces
         fail(f"vtk/ holds {vtk}, frames.pvd lists {pvd}")
     left = sorted(set(os.listdir(out)) - {"vtk", "frames.pvd", "summary.json", "checkpoint.fdc", ".fracdem.lock"})
     if left:
