@@ -53,15 +53,15 @@ void shape(Checker& ck, const WallSpec& ws, const std::string& where, int dim, W
     }
     case WallKind::Disc:
       wall.normal = unit(ck, where + ".disc.normal", ws.normal, dim, "normal");
-      positive(ck, where + ".disc.radius", ws.radius, "radius (m)");
+      positive(ck, where + ".disc.radius", ws.radius, "the radius (m)");
       wall.radius = ws.radius;
       break;
     case WallKind::Cylinder:
       wall.axis = three ? unit(ck, where + ".cylinder.axis", ws.axis, 3, "axis") : Vec3{0.0, 0.0, 1.0};
-      positive(ck, where + ".cylinder.radius", ws.radius, "radius (m)");
+      positive(ck, where + ".cylinder.radius", ws.radius, "the radius (m)");
       wall.radius = ws.radius;
       wall.bounded = ws.length.has_value();
-      if (ws.length) positive(ck, where + ".cylinder.length", *ws.length, "length (m)");
+      if (ws.length) positive(ck, where + ".cylinder.length", *ws.length, "the length (m)");
       if (ws.length && !three) ck.bad(where + ".cylinder.length", "in 2-D a cylinder is a circle: give no length");
       wall.s0 = 0.0, wall.s1 = ws.length.value_or(1.0), wall.r0 = wall.r1 = ws.radius;
       break;
@@ -146,7 +146,7 @@ void servo(Checker& ck, const ServoSpec& sv, const std::string& where, Wall& wal
     ck.bad(where, "a servo holds either a stress (Pa) or a force (N): give one of them");
   positive(ck, where + ".gain", sv.gain, "the gain (m/s per Pa, or per N with force)");
   positive(ck, where + ".max_speed", sv.max_speed, "max_speed (m/s)");
-  if (sv.area) positive(ck, where + ".area", *sv.area, "area (m^2)");
+  if (sv.area) positive(ck, where + ".area", *sv.area, "the area (m^2)");
   if (sv.force && sv.area) ck.bad(where + ".area", "an area goes with a stress, not with a force");
   wall.servo = true;
   wall.max_speed = sv.max_speed;

@@ -126,8 +126,6 @@ void Parser::read_wall_motion(const YAML::Node& w, const std::string& path, Wall
         else
           error(r["axis"], fmt::format("{}.axis: in {}-D a wall rotates about the z axis: give no axis", at, dim),
                 at + ".axis");
-      } else if (dim == 3) {
-        error(r, fmt::format("{} has no 'axis' (the rotation is right-handed about it)", at), at + ".axis");
       }
       if (r["rate"])
         rs.rate = number(r["rate"], at + ".rate").value_or(0.0);
