@@ -77,7 +77,7 @@ fracdem_discover(test_io)
 
 # The command line, end to end (tests/cli/test_cli.py); Debian's python3 with a VTK module (python3-vtk9's
 # or ParaView's).
-foreach(case version broken golden resume interrupt checkpoint_errors vtk kill progress calibrate unstable pour
+foreach(case version broken golden resume interrupt checkpoint_errors vtk walls kill progress calibrate unstable pour
              friction paper_fig2 paper_fig3 paper_fig4 paper_fig4_event_driven np_study)
   add_test(NAME cli.${case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py ${case}

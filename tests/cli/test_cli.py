@@ -3,7 +3,7 @@
 
     test_cli.py CASE --fracdem BUILD/bin/fracdem --root SOURCE_DIR
 
-Cases: version, broken, golden, resume, interrupt, checkpoint_errors, vtk, kill, progress, friction,
+Cases: version, broken, golden, resume, interrupt, checkpoint_errors, vtk, walls, kill, progress, friction,
 calibrate, unstable, paper_fig2, paper_fig3, paper_fig4. `golden --update` rewrites the stored outputs (after a deliberate change).
 """
 import argparse
@@ -370,6 +370,84 @@ def case_vtk():
                 if abs(pts[i][c] - want[i][c]) > 1e-12 * (1 + abs(want[i][c])) or abs(vel[i][c] - want[i][3 + c]) > 1e-12 * (1 + abs(want[i][3 + c])):
                     fail(f"frame {k} point {i}: VTK {pts[i]} {vel[i]} vs CSV {want[i]}")
     print(f"{len(sets)} frames read back with VTK {vtk.vtkVersion.GetVTKVersion()}, matching trajectory.csv")
+
+
+def case_walls():
+    """Walls of every kind: walls.csv (its rows, the servo lid's motion), the surfaces read back
+    with VTK (each on its shape, the drum turning at its rate between frames), the energy balance,
+    and a resume through the servo's offset identical to the uninterrupted run."""
+    import math
+    vtk = vtk_module()
+    vtk_to_numpy = vtk.vtk_to_numpy
+    tmp = tempfile.mkdtemp()
+    full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
+    src = scenario_path("walls3d.yaml")
+    r = run(["run", src, "-o", full, "--quiet"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    rows = read_csv(os.path.join(full, "walls.csv"))
+    if rows[0] != ["t", "wall", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz", "tx", "ty", "tz"]:
+        fail(f"walls.csv header {rows[0]}")
+    names = ["drum", "back", "front", "shelf", "hopper", "lid"]
+    frames = sorted({float(r[0]) for r in rows[1:]})
+    if len(rows) - 1 != len(frames) * len(names) or [r[1] for r in rows[1:7]] != names:
+        fail(f"walls.csv: {len(rows) - 1} rows for {len(frames)} frames")
+    for r in rows[1:]:
+        if r[1] == "lid":  # descending at gain x force = 0.01 m/s until it touches
+            t = float(r[0])
+            if abs(float(r[3]) - (0.1 - 0.01 * t)) > 1e-12 or (t > 0 and abs(float(r[6]) + 0.01) > 1e-15):
+                fail(f"the lid at t = {t}: y = {r[3]}, vy = {r[6]}")
+    drum_fy = [float(r[9]) for r in rows[1:] if r[1] == "drum"]
+    if not drum_fy[-1] < 0:
+        fail(f"the particles do not rest on the drum: {drum_fy}")
+    sets = [d for d in ET.parse(os.path.join(full, "frames.pvd")).getroot().find("Collection").findall("DataSet")
+            if d.get("part") == "1"]
+    if len(sets) != len(frames):
+        fail(f"{len(sets)} wall surfaces in frames.pvd for {len(frames)} frames")
+    first_angle = []
+    for k, ds in enumerate(sets):
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(full, ds.get("file")))
+        reader.Update()
+        poly = reader.GetOutput()
+        pts = vtk_to_numpy(poly.GetPoints().GetData())
+        wall = vtk_to_numpy(poly.GetCellData().GetArray("wall"))
+        vel = vtk_to_numpy(poly.GetPointData().GetArray("velocity"))
+        conn = vtk_to_numpy(poly.GetPolys().GetConnectivityArray())
+        offsets = vtk_to_numpy(poly.GetPolys().GetOffsetsArray())
+        if poly.GetNumberOfPolys() != len(wall) or set(wall) != set(range(6)):
+            fail(f"frame {k}: {poly.GetNumberOfPolys()} triangles, walls {sorted(set(wall))}")
+        seen = set()
+        for c in range(len(wall)):
+            w = wall[c]
+            for p in conn[offsets[c]:offsets[c + 1]]:
+                x, y, z = pts[p]
+                if w == 0:  # on the drum, its surface turning at 20 rad/s about z
+                    if abs(math.hypot(x, y) - 0.02) > 1e-12 or not -1e-12 <= z <= 0.02 + 1e-12:
+                        fail(f"frame {k}: a drum point {pts[p]} off the cylinder")
+                    if abs(vel[p][0] + 20 * y) > 1e-12 or abs(vel[p][1] - 20 * x) > 1e-12:
+                        fail(f"frame {k}: the drum's velocity {vel[p]} at {pts[p]}")
+                    if p not in seen and not first_angle[k:]:
+                        first_angle.append(math.atan2(y, x))
+                elif w in (1, 2) and (math.hypot(x, y) > 0.02 + 1e-12 or abs(z - (0.0 if w == 1 else 0.02)) > 1e-15):
+                    fail(f"frame {k}: a disc point {pts[p]}")
+                elif w == 4:  # the cone: radius tan(0.6) times the distance from the apex along y
+                    s_ = y - 0.06
+                    if abs(math.hypot(x, z - 0.01) - math.tan(0.6) * s_) > 1e-12 or not 0.005 - 1e-12 <= s_ <= 0.02 + 1e-12:
+                        fail(f"frame {k}: a cone point {pts[p]}")
+                elif w == 5 and abs(y - (0.1 - 0.01 * frames[k])) > 1e-12:
+                    fail(f"frame {k}: a lid point {pts[p]}")
+                seen.add(p)
+    turns = [(first_angle[k + 1] - first_angle[k] - 20 * (frames[k + 1] - frames[k]) + math.pi) % (2 * math.pi) - math.pi
+             for k in range(len(frames) - 1)]
+    if max(abs(t) for t in turns) > 1e-9:
+        fail(f"the drum's surface does not turn at its rate: {turns}")
+    summary = json.load(open(os.path.join(full, "summary.json")))
+    if abs(summary["energy_balance_error_relative"]) > 1e-4:
+        fail(f"energy balance {summary['energy_balance_error_relative']}")
+    n = resumed_identical(src, full, part, 0.013, tmp)
+    print(f"{len(frames)} frames of 6 walls in walls.csv and VTK, on their shapes; energy balance "
+          f"{summary['energy_balance_error_relative']:.1e}; resumed through the servo: {n} files identical")
 
 
 def check_intact(folder, particles=60, killed=False):
