@@ -18,6 +18,7 @@ add_library(fracdem STATIC
   model/check_step.cpp
   model/check_placement.cpp
   model/check_wall.cpp
+  model/check_material.cpp
   neighbor/grid.cpp
   neighbor/list.cpp
   neighbor/order.cpp

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 
 #include "fracdem/version.hpp"
 #include "fractional/calibrate.hpp"
@@ -121,7 +122,7 @@ int cmd_run(const std::string& scenario, const std::optional<std::string>& outdi
 }
 
 // One interaction's line: its binary contact, or its collision rule for hard spheres.
-void print_interaction(const std::string& who, const fracdem::Interaction& in, double m_eff, bool hard) {
+void print_interaction(const std::string& who, const fracdem::Interaction& in, double m_eff, double r_eff, bool hard) {
   if (hard) {
     fmt::print("  {:<24} restitution {:.4f}, elastic within {:.4e} s of a particle's last collision (the TC rule)\n",
                who, in.restitution, in.contact_time);
@@ -131,6 +132,9 @@ void print_interaction(const std::string& who, const fracdem::Interaction& in, d
   const bool any_mass = in.by_contact_time;
   if (!any_mass && !(m_eff > 0.0)) {
     what = "no particles of these materials at the start";
+  } else if (fracdem::laws::traits(in.kind).per_pair) {
+    what = fmt::format("contact time {:.4e} s at 1 m/s (elastic Hertz, for R* = {:.4g} m)",
+                       in.implied_contact_time(m_eff, 1.0, r_eff), r_eff);
   } else if (const auto b = fracdem::laws::binary_contact(in, any_mass ? 1.0 : m_eff, 1.0);
              !b || fracdem::laws::traits(in.kind).speed_dependent) {
     what = fracdem::laws::traits(in.kind).speed_dependent ? "restitution and contact time depend on the impact speed"
@@ -155,20 +159,32 @@ void print_interactions(const fracdem::Model& m, const fracdem::State& st) {
   std::vector<int> count(nm, 0);
   for (std::size_t i = 0; i < st.particles.size(); ++i)
     mass_sum[st.particles.material[i]] += st.particles.mass[i], ++count[st.particles.material[i]];
+  std::vector<double> radius_sum(nm, 0.0);
+  for (std::size_t i = 0; i < st.particles.size(); ++i) radius_sum[st.particles.material[i]] += st.particles.radius[i];
   const auto mean = [&](std::size_t a) { return count[a] ? mass_sum[a] / count[a] : 0.0; };
+  const auto mean_r = [&](std::size_t a) { return count[a] ? radius_sum[a] / count[a] : 0.0; };
   const bool hard = m.integrator == fracdem::IntegratorKind::EventDriven;
   fmt::print("{}\n", hard ? "collisions (hard spheres, instantaneous):"
                           : "binary contacts (head-on, from the laws' exact solutions):");
   for (std::size_t a = 0; a < nm; ++a)
     for (std::size_t b = a; b < nm; ++b) {
-      const double ma = mean(a), mb = mean(b);
+      const double ma = mean(a), mb = mean(b), ra = mean_r(a), rb = mean_r(b);
       print_interaction(m.material_names[a] + "-" + m.material_names[b], m.interactions[m.pair_law[a * nm + b]],
-                        ma > 0 && mb > 0 ? ma * mb / (ma + mb) : 0.0, hard);
+                        ma > 0 && mb > 0 ? ma * mb / (ma + mb) : 0.0, ra > 0 && rb > 0 ? ra * rb / (ra + rb) : 0.0,
+                        hard);
     }
   for (std::size_t a = 0; a < nm; ++a)
     for (std::size_t w = 0; w < m.walls.size(); ++w)
       print_interaction(m.material_names[a] + "-wall:" + m.walls[w].name,
-                        m.interactions[m.wall_law[a * m.walls.size() + w]], mean(a), hard);
+                        m.interactions[m.wall_law[a * m.walls.size() + w]], mean(a), mean_r(a), hard);
+  // Hertz-Mindlin's other time scale: the Rayleigh time of each material's mean particle
+  for (std::size_t a = 0; a < nm; ++a) {
+    const auto& ms = m.material_props[a];
+    if (!ms.young || !ms.poisson || !count[a]) continue;
+    const double r = mean_r(a), rho = mean(a) / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+    fmt::print("  {:<24} Rayleigh time {:.4e} s (radius {:.4g} m, E {:.4g} Pa, nu {:.4g})\n", m.material_names[a],
+               fracdem::rayleigh_time(r, rho, *ms.young, *ms.poisson), r, *ms.young, *ms.poisson);
+  }
 }
 
 int cmd_check(const std::string& scenario) {

@@ -11,6 +11,7 @@ enum class Kind : std::uint8_t {
   SpringDashpot,  // P = k delta + c delta'
   Hertz,          // P = k delta^1.5 + c delta^0.5 delta' (Kuwabara-Kono)
   WaltonBraun,    // hysteretic: k1 delta loading, k2 (delta - delta0) unloading
+  HertzMindlin,   // P = k delta^1.5 + c delta^0.25 delta', k and c from the materials (Tsuji et al.)
 };
 
 }  // namespace fracdem::laws

@@ -87,6 +87,16 @@ struct ParticleSpec {
   std::optional<double> inertia;  // kg m^2; default a solid sphere's 2/5 m r^2 (2-D: a disc's m r^2 / 2)
 };
 
+/// A material: its density, and what Hertz-Mindlin makes of a pair of materials (Young's modulus
+/// and Poisson's ratio; the restitution and friction a pair takes where its law gives none: the
+/// mean of its two materials').
+struct MaterialSpec {
+  std::string name;
+  double density = 0.0;                             // kg/m^3
+  std::optional<double> young{}, poisson{};         // Pa, -
+  std::optional<double> restitution{}, friction{};  // -
+};
+
 struct InteractionSpec {
   std::array<std::string, 2> between;  // material or wall names
   LawSpec law;
@@ -134,8 +144,8 @@ struct Spec {
   LawSpec contact;  // the default law
   std::vector<InteractionSpec> interactions;
   std::vector<WallSpec> walls;
-  std::vector<std::pair<std::string, double>> materials;  // name, density kg/m^3
-  std::vector<ParticleSpec> particles;                    // ids 0, 1, ... in this order
+  std::vector<MaterialSpec> materials;
+  std::vector<ParticleSpec> particles;  // ids 0, 1, ... in this order
   std::vector<InsertSpec> inserts;
   std::vector<RemoveSpec> removes;
   std::optional<double> event_tolerance;  // eps, m; default 1e-9 of the smallest radius
@@ -144,6 +154,10 @@ struct Spec {
   std::int64_t sort_every = 1000;  // steps between re-sorts of the particles in memory; 0: never
   double start_time = 0.0;         // s
 };
+
+/// The Rayleigh time of a sphere of radius r (m), density rho (kg/m^3), Young's modulus E (Pa)
+/// and Poisson's ratio nu: pi r sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu)), s.
+double rayleigh_time(double radius, double density, double young, double poisson);
 
 // ---------------------------------------------------------------------------------------------
 // Model: built and validated once
@@ -169,28 +183,32 @@ struct Interaction {
   double tangential_damping = 0.0;                   // N s/m
   std::shared_ptr<const fractional::Caputo> caputo;  // fractional only
   Overlap overlap = Overlap::Normal;                 // fractional only
-  int components = 1;  // histories per contact: 1, or the dimension for the vector overlap
+  int components = 1;                       // histories per contact: 1, or the dimension for the vector overlap
+  double young_eff = 0.0, shear_eff = 0.0;  // hertz-mindlin: the pair's E*, G* (Pa) from its materials
+  std::int32_t origin = 0;                  // the scenario's law it is: 0 `contact`, k + 1 `interactions[k]`
 
-  /// The law's two coefficients for a pair of effective mass m_eff (kg):
-  /// fractional {K, -}, spring-dashpot {k, c}, Hertz {k, c}, Walton-Braun {k1, k2}. Call resolve()
-  /// once the fields above are set: coefficients() is then a multiplication (it runs for every
-  /// new contact).
-  std::array<double, 2> coefficients(double m_eff) const;
+  /// The law's two coefficients for a pair of effective mass m_eff (kg) and effective radius r_eff
+  /// (m; a wall's pair: the particle's radius): fractional {K, -}, spring-dashpot {k, c}, Hertz
+  /// {k, c}, Walton-Braun {k1, k2}, Hertz-Mindlin {k, c} (the only one r_eff changes). Call
+  /// resolve() once the fields above are set: coefficients() is then a multiplication (it runs for
+  /// every new contact).
+  std::array<double, 2> coefficients(double m_eff, double r_eff = 1.0) const;
   void resolve();
   /// The contact time these parameters imply for m_eff, s (the scale a step is judged by);
-  /// `speed` is the impact speed, used by Hertz only.
-  double implied_contact_time(double m_eff, double speed) const;
+  /// `speed` is the impact speed, used by the Hertz laws only.
+  double implied_contact_time(double m_eff, double speed, double r_eff = 1.0) const;
   /// The pair's tangential and rolling stiffness {kt, kr} (Hertz: their coefficients of
   /// sqrt(delta)): kt as given, or 2/7 of the normal stiffness (Hertz: Mindlin's 8 G* a for
   /// Poisson's ratio 0.3); kr = 2.25 k_n mu_r^2 R_eff^2 (epsd2).
   std::array<double, 2> friction_stiffness(double m_eff, double r_eff) const;
   /// The normal stiffness k_n the friction defaults scale with (Hertz: the coefficient of
   /// sqrt(delta) in dP/d(delta), 3/2 k), N/m (Hertz: N/m^1.5).
-  double normal_stiffness(double m_eff) const;
+  double normal_stiffness(double m_eff, double r_eff = 1.0) const;
   bool has_friction() const { return friction > 0.0 || rolling_friction > 0.0; }
 
  private:
   std::array<double, 2> resolved_{0.0, 0.0};  // per unit effective mass (from t_c, e), or the coefficients
+  bool per_pair_ = false;                     // the law's coefficients follow from r_eff too
 };
 
 struct BodyForce {
@@ -230,7 +248,8 @@ struct Domain {
 struct Model {
   int dim = 3;
   std::vector<std::string> material_names;
-  std::vector<double> material_density;  // kg/m^3; 0 where none was given
+  std::vector<double> material_density;      // kg/m^3; 0 where none was given
+  std::vector<MaterialSpec> material_props;  // per material, as given (Hertz-Mindlin's moduli)
   std::vector<Wall> walls;
   // law tables: pair_law[a * nm + b], wall_law[a * nw + w] index into interactions
   std::vector<Interaction> interactions;

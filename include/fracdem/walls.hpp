@@ -70,6 +70,7 @@ struct WallSpec {
   std::optional<VelocitySpec> velocity{};
   std::optional<RotationSpec> rotation{};
   std::optional<ServoSpec> servo{};
+  std::string material{};  // the wall's material for hertz-mindlin ("": each particle's own)
 };
 
 /// A wall as the model holds it (compile() checks and normalises the spec).
@@ -99,6 +100,7 @@ struct Wall {
   bool servo = false;
   double target = 0.0, gain = 0.0, max_speed = 0.0;  // servo, as a force: N, m/(s N), m/s
   double area = 0.0;                                 // servo's stress area, m^2 (0: by force)
+  std::int32_t material = -1;                        // hertz-mindlin: its material (-1: the particle's)
 
   /// Whether the wall ever moves.
   bool moves() const { return servo || rotates || !velocities.empty() || (amplitude > 0.0 && omega > 0.0); }

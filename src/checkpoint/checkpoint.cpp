@@ -65,6 +65,7 @@ std::uint64_t model_fingerprint(const Model& m) {
         w.put(in.damping);
     w.put(in.unloading_stiffness), w.put(in.contact_time), w.put(in.restitution), w.put(in.no_tension);
     if (in.calibrated) w.put(std::uint8_t{1});  // (the models before calibration hash as they did)
+    if (laws::traits(in.kind).per_pair) w.put(in.young_eff), w.put(in.shear_eff);
     if (m.rotation)  // (frictionless models keep the fingerprint they had before friction existed)
       w.put(in.friction), w.put(in.rolling_friction), w.put(in.tangential_stiffness), w.put(in.tangential_damping);
     if (in.caputo) {

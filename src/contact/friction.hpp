@@ -97,7 +97,11 @@ inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, c
   double work = 0.0;
   if (in.friction > 0.0) {
     xi = into_plane(at3(s0 + laws::friction::kXi), e) + (grown ? grown[0] : vt * h);
-    t.F = laws::Tangential{in.friction, kt, in.tangential_damping}.force(xi, vt, P);
+    double gt = in.tangential_damping;
+    if (laws::traits(in.kind).per_pair) [[unlikely]]  // Mindlin's damping: c_t delta^(1/4)
+      gt = laws::HertzMindlin::tangential_damping(in, ct.rec[k].coef[1]) *
+           std::sqrt(std::sqrt(std::max(g.overlap, 0.0)));
+    t.F = laws::Tangential{in.friction, kt, gt}.force(xi, vt, P);
     work -= 0.5 * h * dot(at3(s0 + laws::friction::kFt) + t.F, vt);
   }
   if (in.rolling_friction > 0.0) {

@@ -35,12 +35,11 @@ void make_contacts(const Model& m, State& st, Workspace& c, std::size_t nb) {
           j >= 0 ? m.law_between(ps.material[i], ps.material[j]) : m.law_with_wall(ps.material[i], wall_of(j));
       Table(ct).init(k, i, j, static_cast<std::int16_t>(law));
       const Interaction& in = m.interactions[law];
-      const auto coef = in.coefficients(effective_mass(ps.inv_mass[i], j >= 0 ? ps.inv_mass[j] : 0.0));
+      const double r_eff = j >= 0 ? effective_radius(ps.radius[i], ps.radius[j]) : ps.radius[i];
+      const auto coef = in.coefficients(effective_mass(ps.inv_mass[i], j >= 0 ? ps.inv_mass[j] : 0.0), r_eff);
       ct.rec[k].coef[0] = coef[0], ct.rec[k].coef[1] = coef[1];
       ct.rec[k].no_tension = in.no_tension;
-      if (m.rotation)
-        tangent_begin(m, ct, k, effective_mass(ps.inv_mass[i], j >= 0 ? ps.inv_mass[j] : 0.0),
-                      j >= 0 ? effective_radius(ps.radius[i], ps.radius[j]) : ps.radius[i]);
+      if (m.rotation) tangent_begin(m, ct, k, effective_mass(ps.inv_mass[i], j >= 0 ? ps.inv_mass[j] : 0.0), r_eff);
       point_slots(m, st, c, k, k);
       detail::Event& e = sc.events[first + sc.offsets[b] + q];
       e = detail::Event{};

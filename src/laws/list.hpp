@@ -13,6 +13,7 @@
 #include "laws/fractional.hpp"
 #include "laws/friction.hpp"
 #include "laws/hertz.hpp"
+#include "laws/hertz_mindlin.hpp"
 #include "laws/spring_dashpot.hpp"
 #include "laws/walton_braun.hpp"
 
@@ -22,7 +23,7 @@ template <class... L>
 struct List {};
 
 /// Every law, in the order of laws::Kind.
-using All = List<Fractional, SpringDashpot, Hertz, WaltonBraun>;
+using All = List<Fractional, SpringDashpot, Hertz, WaltonBraun, HertzMindlin>;
 
 /// What a law type must declare (laws/law.hpp); the rest has defaults (below).
 template <class L>
@@ -82,13 +83,15 @@ struct Traits {
   bool stiffening;    // its friction springs grow as sqrt(delta) (their coefficients given)
   bool speed_dependent;
   double tangential_ratio;  // the default k_t / k_n
+  bool per_pair;            // its coefficients follow from each pair's materials and radii (hertz-mindlin)
 };
 template <class L>
 constexpr Traits traits_of() {
-  Traits t{L::kName, L::kKeys, L::kStateSize, L::kMemory, L::kPeak, false, false, 2.0 / 7.0};
+  Traits t{L::kName, L::kKeys, L::kStateSize, L::kMemory, L::kPeak, false, false, 2.0 / 7.0, false};
   if constexpr (requires { L::kStiffening; }) t.stiffening = L::kStiffening;
   if constexpr (requires { L::kSpeedDependent; }) t.speed_dependent = L::kSpeedDependent;
   if constexpr (requires { L::kTangentialRatio; }) t.tangential_ratio = L::kTangentialRatio;
+  if constexpr (requires { L::kPerPair; }) t.per_pair = L::kPerPair;
   return t;
 }
 template <class... L>

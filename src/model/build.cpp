@@ -73,6 +73,7 @@ class Builder {
   void walls();
   void body_forces();
   void interactions();
+  void material_pairs();
   void tolerances();
   void domain();
   bool placement();
@@ -126,13 +127,16 @@ bool Builder::settings() {
 
 void Builder::materials() {
   for (std::size_t k = 0; k < spec.materials.size(); ++k) {
-    const auto& [name, rho] = spec.materials[k];
+    const auto& name = spec.materials[k].name;
+    const double rho = spec.materials[k].density;
+    check_material(ck, spec.materials[k]);
     const std::string where = fmt::format("materials.{}", name);
     if (mat_index.count(name)) ck.bad(where, fmt::format("material '{}' is defined twice", name));
     if (!(rho > 0.0 && std::isfinite(rho)))
       ck.bad(where + ".density", fmt::format("density must be positive (kg/m^3), got {}", rho));
     mat_index[name] = static_cast<std::int32_t>(m.material_names.size());
     m.material_names.push_back(name);
+    m.material_props.push_back(spec.materials[k]);
     density.push_back(rho);
   }
 }
@@ -143,6 +147,7 @@ std::int32_t Builder::material_of(const std::string& name, const std::string& wh
     // materials are optional: a name seen first on a particle is a material without density
     mat_index[name] = static_cast<std::int32_t>(m.material_names.size());
     m.material_names.push_back(name);
+    m.material_props.push_back({name});
     density.push_back(0.0);
     return mat_index[name];
   }
@@ -274,6 +279,7 @@ void Builder::add_wall(std::size_t w) {
   const std::string name = wall.name;
   wall = check_wall(ck, ws, where, dim, spec.start_time);
   wall.name = name;
+  if (!ws.material.empty()) wall.material = material_of(ws.material, where + ".material");
   m.walls.push_back(wall);
 }
 
@@ -297,6 +303,7 @@ void Builder::body_forces() {
 void Builder::interactions() {
   const Interaction base = check_law(ck, spec, "contact", spec.contact, spec.contact);
   m.interactions.push_back(base);
+  m.interactions.back().origin = 0;
   m.pair_law.assign(nm * nm, 0);
   m.wall_law.assign(nm * nw, 0);
   specs.push_back(spec.contact);
@@ -329,6 +336,7 @@ void Builder::add_interaction(std::size_t k) {
   const LawSpec merged = is.law.merged_over(spec.contact);
   const auto idx = static_cast<std::int32_t>(m.interactions.size());
   m.interactions.push_back(check_law(ck, spec, where, merged, is.law));
+  m.interactions.back().origin = static_cast<std::int32_t>(k + 1);
   specs.push_back(merged);
   if (wa || wb) {
     const std::int32_t mat = wa ? ib : ia, wall = wa ? ia : ib;
@@ -336,6 +344,36 @@ void Builder::add_interaction(std::size_t k) {
   } else {
     m.pair_law[ia * nm + ib] = m.pair_law[ib * nm + ia] = idx;
   }
+}
+
+// hertz-mindlin: an interaction per pair of materials, with the pair's moduli (and its restitution
+// and friction from the materials where its law gives none)
+void Builder::material_pairs() {
+  std::vector<std::int32_t> made(m.interactions.size() * nm * (nm + 1), -1);
+  const auto pair = [&](std::int32_t law, std::int32_t a, std::int32_t b) -> std::int32_t {
+    const Interaction& in = m.interactions[law];
+    if (!laws::traits(in.kind).per_pair) return law;
+    if (a > b) std::swap(a, b);
+    auto& slot = made[(static_cast<std::size_t>(law) * (nm + 1) + a) * nm + b];
+    if (slot >= 0) return slot;
+    Interaction p = in;
+    const LawSpec own = specs[law];
+    material_pair(ck, m.material_props[a], m.material_props[b], own, p);
+    slot = static_cast<std::int32_t>(m.interactions.size());
+    m.interactions.push_back(p);
+    specs.push_back(own);
+    return slot;
+  };
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = a; b < nm; ++b) {
+      const std::int32_t law = pair(m.pair_law[a * nm + b], static_cast<std::int32_t>(a), static_cast<std::int32_t>(b));
+      m.pair_law[a * nm + b] = m.pair_law[b * nm + a] = law;
+    }
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t w = 0; w < nw; ++w) {
+      const std::int32_t other = m.walls[w].material >= 0 ? m.walls[w].material : static_cast<std::int32_t>(a);
+      m.wall_law[a * nw + w] = pair(m.wall_law[a * nw + w], static_cast<std::int32_t>(a), other);
+    }
 }
 
 // the radii's range, the event tolerance and the skin
@@ -509,6 +547,7 @@ Built build(const Spec& spec) {
   b.walls();
   b.body_forces();
   b.interactions();
+  b.material_pairs();
   b.tolerances();
   b.domain();
   servo_areas(b.checker(), out.model);

@@ -15,12 +15,16 @@ namespace {
 // and a wall (infinitely heavy and flat).
 struct Pair {
   std::int32_t law;
+  std::int32_t a, b;           // the materials (b = -1 for a wall)
   double m_eff, r_eff, i_eff;  // kg, m, kg m^2
   double tangential_mass;      // the contact point's effective mass for sliding, kg
   std::string label;           // "grain-grain contacts", "grain on wall 'floor'"
 };
 
-std::string law_path(std::int32_t law) { return law == 0 ? "contact" : fmt::format("interactions[{}]", law - 1); }
+std::string law_path(const Model& m, std::int32_t law) {
+  const std::int32_t o = m.interactions[law].origin;
+  return o == 0 ? "contact" : fmt::format("interactions[{}]", o - 1);
+}
 
 // every pair of materials present (at the start or poured in) and every material-wall pair
 template <class F>
@@ -33,13 +37,39 @@ void each_pair(const Model& m, const Present& present, F&& f) {
     for (std::size_t b = a; b < nm; ++b) {
       if (!std::isfinite(lightest[b]) || (a == b && present.count[a] < 2)) continue;
       const double mb = lightest[b], rb = smallest[b], ib = inertia[b];
-      f(Pair{m.pair_law[a * nm + b], ma * mb / (ma + mb), ra * rb / (ra + rb), ia * ib / (ia + ib),
-             1.0 / (1.0 / ma + 1.0 / mb + ra * ra / ia + rb * rb / ib),
+      f(Pair{m.pair_law[a * nm + b], static_cast<std::int32_t>(a), static_cast<std::int32_t>(b), ma * mb / (ma + mb),
+             ra * rb / (ra + rb), ia * ib / (ia + ib), 1.0 / (1.0 / ma + 1.0 / mb + ra * ra / ia + rb * rb / ib),
              fmt::format("{}-{} contacts", m.material_names[a], m.material_names[b])});
     }
     for (std::size_t w = 0; w < nw; ++w)
-      f(Pair{m.wall_law[a * nw + w], ma, ra, ia, 1.0 / (1.0 / ma + ra * ra / ia),
+      f(Pair{m.wall_law[a * nw + w], static_cast<std::int32_t>(a), -1, ma, ra, ia, 1.0 / (1.0 / ma + ra * ra / ia),
              fmt::format("{} on wall '{}'", m.material_names[a], m.walls[w].name)});
+  }
+}
+
+// Hertz-Mindlin's step against the Rayleigh time of its smallest particles (the time a surface
+// wave takes across a particle): above 30% of it the contacts' load cannot spread through the
+// packing as it would; 20% or less is the usual choice.
+void check_rayleigh(Checker& ck, const Model& m, const Present& present) {
+  for (std::size_t a = 0; a < m.material_names.size(); ++a) {
+    const MaterialSpec& ms = m.material_props[a];
+    const bool used = std::any_of(m.interactions.begin(), m.interactions.end(), [&](const Interaction& in) {
+      return laws::traits(in.kind).per_pair && in.young_eff > 0.0;
+    });
+    if (!used || !ms.young || !ms.poisson || !std::isfinite(present.smallest[a])) continue;
+    const double r = present.smallest[a];
+    const double rho = m.material_density[a] > 0.0 ? m.material_density[a]
+                                                   : present.lightest[a] / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+    const double tr = rayleigh_time(r, rho, *ms.young, *ms.poisson);
+    if (m.dt > 0.3 * tr)
+      ck.bad("time.step", fmt::format("the step {:.4g} s is above 30% of the Rayleigh time {:.4g} s of material "
+                                      "'{}' (radius {:.4g} m): a step of at most {:.2g} s is needed, {:.2g} s or "
+                                      "less is recommended",
+                                      m.dt, tr, m.material_names[a], r, round_down(0.3 * tr), round_down(0.2 * tr)));
+    else if (m.dt > 0.2 * tr)
+      ck.warn("time.step", fmt::format("the step {:.4g} s is above 20% of the Rayleigh time {:.4g} s of material "
+                                       "'{}'",
+                                       m.dt, tr, m.material_names[a]));
   }
 }
 
@@ -129,8 +159,8 @@ void check_mass(Checker& ck, const MassPaths& at, const std::string& who, double
 void check_coefficients(Checker& ck, const Model& m, const Present& present) {
   each_pair(m, present, [&](const Pair& p) {
     const Interaction& in = m.interactions[p.law];
-    const std::string where = law_path(p.law);
-    const auto co = in.coefficients(p.m_eff);
+    const std::string where = law_path(m, p.law);
+    const auto co = in.coefficients(p.m_eff, p.r_eff);
     if (!laws::usable(in.kind, co))
       ck.bad(where + "." + coefficient_key(in),
              fmt::format("for {} (m_eff {:.4g} kg) the {} law's coefficients come to {:.4g} and {:.4g}, beyond what "
@@ -163,10 +193,10 @@ void check_step(Checker& ck, const Model& m, const Particles& ps, const Present&
   if (m.integrator != IntegratorKind::EventDriven) {
     each_pair(m, present, [&](const Pair& p) {
       const Interaction& in = m.interactions[p.law];
-      const std::string where = law_path(p.law);
+      const std::string where = law_path(m, p.law);
       // the normal spring's time, and the tangential and rolling springs' half periods: with the
       // default tangential stiffness the sliding one is the normal one's (2/7 k on 2/7 m_eff)
-      const double tn = in.implied_contact_time(p.m_eff, speed);
+      const double tn = in.implied_contact_time(p.m_eff, speed, p.r_eff);
       struct Scale {
         double t;
         std::string what, key;
@@ -177,7 +207,7 @@ void check_step(Checker& ck, const Model& m, const Particles& ps, const Present&
         // contact point's effective mass, the rolling one on the pair's rotational inertia. Hertz's
         // springs grow as sqrt(delta), as its normal one does: their times are the normal one's
         // scaled by the stiffness and inertia ratios
-        const double kn = in.normal_stiffness(p.m_eff);
+        const double kn = in.normal_stiffness(p.m_eff, p.r_eff);
         const auto fs = in.friction_stiffness(p.m_eff, p.r_eff);
         const bool hertz = laws::traits(in.kind).stiffening;
         const auto swing = [&](double inertia, double k) {
@@ -209,6 +239,7 @@ void check_step(Checker& ck, const Model& m, const Particles& ps, const Present&
         }
       }
     });
+    check_rayleigh(ck, m, present);
     check_travel(ck, m, ps);
   }
 }

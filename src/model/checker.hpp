@@ -24,6 +24,12 @@ double round_down(double v);
 Interaction check_law(Checker& ck, const Spec& spec, const std::string& where, const LawSpec& merged,
                       const LawSpec& own);
 
+/// A material's Hertz-Mindlin properties, where given: in range.
+void check_material(Checker& ck, const MaterialSpec& ms);
+/// Hertz-Mindlin's pair of materials a, b under the law `own` (as merged): E*, G*, and the
+/// restitution and friction the law leaves to the materials (their mean), into `in`.
+void material_pair(Checker& ck, const MaterialSpec& a, const MaterialSpec& b, const LawSpec& own, Interaction& in);
+
 /// Wall `where` ("walls[2]") as the model holds it: its shape and motion checked and normalised
 /// (a servo plane's stress area comes later, from the domain: servo_areas).
 Wall check_wall(Checker& ck, const WallSpec& ws, const std::string& where, int dim, double start_time);

@@ -1,6 +1,7 @@
 // Law specs merged and reduced to a law's own keys, and an Interaction's coefficients and time
 // scales, each from its law (laws/list.hpp).
 #include <cmath>
+#include <numbers>
 
 #include "fracdem/model.hpp"
 #include "laws/list.hpp"
@@ -57,21 +58,36 @@ LawSpec LawSpec::only_params_of(laws::Kind k) const {
 
 void Interaction::resolve() {
   resolved_ = laws::visit(kind, [&]<class L>() { return L::coefficients(*this, by_contact_time ? 1.0 : 0.0); });
+  per_pair_ = laws::traits(kind).per_pair;
 }
 
-std::array<double, 2> Interaction::coefficients(double m_eff) const {
+std::array<double, 2> Interaction::coefficients(double m_eff, double r_eff) const {
+  if (per_pair_) [[unlikely]]
+    return laws::visit(kind, [&]<class L>() -> std::array<double, 2> {
+      if constexpr (requires { L::pair_coefficients(*this, m_eff, r_eff); })
+        return L::pair_coefficients(*this, m_eff, r_eff);
+      else
+        return resolved_;
+    });
   // from (t_c, e) every coefficient is proportional to m_eff: those for m_eff = 1, scaled
   if (by_contact_time) return {m_eff * resolved_[0], m_eff * resolved_[1]};
   return resolved_;
 }
 
-double Interaction::implied_contact_time(double m_eff, double speed) const {
-  return laws::visit(kind, [&]<class L>() { return L::implied_contact_time(*this, m_eff, speed); });
+double Interaction::implied_contact_time(double m_eff, double speed, double r_eff) const {
+  return laws::visit(kind, [&]<class L>() {
+    if constexpr (requires { L::implied_contact_time(*this, m_eff, speed, r_eff); })
+      return L::implied_contact_time(*this, m_eff, speed, r_eff);
+    else
+      return L::implied_contact_time(*this, m_eff, speed);
+  });
 }
 
-double Interaction::normal_stiffness(double m_eff) const {
+double Interaction::normal_stiffness(double m_eff, double r_eff) const {
   return laws::visit(kind, [&]<class L>() {
-    if constexpr (requires { L::normal_stiffness(*this, m_eff); })
+    if constexpr (requires { L::normal_stiffness(*this, m_eff, r_eff); })
+      return L::normal_stiffness(*this, m_eff, r_eff);
+    else if constexpr (requires { L::normal_stiffness(*this, m_eff); })
       return L::normal_stiffness(*this, m_eff);
     else
       return coefficients(m_eff)[0];
@@ -79,9 +95,20 @@ double Interaction::normal_stiffness(double m_eff) const {
 }
 
 std::array<double, 2> Interaction::friction_stiffness(double m_eff, double r_eff) const {
-  const double kn = normal_stiffness(m_eff);
-  const double kt = tangential_stiffness > 0.0 ? tangential_stiffness : laws::traits(kind).tangential_ratio * kn;
+  const double kn = normal_stiffness(m_eff, r_eff);
+  const double ratio = laws::visit(kind, [&]<class L>() {
+    if constexpr (requires { L::tangential_ratio(*this); })
+      return L::tangential_ratio(*this);
+    else
+      return laws::traits(kind).tangential_ratio;
+  });
+  const double kt = tangential_stiffness > 0.0 ? tangential_stiffness : ratio * kn;
   return {kt, 2.25 * kn * rolling_friction * rolling_friction * r_eff * r_eff};
+}
+
+double rayleigh_time(double radius, double density, double young, double poisson) {
+  const double shear = young / (2.0 * (1.0 + poisson));
+  return std::numbers::pi * radius * std::sqrt(density / shear) / (0.1631 * poisson + 0.8766);
 }
 
 Vec3 BodyForce::at(double t) const { return constant + amplitude * std::sin(omega * t + phase); }

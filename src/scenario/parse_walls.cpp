@@ -5,8 +5,8 @@
 namespace fracdem::io::detail {
 namespace {
 
-const Keys kWallKeys{"name", "point",     "normal",   "rectangle", "disc", "cylinder",
-                     "cone", "vibration", "velocity", "rotation",  "servo"};
+const Keys kWallKeys{"name", "point",     "normal",   "rectangle", "disc",  "cylinder",
+                     "cone", "vibration", "velocity", "rotation",  "servo", "material"};
 const Keys kShapes{"rectangle", "disc", "cylinder", "cone"};
 
 }  // namespace
@@ -167,6 +167,7 @@ void Parser::read_walls(const YAML::Node& root) {
     if (!mapping(w, path, kWallKeys)) continue;
     WallSpec ws;
     if (w["name"]) ws.name = text(w["name"], path + ".name").value_or("");
+    if (w["material"]) ws.material = text(w["material"], path + ".material").value_or("");
     std::vector<std::string> shapes;
     for (const auto& key : kShapes)
       if (w[key]) shapes.push_back(key);

@@ -237,15 +237,20 @@ void Parser::read_materials(const YAML::Node& root) {
   if (const YAML::Node mats = root["materials"]) {
     note("materials", mats);
     if (!mats.IsMap())
-      error(mats, "materials must map names to {density: kg/m^3}");
+      error(mats, "materials must map names to {density: kg/m^3} (and young, poisson, restitution, friction)");
     else
       for (auto it = mats.begin(); it != mats.end(); ++it) {
         const std::string name = it->first.as<std::string>(), path = "materials." + name;
         note(path, it->second);
-        if (!mapping(it->second, path, {"density"})) continue;
+        if (!mapping(it->second, path, {"density", "young", "poisson", "restitution", "friction"})) continue;
         const auto rho = number(it->second, "density", path + ".density");
         if (!it->second["density"]) error(it->second, fmt::format("{} has no density (kg/m^3)", path), path);
-        s.materials.emplace_back(name, rho.value_or(0.0));
+        MaterialSpec ms{name, rho.value_or(0.0)};
+        ms.young = number(it->second, "young", path + ".young");
+        ms.poisson = number(it->second, "poisson", path + ".poisson");
+        ms.restitution = number(it->second, "restitution", path + ".restitution");
+        ms.friction = number(it->second, "friction", path + ".friction");
+        s.materials.push_back(ms);
       }
   }
 }

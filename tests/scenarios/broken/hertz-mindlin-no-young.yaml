@@ -1,0 +1,9 @@
+dimension: 3
+time: {end: 0.001, step: 1.0e-8}
+contact: {law: hertz-mindlin}
+materials:
+  glass: {density: 2500.0, poisson: 0.23, restitution: 0.9}
+walls:
+  - {name: floor, point: [0, 0, 0], normal: [0, 0, 1]}
+particles:
+  - {material: glass, radius: 0.001, position: [0.0, 0.0, 0.002], velocity: [0.0, 0.0, -1.0]}
