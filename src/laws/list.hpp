@@ -117,7 +117,7 @@ inline std::vector<std::pair<std::string, Kind>> named() {
   for (const auto& t : kTraits) out.emplace_back(t.name, static_cast<Kind>(&t - kTraits.data()));
   return out;
 }
-/// "fractional, spring-dashpot, hertz or walton-braun".
+/// "fractional, spring-dashpot, hertz, walton-braun or hertz-mindlin".
 inline std::string names_or() {
   std::string s;
   for (std::size_t i = 0; i < kTraits.size(); ++i)
