@@ -13,6 +13,7 @@ add_library(fracdem STATIC
   core/nearest.cpp
   model/interaction.cpp
   walls/wall.cpp
+  walls/mesh.cpp
   model/build.cpp
   model/check_law.cpp
   model/check_step.cpp
@@ -45,6 +46,7 @@ add_library(fracdem STATIC
   scenario/document.cpp
   scenario/scenario.cpp
   scenario/parse_walls.cpp
+  scenario/stl.cpp
   scenario/parse_generate.cpp
   scenario/generate.cpp
   scenario/particles_csv.cpp

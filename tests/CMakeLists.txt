@@ -43,6 +43,7 @@ fracdem_test(test_simulation
   simulation/test_wall_shapes.cpp
   simulation/test_wall_motion.cpp
   simulation/test_hertz_mindlin.cpp
+  simulation/test_mesh_walls.cpp
 )
 fracdem_discover(test_simulation THREADED "Threads.*" PROCESSORS 4)
 

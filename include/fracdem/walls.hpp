@@ -3,7 +3,9 @@
 // them (Wall). A wall's shape is given where it stands at the model's start time; its motion
 // moves it rigidly from there (docs/model.md, "Walls"). The motion of a servo wall depends on the
 // run: its offset lives in the State (WallState).
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,11 +13,15 @@
 #include "fracdem/vec.hpp"
 
 namespace fracdem {
+namespace walls {
+class Mesh;  // a mesh wall's triangles, facets and their index (built by compile)
+}
 
 // Plane: infinite, one-sided (a particle behind it is pushed back out). Rectangle, Disc: bounded
 // plates, touched from either side. Cylinder, Cone: surfaces of revolution, one-sided along their
 // length (the side the particles are on), touched by their rims from either side.
-enum class WallKind : std::uint8_t { Plane, Rectangle, Disc, Cylinder, Cone };
+// Mesh: a triangle mesh (an STL file), one-sided where its triangles face (docs/model.md, "Mesh walls").
+enum class WallKind : std::uint8_t { Plane, Rectangle, Disc, Cylinder, Cone, Mesh };
 enum class WallSide : std::uint8_t { Inner, Outer };  // of a cylinder or cone: where the particles are
 
 /// A sinusoidal displacement of a wall: x(t) = A sin(2 pi f t + phase) along `direction`.
@@ -71,6 +77,13 @@ struct WallSpec {
   std::optional<RotationSpec> rotation{};
   std::optional<ServoSpec> servo{};
   std::string material{};  // the wall's material for hertz-mindlin ("": each particle's own)
+  // mesh: its triangles where the scenario puts them (each normal, by the right-hand rule, towards
+  // the particles), the file line of each (0: none), the crease angle between its facets
+  std::vector<std::array<Vec3, 3>> triangles{};
+  std::vector<int> triangle_lines{};
+  std::string mesh_file{};
+  double crease_angle = 0.5235987755982988;  // rad (30 degrees)
+  bool closed = false;                       // every edge must join two triangles
 };
 
 /// A wall as the model holds it (compile() checks and normalises the spec).
@@ -101,6 +114,11 @@ struct Wall {
   double target = 0.0, gain = 0.0, max_speed = 0.0;  // servo, as a force: N, m/(s N), m/s
   double area = 0.0;                                 // servo's stress area, m^2 (0: by force)
   std::int32_t material = -1;                        // hertz-mindlin: its material (-1: the particle's)
+  // the scenario's wall this is (a mesh is a wall per facet: each facet of it one of the model's)
+  std::int32_t group = 0;
+  std::shared_ptr<const walls::Mesh> mesh;  // mesh: its triangles (shared by its facets)
+  std::int32_t facet = -1;                  // mesh: the facet this wall is
+  double reach = 0.0;                       // mesh: how far from it a point is searched for, m
 
   /// Whether the wall ever moves.
   bool moves() const { return servo || rotates || !velocities.empty() || (amplitude > 0.0 && omega > 0.0); }

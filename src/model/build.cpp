@@ -13,6 +13,7 @@
 #include "laws/list.hpp"
 #include "model/checker.hpp"
 #include "neighbor/list.hpp"
+#include "walls/mesh.hpp"
 
 namespace fracdem::model {
 
@@ -280,7 +281,15 @@ void Builder::add_wall(std::size_t w) {
   wall = check_wall(ck, ws, where, dim, spec.start_time);
   wall.name = name;
   if (!ws.material.empty()) wall.material = material_of(ws.material, where + ".material");
-  m.walls.push_back(wall);
+  wall.group = static_cast<std::int32_t>(w);
+  if (wall.kind != WallKind::Mesh || !wall.mesh) {
+    m.walls.push_back(wall);
+    return;
+  }
+  for (std::int32_t f = 0; f < wall.mesh->facets(); ++f) {  // a wall per facet
+    wall.facet = f;
+    m.walls.push_back(wall);
+  }
 }
 
 void Builder::body_forces() {
@@ -340,7 +349,8 @@ void Builder::add_interaction(std::size_t k) {
   specs.push_back(merged);
   if (wa || wb) {
     const std::int32_t mat = wa ? ib : ia, wall = wa ? ia : ib;
-    m.wall_law[mat * nw + wall] = idx;
+    for (std::size_t v = 0; v < nw; ++v)  // (a mesh's facets, each a wall)
+      if (m.walls[v].group == wall) m.wall_law[mat * nw + v] = idx;
   } else {
     m.pair_law[ia * nm + ib] = m.pair_law[ib * nm + ia] = idx;
   }
@@ -406,6 +416,8 @@ void Builder::tolerances() {
                         "event_tolerance)",
                         m.eps, far, std::nextafter(far, INFINITY) - far));
   m.skin = spec.skin.value_or(0.2 * rmax);
+  for (auto& wl : m.walls)  // a mesh is searched to a diameter and a skin beyond its triangles
+    if (wl.mesh) wl.reach = 2.0 * rmax + m.skin;
   if (spec.skin && !(m.skin > 0.0 && std::isfinite(m.skin)))
     ck.bad("neighbor.skin", fmt::format("the skin must be positive (m; a particle moves at most half of it in one "
                                         "step), got {}",

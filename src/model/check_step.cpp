@@ -265,13 +265,13 @@ void check_hard_spheres(Checker& ck, const Spec& spec, const Model& m, Particles
   for (std::size_t w = 0; w < m.walls.size(); ++w) {
     const Wall& wl = m.walls[w];
     if (wl.amplitude > 0.0 && wl.omega > 0.0)
-      ck.bad(fmt::format("walls[{}].vibration", w),
+      ck.bad(fmt::format("walls[{}].vibration", wl.group),
              "the event-driven integrator's walls stand still: remove vibration");
     else if (wl.moves())
-      ck.bad(fmt::format("walls[{}]", w),
+      ck.bad(fmt::format("walls[{}]", wl.group),
              "the event-driven integrator's walls stand still: remove velocity, rotation and servo");
     if (wl.kind != WallKind::Plane)
-      ck.bad(fmt::format("walls[{}]", w), "the event-driven integrator's walls are planes (point and normal)");
+      ck.bad(fmt::format("walls[{}]", wl.group), "the event-driven integrator's walls are planes (point and normal)");
   }
   if (!spec.body_forces.empty())
     ck.bad("body_forces", "the event-driven integrator takes gravity only: remove body_forces");

@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "model/checker.hpp"
+#include "walls/mesh.hpp"
 
 namespace fracdem::model {
 namespace {
@@ -22,9 +23,32 @@ void positive(Checker& ck, const std::string& where, double v, const char* what)
   if (!(v > 0.0 && std::isfinite(v))) ck.bad(where, fmt::format("{} must be positive, got {}", what, v));
 }
 
+// a mesh's triangles checked and indexed (each problem at its triangle, and its line of the file)
+void mesh(Checker& ck, const WallSpec& ws, const std::string& where, Wall& wall) {
+  std::vector<walls::MeshProblem> problems;
+  if (!(ws.crease_angle >= 0.0 && ws.crease_angle <= std::numbers::pi))
+    ck.bad(where + ".mesh.crease_angle",
+           fmt::format("crease_angle must be between 0 and pi (rad), got {}", ws.crease_angle));
+  if (ws.triangles.empty()) {
+    ck.bad(where + ".mesh", "the mesh has no triangles");
+    return;
+  }
+  wall.mesh = walls::Mesh::build(ws.triangles, ws.crease_angle, ws.closed, problems);
+  for (std::size_t q = 0; q < problems.size() && q < 10; ++q) {
+    const auto t = problems[q].triangle;
+    const int line = t >= 0 && static_cast<std::size_t>(t) < ws.triangle_lines.size() ? ws.triangle_lines[t] : 0;
+    const std::string file = ws.mesh_file.empty() ? "the mesh" : ws.mesh_file;
+    ck.bad(where + ".mesh", fmt::format("triangle {} ({}{}) {}", t, file, line > 0 ? fmt::format(" line {}", line) : "",
+                                        problems[q].what));
+  }
+  if (problems.size() > 10)
+    ck.bad(where + ".mesh", fmt::format("and {} more problems of the mesh", problems.size() - 10));
+  if (!problems.empty()) wall.mesh.reset();
+}
+
 void shape(Checker& ck, const WallSpec& ws, const std::string& where, int dim, Wall& wall) {
   const bool three = dim == 3;
-  const char* names[] = {"plane", "rectangle", "disc", "cylinder", "cone"};
+  const char* names[] = {"plane", "rectangle", "disc", "cylinder", "cone", "mesh"};
   const char* name = names[static_cast<int>(ws.kind)];
   if (!three && ws.kind != WallKind::Plane && ws.kind != WallKind::Cylinder)
     ck.bad(where, fmt::format("a {} wall needs 3 dimensions (in {}-D: plane{})", name, dim,
@@ -64,6 +88,9 @@ void shape(Checker& ck, const WallSpec& ws, const std::string& where, int dim, W
       if (ws.length) positive(ck, where + ".cylinder.length", *ws.length, "the length (m)");
       if (ws.length && !three) ck.bad(where + ".cylinder.length", "in 2-D a cylinder is a circle: give no length");
       wall.s0 = 0.0, wall.s1 = ws.length.value_or(1.0), wall.r0 = wall.r1 = ws.radius;
+      break;
+    case WallKind::Mesh:
+      if (three) mesh(ck, ws, where, wall);
       break;
     case WallKind::Cone: {
       wall.axis = unit(ck, where + ".cone.axis", ws.axis, 3, "axis");
@@ -199,7 +226,7 @@ void servo_areas(Checker& ck, Model& m) {
       for (int k = 0; k < m.dim; ++k)
         if (k != axis) wl.area *= m.domain.length()[k];
       if (axis < 0 || !m.domain.bounded) {
-        ck.bad(fmt::format("walls[{}].servo.area", w),
+        ck.bad(fmt::format("walls[{}].servo.area", wl.group),
                "a servo plane's stress needs its area: give servo.area (m^2), or a domain and a normal along an "
                "axis (its cross-section is the area)");
         wl.area = 1.0;

@@ -7,6 +7,7 @@
 #include "fmt/format.h"
 #include "fracdem/simulation.hpp"
 #include "output/vtk.hpp"
+#include "walls/mesh.hpp"
 #include "walls/motion.hpp"
 #include "walls/shape.hpp"
 
@@ -117,6 +118,13 @@ void revolved(Drawing& d, const Vec3& apex, const Vec3& axis, double s0, double 
 
 void draw(Drawing& d, const Wall& wl, const Box& b, int dim, std::int32_t w) {
   switch (wl.kind) {
+    case WallKind::Mesh: {
+      if (wl.facet != 0) return;  // (the facets share the mesh: drawn once)
+      const auto first = static_cast<std::int64_t>(d.points.size());
+      for (const auto& v : wl.mesh->vertices()) d.add(v);
+      for (const auto& t : wl.mesh->triangles()) d.triangle(first + t[0], first + t[1], first + t[2], w);
+      return;
+    }
     case WallKind::Plane:
       return plane(d, wl.point, wl.normal, b, dim, w);
     case WallKind::Rectangle: {
@@ -158,7 +166,10 @@ std::string walls_rows(const Model& m, const State& st) {
   std::string rows;
   const auto loads = wall_loads(m, st);
   for (std::size_t w = 0; w < m.walls.size(); ++w) {
-    const WallLoad& l = loads[w];
+    WallLoad l = loads[w];
+    if (w > 0 && m.walls[w].group == m.walls[w - 1].group) continue;  // a mesh's facets: one row, their sum
+    for (std::size_t v = w + 1; v < m.walls.size() && m.walls[v].group == m.walls[w].group; ++v)
+      l.force += loads[v].force, l.torque += loads[v].torque;
     fmt::format_to(std::back_inserter(rows), "{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},", st.time,
                    m.walls[w].name, l.point.x, l.point.y, l.point.z, l.velocity.x, l.velocity.y, l.velocity.z);
     fmt::format_to(std::back_inserter(rows), "{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}\n", l.force.x, l.force.y,
@@ -183,7 +194,7 @@ std::string walls_vtp(const Model& m, const State& st) {
     const walls::Pose p = walls::pose(m.walls[w], st.walls[w], st.time, st.time);
     Box own = b;
     if (!p.turned) own = {b.lo - p.shift, b.hi - p.shift};
-    draw(d, m.walls[w], own, m.dim, static_cast<std::int32_t>(w));
+    draw(d, m.walls[w], own, m.dim, m.walls[w].group);
     for (std::size_t q = first; q < d.points.size(); ++q) {
       const Vec3 x = p.point_to_world(d.points[q]), v = p.surface_velocity(x);
       for (int k = 0; k < 3; ++k) points.push_back(x[k]), velocity.push_back(v[k]);

@@ -1,13 +1,16 @@
 // The scenario's walls: a shape (a plane by point and normal, or one of the kinds by its own key)
 // and at most one motion (docs/scenario.md, "Walls").
+#include <filesystem>
+
 #include "scenario/parser.hpp"
+#include "scenario/stl.hpp"
 
 namespace fracdem::io::detail {
 namespace {
 
-const Keys kWallKeys{"name", "point",     "normal",   "rectangle", "disc",  "cylinder",
-                     "cone", "vibration", "velocity", "rotation",  "servo", "material"};
-const Keys kShapes{"rectangle", "disc", "cylinder", "cone"};
+const Keys kWallKeys{"name", "point",     "normal",   "rectangle", "disc",  "cylinder", "cone",
+                     "mesh", "vibration", "velocity", "rotation",  "servo", "material"};
+const Keys kShapes{"rectangle", "disc", "cylinder", "cone", "mesh"};
 
 }  // namespace
 
@@ -61,6 +64,8 @@ void Parser::read_wall_shape(const YAML::Node& n, const std::string& path, const
     num("radius", ws.radius, "m");
     side();
     if (n["length"]) ws.length = number(n["length"], path + ".length");
+  } else if (kind == "mesh") {
+    read_mesh(n, path, ws);
   } else {
     if (!mapping(n, path, {"apex", "axis", "half_angle", "side", "from", "to"})) return;
     ws.kind = WallKind::Cone;
@@ -70,6 +75,63 @@ void Parser::read_wall_shape(const YAML::Node& n, const std::string& path, const
     side();
     if (n["from"]) ws.from = number(n["from"], path + ".from").value_or(0.0);
     num("to", ws.to, "where the cone ends, m from the apex along the axis");
+  }
+}
+
+// a mesh from its STL file, scaled, turned and moved where the scenario puts it
+void Parser::read_mesh(const YAML::Node& n, const std::string& path, WallSpec& ws) {
+  if (!mapping(n, path, {"file", "scale", "translate", "rotate", "crease_angle", "closed", "flip"})) return;
+  ws.kind = WallKind::Mesh;
+  if (dim != 3) {
+    error(n, fmt::format("{}: a mesh wall needs 3 dimensions", path), path);
+    return;
+  }
+  const double scale = number(n, "scale", path + ".scale").value_or(1.0);
+  if (!(scale > 0.0)) error(n["scale"], fmt::format("{}.scale must be positive, got {}", path, scale), path + ".scale");
+  if (n["translate"]) ws.point = vector(n["translate"], path + ".translate").value_or(Vec3{});
+  if (n["crease_angle"]) ws.crease_angle = number(n["crease_angle"], path + ".crease_angle").value_or(0.0);
+  if (n["closed"]) ws.closed = boolean(n["closed"], path + ".closed").value_or(false);
+  const bool flip = n["flip"] ? boolean(n["flip"], path + ".flip").value_or(false) : false;
+  // the rotation: about a unit axis by an angle (rad), before the translation
+  Vec3 axis{0.0, 0.0, 1.0};
+  double angle = 0.0;
+  if (const YAML::Node r = n["rotate"]) {
+    note(path + ".rotate", r);
+    if (mapping(r, path + ".rotate", {"axis", "angle"})) {
+      if (r["axis"]) axis = vector(r["axis"], path + ".rotate.axis").value_or(axis);
+      angle = number(r, "angle", path + ".rotate.angle").value_or(0.0);
+      if (!r["axis"] || !r["angle"])
+        error(r, fmt::format("{}.rotate needs axis: [x, y, z] and angle (rad)", path), path + ".rotate");
+      if (!(norm(axis) > 0.0)) error(r, fmt::format("{}.rotate.axis must not be zero", path), path + ".rotate.axis");
+    }
+  }
+  const auto name = n["file"] ? text(n["file"], path + ".file") : std::nullopt;
+  if (!name) {
+    error(n, fmt::format("{} has no 'file' (an STL file, ASCII or binary)", path), path + ".file");
+    return;
+  }
+  const std::string stl = (std::filesystem::path(file).parent_path() / *name).string();
+  StlMesh mesh;
+  try {
+    mesh = read_stl(stl);
+  } catch (const InputError& e) {
+    for (const auto& d : e.diagnostics) errors.push_back(d);
+    flagged.push_back(path);
+    return;
+  }
+  const double an = norm(axis) > 0.0 ? norm(axis) : 1.0;
+  const Vec3 k = axis * (1.0 / an);
+  const double c = std::cos(angle), sn = std::sin(angle);
+  const auto place = [&](const Vec3& v) {  // Rodrigues' rotation of the scaled vertex, then the translation
+    const Vec3 x = v * scale;
+    return x * c + cross(k, x) * sn + k * (dot(k, x) * (1.0 - c)) + ws.point;
+  };
+  ws.mesh_file = *name;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    auto tri = mesh.triangles[t];
+    if (flip) std::swap(tri[1], tri[2]);
+    ws.triangles.push_back({place(tri[0]), place(tri[1]), place(tri[2])});
+    ws.triangle_lines.push_back(mesh.lines[t]);
   }
 }
 
@@ -183,8 +245,8 @@ void Parser::read_walls(const YAML::Node& root) {
       if (w["point"])
         ws.point = vector(w["point"], path + ".point").value_or(Vec3{});
       else
-        error(w,
-              fmt::format("{} has no 'point' (a point of the plane), nor a rectangle, disc, cylinder or cone", path));
+        error(w, fmt::format("{} has no 'point' (a point of the plane), nor a rectangle, disc, cylinder, cone or mesh",
+                             path));
       if (w["normal"])
         ws.normal = vector(w["normal"], path + ".normal").value_or(Vec3{});
       else

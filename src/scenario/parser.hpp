@@ -206,6 +206,7 @@ struct Parser {
   void read_walls(const YAML::Node& root);
   void read_wall_shape(const YAML::Node& n, const std::string& path, const std::string& kind, WallSpec& ws);
   void read_wall_motion(const YAML::Node& w, const std::string& path, WallSpec& ws);
+  void read_mesh(const YAML::Node& n, const std::string& path, WallSpec& ws);
   void read_body_forces(const YAML::Node& root);
   void read_materials(const YAML::Node& root);
   void read_particles(const YAML::Node& root);

@@ -79,8 +79,13 @@ inline Surface revolved(const Wall& w, const Vec3& x) {
   return {g, (w.axis * gs + radial * gr) * (1.0 / g)};
 }
 
+/// A mesh facet's (walls/mesh.cpp).
+Surface mesh_nearest(const Wall& w, const Vec3& x);
+
 inline Surface nearest(const Wall& w, const Vec3& x) {
   switch (w.kind) {
+    case WallKind::Mesh:
+      return mesh_nearest(w, x);
     case WallKind::Plane:
       return plane(w, x);
     case WallKind::Rectangle:
