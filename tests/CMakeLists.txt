@@ -70,6 +70,7 @@ fracdem_test(test_io
   io/test_buffered_writer.cpp
   io/test_json.cpp
   scenario/test_scenario.cpp
+  scenario/test_stl.cpp
   checkpoint/test_checkpoint.cpp
   checkpoint/test_checkpoint_sizes.cpp
   run/test_run.cpp

@@ -82,10 +82,7 @@ void Parser::read_wall_shape(const YAML::Node& n, const std::string& path, const
 void Parser::read_mesh(const YAML::Node& n, const std::string& path, WallSpec& ws) {
   if (!mapping(n, path, {"file", "scale", "translate", "rotate", "crease_angle", "closed", "flip"})) return;
   ws.kind = WallKind::Mesh;
-  if (dim != 3) {
-    error(n, fmt::format("{}: a mesh wall needs 3 dimensions", path), path);
-    return;
-  }
+  if (dim != 3) return;  // (refused with the dimension's walls)
   const double scale = number(n, "scale", path + ".scale").value_or(1.0);
   if (!(scale > 0.0)) error(n["scale"], fmt::format("{}.scale must be positive, got {}", path, scale), path + ".scale");
   if (n["translate"]) ws.point = vector(n["translate"], path + ".translate").value_or(Vec3{});
@@ -107,10 +104,14 @@ void Parser::read_mesh(const YAML::Node& n, const std::string& path, WallSpec& w
   }
   const auto name = n["file"] ? text(n["file"], path + ".file") : std::nullopt;
   if (!name) {
-    error(n, fmt::format("{} has no 'file' (an STL file, ASCII or binary)", path), path + ".file");
+    error(n, fmt::format("{} has no 'file' (an STL file, ASCII or binary)", path), path);
     return;
   }
   const std::string stl = (std::filesystem::path(file).parent_path() / *name).string();
+  if (!std::filesystem::is_regular_file(stl)) {
+    error(n["file"], fmt::format("{}.file: cannot read the mesh file '{}' (looked for {})", path, *name, stl), path);
+    return;
+  }
   StlMesh mesh;
   try {
     mesh = read_stl(stl);

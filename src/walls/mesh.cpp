@@ -64,7 +64,7 @@ double Mesh::weld(const std::vector<std::array<Vec3, 3>>& tris, std::vector<Mesh
     for (const auto& v : t)
       for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
   diag_ = norm(hi - lo);
-  lo_ = lo;
+  lo_ = lo, hi_ = hi;
   const double diag = diag_;
   double edges = 0.0;
   for (std::size_t t = 0; t < tris.size(); ++t) {
@@ -117,7 +117,7 @@ void Mesh::connect(bool closed, double mean_edge, std::vector<MeshProblem>& prob
       neighbor_[t][k] = u, neighbor_[u][j] = t;
     } else {
       boundary.push_back(ab);
-      if (closed)
+      if (closed && boundary.size() == 1)
         problems.push_back({uses[0].first, fmt::format("has an open edge {}: the mesh is to be closed", where())});
     }
   }
@@ -214,6 +214,8 @@ void Mesh::index() {
 
 Mesh::Near Mesh::facet_near(std::int32_t f, const Vec3& x, double reach) const {
   Near best;
+  for (int k = 0; k < 3; ++k)  // (beyond the mesh's box: nothing is near)
+    if (x[k] < lo_[k] - reach || x[k] > hi_[k] + reach) return best;
   std::int64_t i0[3], i1[3];
   for (int k = 0; k < 3; ++k) {
     i0[k] = static_cast<std::int64_t>(std::floor((x[k] - reach - lo_[k]) / cell_));

@@ -70,7 +70,7 @@ class Mesh {
   std::vector<std::vector<std::int32_t>> vertex_facets_;  // the facets a vertex's triangles are in
   // the cell index: (cell key, triangle) pairs sorted by key
   double cell_ = 1.0, diag_ = 0.0;
-  Vec3 lo_;
+  Vec3 lo_, hi_;  // the mesh's box
   std::vector<std::pair<std::int64_t, std::int32_t>> cells_;
 };
 
