@@ -69,6 +69,7 @@ struct WallSpec {
   Vec3 axis{};                     // cylinder, cone (2-D cylinder: the z axis)
   double size[2] = {0.0, 0.0};     // rectangle: side lengths along u and normal x u, m
   double radius = 0.0;             // disc, cylinder, m
+  double inner_radius = 0.0;       // disc: the radius of a round hole at its centre (an outlet), m
   std::optional<double> length{};  // cylinder: from axis_point along axis, m; absent: infinite
   double half_angle = 0.0;         // cone, rad
   double from = 0.0, to = 0.0;     // cone: distances from the apex along the axis, m
@@ -95,6 +96,7 @@ struct Wall {
   Vec3 u, v;                    // rectangle: unit sides (v = normal x u)
   double half[2] = {0.0, 0.0};  // rectangle: half sides, m
   double radius = 0.0;          // disc, m
+  double inner_radius = 0.0;    // disc: its hole's, m
   Vec3 axis;                    // cylinder, cone: unit
   // cylinder, cone: the surface is the segment (s0, r0)-(s1, r1) in (distance along the axis from
   // `point`, distance from the axis), turned about the axis; bounded false: an infinite line

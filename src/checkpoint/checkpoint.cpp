@@ -1,4 +1,5 @@
 #include "checkpoint/checkpoint.hpp"
+#include "walls/mesh.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,7 +83,8 @@ std::uint64_t model_fingerprint(const Model& m) {
     if (wl.kind != WallKind::Plane)
       w.put(static_cast<int>(wl.kind)), w.put(static_cast<int>(wl.side)), w.put(wl.u), w.put(wl.v), w.put(wl.half[0]),
           w.put(wl.half[1]), w.put(wl.radius), w.put(wl.axis), w.put(wl.s0), w.put(wl.r0), w.put(wl.s1), w.put(wl.r1),
-          w.put(wl.bounded);
+          w.put(wl.bounded), w.put(wl.inner_radius);
+    if (wl.mesh) w.vec(wl.mesh->vertices()), w.vec(wl.mesh->triangles()), w.put(wl.facet), w.put(wl.reach);
     if (!wl.velocities.empty()) w.vec(wl.times), w.vec(wl.velocities), w.put(wl.start_time);
     if (wl.rotates) w.put(wl.axis_point), w.put(wl.spin_axis), w.put(wl.rate), w.put(wl.start_time);
     if (wl.servo) w.put(wl.target), w.put(wl.gain), w.put(wl.max_speed), w.put(wl.area);

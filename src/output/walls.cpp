@@ -136,11 +136,23 @@ void draw(Drawing& d, const Wall& wl, const Box& b, int dim, std::int32_t w) {
     }
     case WallKind::Disc: {
       const Vec3 a = walls::normal_to(wl.normal), bb = cross(wl.normal, a);
-      const auto c = d.add(wl.point), first = static_cast<std::int64_t>(d.points.size());
-      for (int q = 0; q < kRound; ++q) {
-        const double t = 2.0 * std::numbers::pi * q / kRound;
-        d.add(wl.point + a * (wl.radius * std::cos(t)) + bb * (wl.radius * std::sin(t)));
+      const auto ring = [&](double r) {
+        const auto first = static_cast<std::int64_t>(d.points.size());
+        for (int q = 0; q < kRound; ++q) {
+          const double t = 2.0 * std::numbers::pi * q / kRound;
+          d.add(wl.point + a * (r * std::cos(t)) + bb * (r * std::sin(t)));
+        }
+        return first;
+      };
+      if (wl.inner_radius > 0.0) {  // an annulus
+        const auto in = ring(wl.inner_radius), out = ring(wl.radius);
+        for (int q = 0; q < kRound; ++q) {
+          const int n = (q + 1) % kRound;
+          d.triangle(in + q, out + q, out + n, w), d.triangle(in + q, out + n, in + n, w);
+        }
+        return;
       }
+      const auto c = d.add(wl.point), first = ring(wl.radius);
       for (int q = 0; q < kRound; ++q) d.triangle(c, first + q, first + (q + 1) % kRound, w);
       return;
     }

@@ -47,11 +47,12 @@ void Parser::read_wall_shape(const YAML::Node& n, const std::string& path, const
         for (int k = 0; k < 2; ++k) ws.size[k] = number(sz[k], fmt::format("{}.size[{}]", path, k)).value_or(0.0);
     }
   } else if (kind == "disc") {
-    if (!mapping(n, path, {"center", "normal", "radius"})) return;
+    if (!mapping(n, path, {"center", "normal", "radius", "inner_radius"})) return;
     ws.kind = WallKind::Disc;
     vec("center", ws.point, "the disc's centre, m");
     vec("normal", ws.normal, "its normal");
     num("radius", ws.radius, "m");
+    if (n["inner_radius"]) ws.inner_radius = number(n["inner_radius"], path + ".inner_radius").value_or(0.0);
   } else if (kind == "cylinder") {
     if (!mapping(n, path, {"axis_point", "axis", "radius", "side", "length"})) return;
     ws.kind = WallKind::Cylinder;

@@ -46,6 +46,8 @@ inline Surface disc(const Wall& w, const Vec3& x) {
   Vec3 p = d - w.normal * h;  // in the disc's plane
   const double r = norm(p);
   if (r > w.radius) p = p * (w.radius / r);
+  if (r < w.inner_radius)
+    p = r > 0.0 ? p * (w.inner_radius / r) : normal_to(w.normal) * w.inner_radius;  // the hole's rim
   return from_point(x, w.point + p, h < 0.0 ? -w.normal : w.normal);
 }
 

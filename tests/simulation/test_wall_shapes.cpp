@@ -94,6 +94,25 @@ TEST(WallShapes, DiscMatchesBruteForce) {
   check_against_samples(w, pts, 2e-3, {-0.4, -0.4, -0.3}, {0.4, 0.4, 0.5}, nullptr);
 }
 
+// an annulus (a silo's floor with its outlet): its rims, outer and inner, from both sides
+TEST(WallShapes, AnnulusMatchesBruteForce) {
+  WallSpec ws;
+  ws.kind = WallKind::Disc;
+  ws.point = {0.0, 0.0, 0.0};
+  ws.normal = {0.0, 0.0, 1.0};
+  ws.radius = 0.2, ws.inner_radius = 0.05;
+  const Wall w = compiled_wall(ws);
+  std::vector<Vec3> pts;
+  for (int i = 0; i <= 150; ++i)
+    for (int j = 0; j < 720; ++j) {
+      const double r = 0.05 + 0.15 * i / 150, t = 2 * kPi * j / 720;
+      pts.push_back({r * std::cos(t), r * std::sin(t), 0.0});
+    }
+  check_against_samples(w, pts, 2e-3, {-0.3, -0.3, -0.2}, {0.3, 0.3, 0.2}, nullptr);
+  const walls::Surface s = walls::nearest(w, {0.01, 0.0, 0.03});  // over the hole: the inner rim
+  EXPECT_NEAR(s.gap, std::hypot(0.04, 0.03), 1e-15);
+}
+
 // a finite cylinder, inner side: the points outside it and within its length are behind it
 TEST(WallShapes, FiniteCylinderMatchesBruteForceOnItsSide) {
   for (WallSide side : {WallSide::Inner, WallSide::Outer}) {
