@@ -99,6 +99,33 @@ TEST(MeshWalls, AFlatMeshIsThePlaneToRoundOff) {
   }
 }
 
+// a mesh moves as any wall: a flat mesh turning about the vertical axis and rising at a constant
+// velocity launches a particle, with friction, as the plane moving the same way does
+TEST(MeshWalls, AMovingFlatMeshIsTheMovingPlane) {
+  Vec3 x[2], v[2], w[2];
+  for (int k = 0; k < 2; ++k) {
+    Spec s = base(1e-6);
+    s.contact.friction = 0.4;
+    WallSpec wall = k == 0 ? WallSpec{"floor", Vec3{}, {0, 0, 1}, std::nullopt} : mesh_wall(flat(0.02, 16));
+    wall.velocity = VelocitySpec{{}, {{0.0, 0.0, 0.2}}};
+    wall.rotation = RotationSpec{{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 1.0}, 30.0};
+    s.walls.push_back(wall);
+    ParticleSpec p;
+    p.radius = kR, p.mass = kM;
+    p.position = {0.004, 0.001, kR + 1.37e-5};
+    s.particles.push_back(p);
+    Compiled c = compile(s);
+    ASSERT_TRUE(c.ok()) << c.problems[0].where << ": " << c.problems[0].what;
+    while (c.state.time < 1e-3) step(c.model, c.state);
+    x[k] = c.state.particles.x[0], v[k] = c.state.particles.v[0], w[k] = c.state.particles.w[0];
+  }
+  std::printf("moving mesh: position %.2e m, velocity %.2e m/s, spin %.2e rad/s from the plane's\n", norm(x[0] - x[1]),
+              norm(v[0] - v[1]), norm(w[0] - w[1]));
+  EXPECT_LT(norm(x[0] - x[1]), 1e-14);
+  EXPECT_LT(norm(v[0] - v[1]), 1e-10);
+  EXPECT_GT(norm(Vec3{v[0].x, v[0].y, 0.0}), 1e-3);  // the turning floor dragged it sideways
+}
+
 // an L-shaped step: the top face z = 0 over x < 0 and the side face x = 0 under z < 0, a convex
 // edge along y. A sphere over the edge, its centre on the bisector, is pushed along it.
 std::vector<std::array<Vec3, 3>> step_mesh() {
