@@ -45,8 +45,9 @@ def measure(folder):
     bulk = len(inside) * MASS / (math.pi * R_SILO ** 2 * height)
     n0 = len(inside)
     out = [(t, n0 - sum(1 for z in frames[t] if z > 0)) for t in ts if t >= T_OPEN]
-    # steady: from 0.2 s after opening while a third of the bed is still in the silo
-    sel = [(t, n) for t, n in out if t >= T_OPEN + 0.2 and n < 2 * n0 / 3]
+    # steady: from 0.2 s after opening while the bed keeps two thirds of its height (a shallower
+    # bed, under 11 mm here, flows slower than Beverloo's deep one)
+    sel = [(t, n) for t, n in out if t >= T_OPEN + 0.2 and n < n0 / 3]
     mt, mn = sum(t for t, _ in sel) / len(sel), sum(n for _, n in sel) / len(sel)
     rate = sum((t - mt) * (n - mn) for t, n in sel) / sum((t - mt) ** 2 for t, _ in sel)
     return rate * MASS, bulk, len(sel)

@@ -14,10 +14,10 @@ walls:
     point: [0.0, 0.0, 0.0335]
     normal: [0.0, 0.0, -1.0]
     velocity: {times: [0.15, 0.17], values: [[0.0, 0.0, 0.0], [0.0, 0.0, -0.02]]}
-  - {name: left, point: [-0.015, 0.0, 0.0], normal: [1.0, 0.0, 0.0], servo: {force: 1.8, gain: 0.1, max_speed: 0.05}}
-  - {name: right, point: [0.015, 0.0, 0.0], normal: [-1.0, 0.0, 0.0], servo: {force: 1.8, gain: 0.1, max_speed: 0.05}}
-  - {name: back, point: [0.0, -0.015, 0.0], normal: [0.0, 1.0, 0.0], servo: {force: 1.8, gain: 0.1, max_speed: 0.05}}
-  - {name: front, point: [0.0, 0.015, 0.0], normal: [0.0, -1.0, 0.0], servo: {force: 1.8, gain: 0.1, max_speed: 0.05}}
+  - {name: left, point: [-0.015, 0.0, 0.0], normal: [1.0, 0.0, 0.0], servo: {force: 1.8, gain: 0.02, max_speed: 0.05}}
+  - {name: right, point: [0.015, 0.0, 0.0], normal: [-1.0, 0.0, 0.0], servo: {force: 1.8, gain: 0.02, max_speed: 0.05}}
+  - {name: back, point: [0.0, -0.015, 0.0], normal: [0.0, 1.0, 0.0], servo: {force: 1.8, gain: 0.02, max_speed: 0.05}}
+  - {name: front, point: [0.0, 0.015, 0.0], normal: [0.0, -1.0, 0.0], servo: {force: 1.8, gain: 0.02, max_speed: 0.05}}
 generate:
   - lattice: {kind: cubic, spacing: 0.0031, counts: [9, 9, 10], origin: [-0.0124, -0.0124, 0.0016]}
     particle: {radius: 0.0015, mass: 3.5e-5}

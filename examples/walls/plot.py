@@ -51,7 +51,14 @@ def drum(out, ax):
     ax.add_patch(plt.Circle((0, 0), 25, fill=False, color="k"))
     ax.scatter([p[0] * 1e3 for p in last], [p[1] * 1e3 for p in last], s=9, c=[p[2] for p in last], cmap="viridis")
     th = math.radians(mean)
-    ax.plot([-25 * math.cos(th), 25 * math.cos(th)], [-25 * math.sin(th) - 6, 25 * math.sin(th) - 6], "r--", lw=0.8)
+    # the free surface: the chord normal to u = (sin, -cos) through the bed's outermost layer
+    u = (math.sin(th), -math.cos(th))
+    h = sorted(p[0] * u[0] + p[1] * u[1] for p in last)[:12]
+    d = (sum(h) / len(h) - 0.0015) * 1e3
+    half = math.sqrt(max(25 ** 2 - d * d, 0.0))
+    c = (u[0] * d, u[1] * d)
+    ax.plot([c[0] - half * math.cos(th), c[0] + half * math.cos(th)],
+            [c[1] - half * math.sin(th), c[1] + half * math.sin(th)], "r--", lw=0.8)
     ax.set_aspect("equal")
     ax.set_xlim(-27, 27), ax.set_ylim(-27, 27)
     ax.set_title(f"drum at 2 rad/s: repose {mean:.1f} +- {sd:.1f} deg")
@@ -64,8 +71,9 @@ def compression(out, ax):
     by = {}
     for r in data:
         by.setdefault(float(r[0]), {})[r[1]] = [float(v) for v in r[2:]]
-    t0 = 0.15
-    h0 = by[min(by, key=lambda t: abs(t - t0))]["top"][2]
+    # the loading from where the descending top wall first touches the packing
+    t0 = min(t for t in by if t >= 0.15 and by[t]["top"][8] > 0)
+    h0 = by[t0]["top"][2]
     eps, q, ev = [], [], []
     v0 = None
     for t in sorted(by):
