@@ -19,6 +19,7 @@ add_library(fracdem STATIC
   model/check_step.cpp
   model/check_placement.cpp
   model/check_wall.cpp
+  model/check_shear.cpp
   model/check_material.cpp
   neighbor/grid.cpp
   neighbor/list.cpp
@@ -39,6 +40,7 @@ add_library(fracdem STATIC
   simulation/population.cpp
   simulation/diagnostics.cpp
   simulation/walls.cpp
+  simulation/shear.cpp
   simulation/consistency.cpp
   io/files.cpp
   io/json.cpp

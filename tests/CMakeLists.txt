@@ -42,6 +42,7 @@ fracdem_test(test_simulation
   simulation/test_vector_overlap.cpp
   simulation/test_wall_shapes.cpp
   simulation/test_wall_motion.cpp
+  simulation/test_lees_edwards.cpp
   simulation/test_hertz_mindlin.cpp
   simulation/test_mesh_walls.cpp
 )
@@ -61,6 +62,7 @@ fracdem_test(test_engine
   model/test_compile.cpp
   model/test_checks.cpp
   neighbor/test_pairs.cpp
+  neighbor/test_shear_box.cpp
 )
 fracdem_discover(test_engine THREADED "Pairs.ListMatchesBruteForce" PROCESSORS 3)
 

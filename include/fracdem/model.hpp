@@ -128,10 +128,21 @@ enum class Outside : std::uint8_t {
   Remove,  // the particle leaves the run, as behind a remove plane
 };
 
+/// Lees-Edwards shear: the periodic images above the box (along `gradient`) slide along `flow` at
+/// rate * (the box's length along gradient), those below the other way, so that the box holds a
+/// homogeneous simple shear flow u_flow = rate * (x_gradient - the box's middle) without walls.
+struct ShearSpec {
+  double rate = 0.0;    // 1/s
+  int flow = 0;         // axis index
+  int gradient = 1;     // axis index
+  bool profile = true;  // the particles start in the flow: its velocity added to the given ones
+};
+
 struct DomainSpec {
   Vec3 lower, upper;  // m
   std::array<bool, 3> periodic{false, false, false};
   Outside outside = Outside::Stop;
+  std::optional<ShearSpec> shear{};
 };
 
 struct Spec {
@@ -237,11 +248,19 @@ struct Remover {
   Vec3 point, normal;  // normal unit
 };
 
+/// Lees-Edwards shear of the domain (ShearSpec); rate 0 with flow < 0: none.
+struct Shear {
+  int flow = -1, gradient = -1;  // axis indices; -1: no shear
+  double rate = 0.0;             // 1/s
+  bool on() const { return flow >= 0; }
+};
+
 struct Domain {
   bool bounded = false;  // whether lower/upper are given
   Vec3 lower, upper;
   std::array<bool, 3> periodic{false, false, false};
   Outside outside = Outside::Stop;
+  Shear shear;
   Vec3 length() const { return upper - lower; }
 };
 

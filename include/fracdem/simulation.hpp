@@ -84,6 +84,9 @@ struct Diagnostics {
   // of the force on j times the branch vector from i to j, symmetric part, compression positive;
   // xx, yy, zz, yz, xz, xy (Pa; 2-D: N/m; 1-D: N)
   std::array<double, 6> stress{};
+  // under Lees-Edwards shear, the kinetic stress: (1/V) sum of m c c, c a particle's velocity less
+  // the shear flow's at its place (Pa; 2-D: N/m), in the same order
+  std::array<double, 6> kinetic_stress{};
 };
 Diagnostics diagnostics(const Model& model, const State& state);
 

@@ -93,6 +93,7 @@ std::uint64_t model_fingerprint(const Model& m) {
     w.put(b.constant), w.put(b.amplitude), w.put(b.omega), w.put(b.phase), w.vec(b.particles);
   w.put(m.domain.bounded), w.put(m.domain.lower), w.put(m.domain.upper), w.put(m.domain.periodic);
   if (m.domain.outside == Outside::Remove) w.put(std::uint8_t{1});  // (the default hashes as before)
+  if (m.domain.shear.on()) w.put(m.domain.shear.flow), w.put(m.domain.shear.gradient), w.put(m.domain.shear.rate);
   for (const auto& in : m.inserters)
     w.put(in.lower), w.put(in.upper), w.put(in.material), w.put(in.radius_min), w.put(in.radius_max), w.put(in.mass),
         w.put(in.density), w.put(in.velocity), w.put(in.rate), w.put(in.start), w.put(in.count), w.put(in.seed),

@@ -200,7 +200,8 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
     const Vec3* v = in.vr.data();
     const Vec3* u = (in.vs ? *in.vs : in.vr).data();
     const Vec3* ch = in.chord ? in.chord->data() : nullptr;
-    const double near = in.chord ? 2.0 * in.reach : 0.0;  // 0: no transit is looked for
+    // 0: no transit is looked for; under Lees-Edwards shear the images slide by speed dt besides
+    const double near = in.chord ? 2.0 * in.reach + std::abs(c.box.speed) * pr.dt : 0.0;
     const std::array<Vec3, 2>* grown = in.grown;
     const bool trapezoid = in.trapezoid;
     const bool vector = m.vector_offset >= 0;  // some interaction has the vector overlap
@@ -243,7 +244,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
           if (d2 < R * R) [[unlikely]] {
             out.begins.push_back({static_cast<std::int32_t>(i), j});
           } else if (d2 < (R + near) * (R + near)) [[unlikely]] {
-            if (transits(d, d2, R, (ch[j] - ch[i]) * pr.dt))
+            if (transits(d, d2, R, box.relative_velocity(xi, x[j], ch[j] - ch[i]) * pr.dt))
               out.begins.push_back({static_cast<std::int32_t>(i), j, true});
           }
           continue;
@@ -251,11 +252,12 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
         if constexpr (L::kMemory)
           if (static_cast<std::size_t>(k) + kAhead < ct.capacity()) prefetch_memory(ct, k + kAhead);
         fold_maxima<L>(m, ct, k);
-        const Geometry g = pair_geometry(ri, radius[j], d, v[j] - vi);
+        const Geometry g = pair_geometry(ri, radius[j], d, box.relative_velocity(xi, x[j], v[j] - vi));
         own -= end_state<L>(m, ct, F, k, g, std::min(ri, radius[j]), nullptr, pr, out);
         if (Rot || vector)
           tangential(k, g,
-                     pair_partners(ri, radius[j], g.overlap, u[j] - u[i], Rot ? w1[i] : Vec3{}, Rot ? w1[j] : Vec3{}));
+                     pair_partners(ri, radius[j], g.overlap, box.relative_velocity(xi, x[j], u[j] - u[i]),
+                                   Rot ? w1[i] : Vec3{}, Rot ? w1[j] : Vec3{}));
       }
       own -= wall_row<L, Rot>(m, st, sc, F, wall_contact + i * nw, i, xi, vi, u[i], Rot ? w1[i] : Vec3{}, pr, trapezoid,
                               out, tangential);

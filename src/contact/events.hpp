@@ -53,7 +53,13 @@ auto motion_of(const State& st, const Workspace& c, const Path& p, std::size_t k
   const Contacts& ct = st.contacts;
   const std::int32_t i = ct.i[k], j = ct.j[k];
   if (j < 0) return p.single(i);
-  return p.relative(i, j, c.box.separation(p.x0()[i], p.x0()[j]));
+  const Vec3 &xi = p.x0()[i], &xj = p.x0()[j];
+  auto motion = p.relative(i, j, c.box0.separation(xi, xj));
+  // through a Lees-Edwards face the image slides: its velocity adds to the relative one (and to
+  // nothing else of the cubic, Hermite's or Verlet's)
+  if (c.box0.sheared()) [[unlikely]]
+    motion.b = c.box0.relative_velocity(xi, xj, motion.b);
+  return motion;
 }
 
 /// Wall contact k at s on the path (t0 the step's start), from the particle's motion.

@@ -20,7 +20,7 @@ void point_slots(const Model& m, const State& st, Workspace& c, std::int32_t k, 
   if (b >= 0) c.list.contact[b] = value;
 }
 
-void rebuild(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x) {
+void rebuild(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x, bool renumber_now) {
   Contacts& ct = st.contacts;
   c.list.build(c.box, x, st.particles.radius, m.skin, m.threads);
   c.list.attach(ct);
@@ -29,7 +29,10 @@ void rebuild(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
   for (std::size_t k = 0; k < ct.capacity(); ++k)
     if (ct.is_live(k) && ct.j[k] < 0)
       c.wall_contact[static_cast<std::size_t>(ct.i[k]) * nw + wall_of(ct.j[k])] = static_cast<std::int32_t>(k);
-  renumber(m, st, c);
+  if (renumber_now)
+    renumber(m, st, c);
+  else
+    c.renumber_due = true;
 }
 
 void renumber(const Model& m, State& st, Workspace& c) {
@@ -51,13 +54,15 @@ void renumber(const Model& m, State& st, Workspace& c) {
   });
   for (auto& k : c.wall_contact)
     if (k >= 0) k = r.renamed[k];
+  c.renumber_due = false;
 }
 
 void prepare(const Model& m, State& st, Workspace& c) {
   if (c.ready) return;
-  c.box = neighbor::Box::of(m);
+  c.box = neighbor::Box::of(m).at(st.time);
   // positions in the box (the minimum image assumes it): a no-op for a State the engine wrote
-  for (auto& x : st.particles.x) x = c.box.wrap(x);
+  Particles& P = st.particles;
+  for (std::size_t i = 0; i < P.size(); ++i) neighbor::wrap_particle(c.box, P.x[i], P.v[i], P.mass[i]);
   rebuild(m, st, c, st.particles.x);
   c.pass.in_event.assign(st.contacts.capacity(), 0);
   c.ready = true;

@@ -12,8 +12,10 @@ namespace fracdem::contact {
 
 /// The workspace describes the State (list, wall slots), built at positions x if it did not.
 void prepare(const Model& m, State& st, Workspace& c);
-/// Rebuild the neighbour list at positions x and point its slots at the State's contacts.
-void rebuild(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x);
+/// Rebuild the neighbour list at positions x and point its slots at the State's contacts; then
+/// renumber them, unless `renumber_now` is false: a stage holding scratch by contact slot (RK4's
+/// stages, inside a step) leaves that to Workspace::renumber_due.
+void rebuild(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x, bool renumber_now = true);
 /// Renumber the contacts in the order the passes visit them (each row's pairs, then its walls),
 /// so that the passes stream through the contact records.
 void renumber(const Model& m, State& st, Workspace& c);

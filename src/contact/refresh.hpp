@@ -47,7 +47,7 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
     // the vector overlap's part off the normal is sampled at the step's ends, as friction is: its
     // work over the part of the step it acts (a release: the start's over the step)
     if (m.vector_offset >= 0 && release_work) [[unlikely]] {
-      const Partners pp = state_partners(m, st, x1, vs ? *vs : vr, Rot ? &c.end.w1 : nullptr, t1, k, g);
+      const Partners pp = state_partners(m, st, c, x1, vs ? *vs : vr, Rot ? &c.end.w1 : nullptr, t1, k, g);
       if (on && !ev.cut)
         ev.work += off_normal_work(sc.F[k], ct.rec[k].force[q], committed_off_normal(m, ct, k), g, pp, dt - ev.from);
       else if (ev.active0)
@@ -56,7 +56,7 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
     if constexpr (Rot) {
       // friction from where the contact begins acting (a begin's spring starts there); a release
       // lets go of the force it had at the step's start
-      const Partners pp = state_partners(m, st, x1, vs ? *vs : vr, &c.end.w1, t1, k, g);
+      const Partners pp = state_partners(m, st, c, x1, vs ? *vs : vr, &c.end.w1, t1, k, g);
       double* half = friction_half(m, ct, k, q);
       tangent_none(m, sc.tangent[k], half);
       if (on && !ev.cut) {

@@ -30,6 +30,11 @@ inline Geometry state_geometry(const Model& m, const State& st, const Workspace&
   const Particles& ps = st.particles;
   const std::int32_t i = ct.i[k], j = ct.j[k];
   if (j < 0) return state_wall_contact(m, st, x, v, t, k).g;
+  if (c.box.sheared()) [[unlikely]] {
+    const neighbor::Box box = c.box.at(t);
+    return pair_geometry(ps.radius[i], ps.radius[j], box.separation(x[i], x[j]),
+                         box.relative_velocity(x[i], x[j], v[j] - v[i]));
+  }
   return pair_geometry(ps.radius[i], ps.radius[j], c.box.separation(x[i], x[j]), v[j] - v[i]);
 }
 
@@ -41,14 +46,16 @@ inline double smaller_radius(const State& st, std::size_t k) {
 
 /// Friction's view of contact k in geometry g at positions x, velocities v, angular velocities w
 /// (null: none), time t.
-inline Partners state_partners(const Model& m, const State& st, const std::vector<Vec3>& x, const std::vector<Vec3>& v,
-                               const std::vector<Vec3>* w, double t, std::size_t k, const Geometry& g) {
+inline Partners state_partners(const Model& m, const State& st, const Workspace& c, const std::vector<Vec3>& x,
+                               const std::vector<Vec3>& v, const std::vector<Vec3>* w, double t, std::size_t k,
+                               const Geometry& g) {
   const Contacts& ct = st.contacts;
   const Particles& ps = st.particles;
   const std::int32_t i = ct.i[k], j = ct.j[k];
   const Vec3 wi = w ? (*w)[i] : Vec3{};
   if (j < 0) return wall_partners(state_wall_contact(m, st, x, v, t, k), ps.radius[i], v[i], wi);
-  return pair_partners(ps.radius[i], ps.radius[j], g.overlap, v[j] - v[i], wi, w ? (*w)[j] : Vec3{});
+  return pair_partners(ps.radius[i], ps.radius[j], g.overlap, c.box.relative_velocity(x[i], x[j], v[j] - v[i]), wi,
+                       w ? (*w)[j] : Vec3{});
 }
 
 }  // namespace fracdem::contact

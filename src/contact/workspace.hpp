@@ -14,13 +14,21 @@
 namespace fracdem::contact {
 
 struct Workspace {
-  bool ready = false;  // box, list and wall slots describe the State
-  neighbor::Box box;
+  bool ready = false;         // box, list and wall slots describe the State
+  bool renumber_due = false;  // the list was rebuilt inside a step: renumber before the next
+  neighbor::Box box;          // at the step's end (between steps: at the State's time)
+  neighbor::Box box0;         // at the step's start (Lees-Edwards images slide inside the step)
   neighbor::List list;
   std::vector<std::int32_t> wall_contact;  // particle i, wall w: [i * nw + w], the contact or -1
   Scratch pass;                            // the passes' own
   StepEnd end;                             // the step's end, until commit
 };
+
+/// The boxes of a step from t0 to t1.
+inline void box_for_step(Workspace& c, double t0, double t1) {
+  c.box0 = c.box.at(t0);
+  c.box = c.box.at(t1);
+}
 
 /// The parity the step in progress writes to.
 inline int next(const Contacts& ct) { return 1 - ct.parity; }

@@ -120,7 +120,7 @@ struct Stepper {
     const auto n = c.cells.dims();
     const int c0[3] = {cell % n[0], cell / n[0] % n[1], cell / n[0] / n[1]};
     std::int32_t cells[27];
-    const int nc = c.cells.stencil(c0, cells);
+    const int nc = c.cells.stencil(c0, cells, Vec3{});  // (no shear here)
     std::vector<std::int32_t>& fresh = c.fresh;
     fresh.clear();
     for (int q = 0; q < nc; ++q)

@@ -46,7 +46,7 @@ double stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, in
     // the vector overlap's part off the normal: its power, of every contact the stages see
     const bool vector = m.vector_offset >= 0 && g.overlap > 0.0;
     if (vector) [[unlikely]] {
-      const contact::Partners pp = contact::state_partners(m, st, r.X, r.V, Rot ? &r.W : nullptr, tau, k, g);
+      const contact::Partners pp = contact::state_partners(m, st, c, r.X, r.V, Rot ? &r.W : nullptr, tau, k, g);
       r.off_work[k] += w6 * contact::off_normal_power(f.F, F, g, pp);
     }
     r.stage_wall[k][s] = 0.0;
@@ -63,7 +63,7 @@ double stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, in
       const Vec3 grown[2] = {prev[0] * h, prev[1] * h};
       Vec3 rates[3];
       detail::Tangent& t = sc.tangent[k];
-      const contact::Partners pp = contact::state_partners(m, st, r.X, r.V, &r.W, tau, k, g);
+      const contact::Partners pp = contact::state_partners(m, st, c, r.X, r.V, &r.W, tau, k, g);
       contact::tangent_state(m, ct, k, g, F, pp, h, t, nullptr, grown, rates);
       if (vector) [[unlikely]]
         contact::off_normal_torques(f.F, F, g, pp, t);
@@ -223,6 +223,8 @@ void step(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
   const std::size_t n = ps.size();
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
   contact::prepare(m, st, c);
+  if (c.renumber_due) contact::renumber(m, st, c);
+  contact::box_for_step(c, t0, t1);
   contact::StepEnd& end = c.end;
   const double ext = stages<L, Rot>(m, st, c, r);
   if (!contact::all_finite(m, end.x1, end.v1))
@@ -232,13 +234,14 @@ void step(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
   if (m.skin > 0.0 && !(reach <= 0.5 * m.skin)) contact::fail_travel(m, st, c, end.x1, end.v1, t1);
 
   // the list, the fused pass at the step's end (its forces are the State's f), new contacts
-  const double limit = 0.25 * c.list.skin * c.list.skin;
+  const double limit = c.list.stale2(c.box);
   bool moved = m.neighbor == NeighborKind::LinkedCells;
   for (std::size_t i = 0; i < n && !moved; ++i) {
     const Vec3 d = c.box.separation(c.list.x_ref[i], end.x1[i]);
     moved = dot(d, d) > limit;
   }
-  if (moved) contact::rebuild(m, st, c, end.x1);
+  // (the stages' scratch is by contact slot: the renumbering waits for the next step)
+  if (moved) contact::rebuild(m, st, c, end.x1, false);
   contact::classify<L, Rot>(m, st, c,
                             {.x1 = end.x1,
                              .vr = end.v1,
@@ -260,7 +263,12 @@ void step(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
 
   st.contact_work += work.contacts;
   st.external_work += ext * dt / 6.0 + work.walls;
-  core::parallel_for(n, m.threads, [&](std::size_t i) { end.x1[i] = c.box.wrap(end.x1[i]); });
+  if (c.box.sheared()) {  // (in order: the boosts' energy is the shear's work)
+    for (std::size_t i = 0; i < n; ++i)
+      st.external_work += neighbor::wrap_particle(c.box, end.x1[i], end.v1[i], ps.mass[i]);
+  } else {
+    core::parallel_for(n, m.threads, [&](std::size_t i) { end.x1[i] = c.box.wrap(end.x1[i]); });
+  }
   contact::commit(m, st, c);
 }
 

@@ -31,7 +31,7 @@ double kick_drift(const Model& m, State& st, contact::Workspace& c, VerletScratc
   const double dt = m.dt;
   const bool damped = m.damped;
   contact::StepEnd& end = c.end;
-  const double limit = 0.25 * c.list.skin * c.list.skin;
+  const double limit = c.list.stale2(c.box);
   const std::size_t nb = contact::block_count(n);
   if (s.kicks.size() < nb) s.kicks.resize(nb);
   // (the arrays by their data, in registers through the loop)
@@ -95,7 +95,7 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
 // closing kick, the external forces' power, finiteness, the wrap into the box. Returns the power
 // summed over the particles (both ends of the step).
 template <bool Rot>
-double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratch& s, double t_next) {
+double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratch& s, double t_next, double& boosts) {
   const Particles& ps = st.particles;
   const std::size_t n = ps.size(), nb = contact::block_count(n);
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
@@ -111,7 +111,7 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
   const double *inv_mass = ps.inv_mass.data(), *mass = ps.mass.data();
   const neighbor::Box& box = c.box;
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
-    double power = 0.0;
+    double power = 0.0, boost = 0.0;
     bool finite = true;
     for (std::size_t i = b * contact::kRowsPerBlock, last = std::min(n, (b + 1) * contact::kRowsPerBlock); i < last;
          ++i) {
@@ -133,11 +133,11 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
         finite = finite && std::isfinite(w.x + w.y + w.z);
       }
       if (external) power += dot(ext0.at(i, mass[i]), v0[i]) + dot(fe, v);
-      const Vec3 x = x1[i];
-      finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
-      x1[i] = box.wrap(x);
+      finite = finite && std::isfinite(x1[i].x + x1[i].y + x1[i].z + v.x + v.y + v.z);
+      boost += neighbor::wrap_particle(box, x1[i], v1[i], mass[i]);
     }
     s.kicks[b].power = power;
+    s.kicks[b].boost = boost;
     s.kicks[b].nonfinite = !finite;
   });
   double ext = 0.0;
@@ -153,6 +153,7 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
       contact::fail_nonfinite(m, st, c, i, t1);
     }
     ext += s.kicks[b].power;
+    boosts += s.kicks[b].boost;
   }
   return ext;
 }
@@ -163,6 +164,7 @@ void step(const Model& m, State& st, contact::Workspace& c, VerletScratch& s) {
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
   const double t_next = m.start_time + static_cast<double>(st.step + 1) * dt;  // the State's next time
   contact::prepare(m, st, c);
+  contact::box_for_step(c, t0, t1);
   contact::StepEnd& end = c.end;
   end.x1.resize(n), end.v1.resize(n);
   // a damping force sees the velocity predicted at the step's end, v0 + dt a0 (second order; the
@@ -193,11 +195,12 @@ void step(const Model& m, State& st, contact::Workspace& c, VerletScratch& s) {
 
   double work = 0.0, wall_work = 0.0;
   correct_events<L, Rot>(m, st, c, vr, work, wall_work);
-  const double ext = closing_kick<Rot>(m, st, c, s, t_next);
+  double boosts = 0.0;  // what Lees-Edwards boosts gave the particles wrapped (the shear's work)
+  const double ext = closing_kick<Rot>(m, st, c, s, t_next, boosts);
 
   // nothing can fail any more
   st.contact_work += work;
-  st.external_work += 0.5 * dt * ext + wall_work;
+  st.external_work += 0.5 * dt * ext + wall_work + boosts;
   end.f1.swap(c.pass.own);  // commit takes the forces from end.f1 and gives it the old ones: own's storage next step
   contact::commit(m, st, c);
   c.pass.own.swap(end.f1);

@@ -16,6 +16,7 @@ struct KickBlock {
   double reach = 0.0;      // the largest displacement of a particle over the step, m
   double power = 0.0;      // the external forces' power summed over the step's ends, W
   bool nonfinite = false;  // some particle ends the step with a non-finite x, v or w
+  double boost = 0.0;      // kinetic energy Lees-Edwards boosts gave the particles wrapped, J
 };
 
 struct VerletScratch {

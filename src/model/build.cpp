@@ -448,6 +448,7 @@ void Builder::domain() {
                          "(2 x (largest diameter + skin) = {} m)",
                          k, d.upper[k] - d.lower[k], 2.0 * cutoff));
   }
+  if (d.shear) check_shear(ck, m, *d.shear);
 }
 
 // where the particles are can be judged while the laws have problems (one pass), not while the
@@ -461,8 +462,9 @@ bool Builder::placement() {
   if (!std::all_of(out.problems.begin(), out.problems.end(), in_place)) return false;
   before_geometry = out.problems.size();
   // periodic axes: a position outside the box means its image inside
-  const neighbor::Box box = neighbor::Box::of(m);
-  for (auto& x : ps.x) x = box.wrap(x);
+  const neighbor::Box box = neighbor::Box::of(m).at(m.start_time);
+  for (std::size_t i = 0; i < ps.size(); ++i) neighbor::wrap_particle(box, ps.x[i], ps.v[i], 1.0);
+  if (spec.domain && spec.domain->shear) shear_profile(m, *spec.domain->shear, ps);
   check_placement(ck, m, ps, box);
   // (a scenario with overlaps or particles out of place still has its step judged: one pass)
   geometry = out.problems.size();

@@ -79,7 +79,7 @@ void shape(Checker& ck, const WallSpec& ws, const std::string& where, int dim, W
       wall.normal = unit(ck, where + ".disc.normal", ws.normal, dim, "normal");
       positive(ck, where + ".disc.radius", ws.radius, "the radius (m)");
       wall.radius = ws.radius;
-      if (!(ws.inner_radius >= 0.0 && ws.inner_radius < ws.radius))
+      if (ws.radius > 0.0 && !(ws.inner_radius >= 0.0 && ws.inner_radius < ws.radius))
         ck.bad(where + ".disc.inner_radius",
                fmt::format("inner_radius (the hole's, m) must be at least 0 and below the radius {}, got {}", ws.radius,
                            ws.inner_radius));

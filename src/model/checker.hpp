@@ -37,6 +37,11 @@ Wall check_wall(Checker& ck, const WallSpec& ws, const std::string& where, int d
 /// cross-section).
 void servo_areas(Checker& ck, Model& m);
 
+/// domain.shear into m.domain.shear (the domain and the step set first).
+void check_shear(Checker& ck, Model& m, const ShearSpec& s);
+/// With shear's `profile`: the flow's velocity added to every particle's (positions in the box).
+void shear_profile(const Model& m, const ShearSpec& s, Particles& ps);
+
 /// Where a particle's numbers were given, for check_mass's messages.
 struct MassPaths {
   std::string radius, mass, velocity;

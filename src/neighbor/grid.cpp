@@ -46,6 +46,9 @@ void Grid::build(const Box& box, const std::vector<Vec3>& x, double width) {
     }
     if (total <= max_cells) break;
   }
+  // Lees-Edwards: with one cell along gradient the images through its faces sit anywhere along
+  // flow, so one cell there too
+  if (box.sheared() && n_[box.gradient] == 1) n_[box.flow] = 1, size_[box.flow] = std::max(span[box.flow], 1.0);
   // counting sort into cells (CSR)
   const std::int64_t nc = cells();
   start_.assign(static_cast<std::size_t>(nc + 1), 0);
@@ -61,16 +64,24 @@ void Grid::build(const Box& box, const std::vector<Vec3>& x, double width) {
   for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = static_cast<std::int32_t>(i);
 }
 
-int Grid::stencil(const int c0[3], std::int32_t out[27]) const {
+int Grid::stencil(const int c0[3], std::int32_t out[27], const Vec3& p) const {
   int count = 0;
+  const int g = box_->gradient, f = box_->flow;
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const int d[3] = {dx, dy, dz};
-        int c[3];
+        int c[3], base[3] = {c0[0], c0[1], c0[2]};
+        // Lees-Edwards: the cells beyond a gradient face are those of the image there, whose flow
+        // coordinates are displaced by the offset (up: +offset, so partners near p - offset)
+        if (g >= 0 && n_[g] > 1 && (c0[g] + d[g] < 0 || c0[g] + d[g] >= n_[g])) {
+          Vec3 q = p;
+          q[f] -= (c0[g] + d[g] < 0 ? -1.0 : 1.0) * box_->offset;
+          base[f] = coord(q, f);
+        }
         bool inside = true;
         for (int k = 0; k < 3 && inside; ++k) {
-          c[k] = c0[k] + d[k];
+          c[k] = base[k] + d[k];
           if (k >= box_->dim || n_[k] == 1) {
             inside = d[k] == 0;
             c[k] = 0;

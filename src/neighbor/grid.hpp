@@ -22,9 +22,10 @@ class Grid {
   /// The particles in cell c: order()[start(c) .. start(c + 1)).
   std::int32_t start(std::int64_t c) const { return start_[c]; }
   const std::vector<std::int32_t>& order() const { return order_; }
-  /// The distinct cells around cell coordinates c0 (the 3^d stencil, clipped and wrapped); returns
-  /// how many were written to out.
-  int stencil(const int c0[3], std::int32_t out[27]) const;
+  /// The distinct cells around cell coordinates c0 of position p (the 3^d stencil, clipped and
+  /// wrapped; beyond a sheared box's gradient faces, around p's place in the displaced image);
+  /// returns how many were written to out.
+  int stencil(const int c0[3], std::int32_t out[27], const Vec3& p) const;
 
  private:
   const Box* box_ = nullptr;

@@ -12,13 +12,20 @@ void List::build(const Box& box, const std::vector<Vec3>& x, const std::vector<d
   const std::size_t n = x.size();
   double rmax = 0.0;
   for (double r : radius) rmax = std::max(rmax, r);
-  grid_.build(box, x, 2.0 * rmax + skin_);
+  // binned where they are in the box: under Lees-Edwards shear a position a step beyond a
+  // gradient face is its image's, displaced along flow
+  if (box.sheared()) {
+    wrapped_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) wrapped_[i] = box.wrap(x[i]);
+  }
+  const std::vector<Vec3>& xb = box.sheared() ? wrapped_ : x;
+  grid_.build(box, xb, 2.0 * rmax + skin_);
   const auto& order = grid_.order();
   // each row twice: count, then fill and sort (no scratch beyond the list itself)
   const auto scan = [&](std::size_t i, auto&& take) {
-    const int c0[3] = {grid_.coord(x[i], 0), grid_.coord(x[i], 1), grid_.coord(x[i], 2)};
+    const int c0[3] = {grid_.coord(xb[i], 0), grid_.coord(xb[i], 1), grid_.coord(xb[i], 2)};
     std::int32_t cells[27];
-    const int nc = grid_.stencil(c0, cells);
+    const int nc = grid_.stencil(c0, cells, xb[i]);
     const auto ii = static_cast<std::int32_t>(i);
     for (int c = 0; c < nc; ++c)
       for (std::int32_t q = grid_.start(cells[c]); q < grid_.start(cells[c] + 1); ++q) {
@@ -53,6 +60,7 @@ void List::build(const Box& box, const std::vector<Vec3>& x, const std::vector<d
         static_cast<std::int32_t>(std::upper_bound(row, row + k, static_cast<std::int32_t>(i)) - partner.data());
   });
   x_ref = x;
+  built_at = box.time;
   skin = skin_;
   ++builds;
   valid = true;

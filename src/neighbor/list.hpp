@@ -7,7 +7,8 @@
 // pair in O(1) in the step, and its force gathered by both particles in a fixed order.
 //
 // The list stays valid until some particle has moved more than skin / 2 since the build: then no
-// pair can have come closer than touching unlisted.
+// pair can have come closer than touching unlisted. Under Lees-Edwards shear the images through
+// the gradient faces slide too: (skin - how far they slid) / 2 then.
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,11 @@ class List {
   /// Point every pair contact's two slots at it (the rest -1). Throws std::logic_error if a
   /// contact's pair is not in the list (an engine invariant).
   void attach(const Contacts& contacts);
+  /// The squared displacement since the build beyond which the list is stale, at the box's time.
+  double stale2(const Box& box) const {
+    const double h = 0.5 * (skin - box.slid_since(built_at));
+    return h > 0.0 ? h * h : -1.0;
+  }
 
   std::size_t rows() const { return upper_.size(); }
   std::int32_t row_begin(std::size_t i) const { return start_[i]; }
@@ -38,12 +44,14 @@ class List {
   std::vector<std::int32_t> contact;  // per slot: the pair's contact, or -1
 
   std::vector<Vec3> x_ref;  // positions at the build
+  double built_at = 0.0;    // the box's time at the build (Lees-Edwards images slide after it)
   double skin = 0.0;
   std::int64_t builds = 0;
   bool valid = false;  // false: rebuild before use (new run, resume, particles added or moved in memory)
 
  private:
   std::vector<std::int32_t> start_, upper_, count_;
+  std::vector<Vec3> wrapped_;  // (Lees-Edwards) the positions wrapped into the box, for binning
   Grid grid_;
 };
 

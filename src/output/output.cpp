@@ -116,8 +116,10 @@ Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputR
     contacts_.open(path("contacts.csv"), rec_.contacts);
     if (!resume) {
       trajectory_.append(rotation ? "t,id,x,y,z,vx,vy,vz,wx,wy,wz\n" : "t,id,x,y,z,vx,vy,vz\n");
-      energy_.append(sc.spec.domain ? "t,kinetic,contact_work,external_work,contacts,clusters,sxx,syy,szz,syz,sxz,sxy\n"
-                                    : "t,kinetic,contact_work,external_work,contacts,clusters\n");
+      std::string head = "t,kinetic,contact_work,external_work,contacts,clusters";
+      if (sc.spec.domain) head += ",sxx,syy,szz,syz,sxz,sxy";
+      if (sc.spec.domain && sc.spec.domain->shear) head += ",kxx,kyy,kzz,kyz,kxz,kxy";
+      energy_.append(head + "\n");
       clusters_.append("t,cluster,members\n");
       contacts_.append("i,j,begin,end,max_overlap\n");
     }
@@ -167,6 +169,7 @@ void Outputs::write_frame(const Model& m, const State& st) {
     std::string row = fmt::format("{:.15g},{:.15g},{:.15g},{:.15g},{},{}", st.time, d.kinetic, d.contact_work,
                                   d.external_work, d.contacts, d.clusters);
     if (m.domain.bounded) row += fmt::format(",{:.15g}", fmt::join(d.stress, ","));
+    if (m.domain.shear.on()) row += fmt::format(",{:.15g}", fmt::join(d.kinetic_stress, ","));
     energy_.append(row + "\n");
     std::string groups;
     const auto cl = clusters(m, st);

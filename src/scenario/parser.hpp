@@ -202,6 +202,7 @@ struct Parser {
   void read_integrator(const YAML::Node& root);
   void read_neighbor(const YAML::Node& root);
   void read_domain(const YAML::Node& root);
+  ShearSpec read_shear(const YAML::Node& sh);
   void read_laws(const YAML::Node& root);
   void read_walls(const YAML::Node& root);
   void read_wall_shape(const YAML::Node& n, const std::string& path, const std::string& kind, WallSpec& ws);

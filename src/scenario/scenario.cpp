@@ -127,7 +127,7 @@ void Parser::read_domain(const YAML::Node& root) {
   Spec& s = sc.spec;
   if (const YAML::Node d = root["domain"]) {
     note("domain", d);
-    if (mapping(d, "domain", {"lower", "upper", "periodic", "outside"})) {
+    if (mapping(d, "domain", {"lower", "upper", "periodic", "outside", "shear"})) {
       DomainSpec ds;
       if (d["lower"])
         ds.lower = vector(d["lower"], "domain.lower").value_or(Vec3{});
@@ -149,9 +149,26 @@ void Parser::read_domain(const YAML::Node& root) {
         ds.outside =
             choice<Outside>(d["outside"], "domain.outside", {{"stop", Outside::Stop}, {"remove", Outside::Remove}})
                 .value_or(Outside::Stop);
+      if (const YAML::Node sh = d["shear"]) ds.shear = read_shear(sh);
       s.domain = ds;
     }
   }
+}
+
+// domain.shear: {rate, flow, gradient, profile}
+ShearSpec Parser::read_shear(const YAML::Node& sh) {
+  ShearSpec out;
+  note("domain.shear", sh);
+  if (!mapping(sh, "domain.shear", {"rate", "flow", "gradient", "profile"})) return out;
+  const std::vector<std::pair<std::string, int>> axes = {{"x", 0}, {"y", 1}, {"z", 2}};
+  if (sh["rate"])
+    out.rate = number(sh, "rate", "domain.shear.rate").value_or(0.0);
+  else
+    error(sh, "domain.shear has no 'rate' (the shear rate, 1/s)");
+  if (sh["flow"]) out.flow = choice<int>(sh["flow"], "domain.shear.flow", axes).value_or(0);
+  if (sh["gradient"]) out.gradient = choice<int>(sh["gradient"], "domain.shear.gradient", axes).value_or(1);
+  if (sh["profile"]) out.profile = boolean(sh["profile"], "domain.shear.profile").value_or(true);
+  return out;
 }
 
 // the contact law and the interactions that override it

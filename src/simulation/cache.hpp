@@ -9,6 +9,7 @@
 #include "integrate/rk4.hpp"
 #include "integrate/verlet.hpp"
 #include "simulation/population_scratch.hpp"
+#include "simulation/shear.hpp"
 
 namespace fracdem::detail {
 
@@ -18,6 +19,7 @@ struct Cache {
   integrate::Rk4Scratch rk4;
   eventdriven::Scratch eventdriven;
   population::Scratch population;
+  shear::Scratch shear;
 };
 
 }  // namespace fracdem::detail

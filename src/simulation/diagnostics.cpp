@@ -9,9 +9,9 @@
 #include "contact/state_geometry.hpp"
 #include "fracdem/simulation.hpp"
 #include "neighbor/box.hpp"
+#include "simulation/pair_force.hpp"
 
 namespace fracdem {
-
 std::vector<std::vector<std::int64_t>> clusters(const Model& /*model*/, const State& state) {
   // union-find over particle-particle contacts that touch now
   const Particles& P = state.particles;
@@ -57,20 +57,31 @@ Diagnostics diagnostics(const Model& model, const State& state) {
   const Contacts& ct = state.contacts;
   for (std::size_t k = 0; k < ct.capacity(); ++k) d.contacts += ct.is_live(k) && ct.touching(k);
   if (model.domain.bounded) {
-    const neighbor::Box box = neighbor::Box::of(model);
+    const neighbor::Box box = neighbor::Box::of(model).at(state.time);
     double volume = 1.0;
     for (int a = 0; a < model.dim; ++a) volume *= model.domain.length()[a];
     double s[3][3] = {};
     for (std::size_t k = 0; k < ct.capacity(); ++k) {
       if (!ct.is_live(k) || !ct.touching(k) || ct.j[k] < 0) continue;
       const Vec3 l = box.separation(P.x[ct.i[k]], P.x[ct.j[k]]);
-      const double len = norm(l);
-      Vec3 f = len > 0.0 ? l * (ct.force(k) / len) : Vec3{};
-      if (model.rotation) f += contact::at3(contact::friction_half(model, ct, k, ct.parity) + laws::friction::kFt);
+      const Vec3 f = detail::force_on_j(model, ct, k, l);
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) s[a][b] += 0.5 * (f[a] * l[b] + f[b] * l[a]) / volume;
     }
     d.stress = {s[0][0], s[1][1], s[2][2], s[1][2], s[0][2], s[0][1]};
+    if (box.sheared()) {
+      // the kinetic part: the velocities less the shear flow's at each particle's place
+      const int fl = box.flow, g = box.gradient;
+      const double middle = box.lower[g] + 0.5 * box.len[g], rate = model.domain.shear.rate;
+      double k[3][3] = {};
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        Vec3 c = P.v[i];
+        c[fl] -= rate * (P.x[i][g] - middle);
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) k[a][b] += P.mass[i] * c[a] * c[b] / volume;
+      }
+      d.kinetic_stress = {k[0][0], k[1][1], k[2][2], k[1][2], k[0][2], k[0][1]};
+    }
   }
   d.clusters = static_cast<std::int64_t>(clusters(model, state).size());
   return d;
@@ -79,7 +90,7 @@ Diagnostics diagnostics(const Model& model, const State& state) {
 std::vector<ContactForce> contact_forces(const Model& m, const State& st) {
   const Contacts& ct = st.contacts;
   const Particles& P = st.particles;
-  const neighbor::Box box = neighbor::Box::of(m);
+  const neighbor::Box box = neighbor::Box::of(m).at(st.time);
   std::vector<ContactForce> out;
   for (const auto k : ct.ordered()) {
     if (!ct.touching(k)) continue;

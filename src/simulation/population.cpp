@@ -72,7 +72,7 @@ bool Placement::overlaps(const Vec3& x, double r) const {
   if (grid) {
     const int c0[3] = {grid->coord(x, 0), grid->coord(x, 1), grid->coord(x, 2)};
     std::int32_t cells[27];
-    const int nc = grid->stencil(c0, cells);
+    const int nc = grid->stencil(c0, cells, x);
     for (int q = 0; q < nc; ++q)
       for (std::int32_t s = grid->start(cells[q]); s < grid->start(cells[q] + 1); ++s) {
         const std::int32_t j = grid->order()[s];
@@ -198,7 +198,7 @@ void after_step(const Model& m, State& st, detail::Cache& c) {
     // the grid over the particles there are now, and the ones placed in this round beside it
     double rmax = in.radius_max;
     for (double rr : P.radius) rmax = std::max(rmax, rr);
-    const neighbor::Box box = neighbor::Box::of(m);
+    const neighbor::Box box = neighbor::Box::of(m).at(st.time);
     c.population.grid.build(box, P.x, 2.0 * rmax);
     Placement place{m, st, box, &c.population.grid, {}};
     while (done < in.count && in.due(done) <= st.time + tol) {
@@ -252,8 +252,9 @@ std::int64_t insert_particle(const Model& m, State& st, const NewParticle& p) {
     if (k >= m.dim && (p.position[k] != 0.0 || p.velocity[k] != 0.0))
       bad(fmt::format("a component beyond dimension {} is not zero", m.dim));
   }
-  const neighbor::Box box = neighbor::Box::of(m);
-  const Vec3 x = box.wrap(p.position);
+  const neighbor::Box box = neighbor::Box::of(m).at(st.time);
+  Vec3 v = p.velocity;
+  const Vec3 x = box.wrap(p.position, &v);
   for (int k = 0; k < m.dim && m.domain.bounded; ++k)
     if (!m.domain.periodic[k] && (x[k] < m.domain.lower[k] || x[k] > m.domain.upper[k]))
       bad(fmt::format("the position is outside the domain on axis {}", k));
@@ -265,13 +266,13 @@ std::int64_t insert_particle(const Model& m, State& st, const NewParticle& p) {
       bad(fmt::format("periodic axis {} is too short for a particle of radius {} m", k, p.radius));
   const population::Placement place{m, st, box, nullptr, {}};
   if (place.overlaps(x, p.radius)) bad("the particle would overlap a particle or a wall");
-  const std::int32_t i = population::append(m, st, x, p.velocity, p.radius, mass, p.material);
+  const std::int32_t i = population::append(m, st, x, v, p.radius, mass, p.material);
   return st.particles.id[i];
 }
 
 bool insertion_room(const Model& m, const State& st, std::size_t k, int tries) {
   const Inserter& in = m.inserters.at(k);
-  const neighbor::Box box = neighbor::Box::of(m);
+  const neighbor::Box box = neighbor::Box::of(m).at(st.time);
   double rmax = in.radius_min;
   for (const double r : st.particles.radius) rmax = std::max(rmax, r);
   neighbor::Grid grid;

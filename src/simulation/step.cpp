@@ -5,6 +5,7 @@
 #include "integrate/verlet.hpp"
 #include "simulation/cache.hpp"
 #include "simulation/population.hpp"
+#include "simulation/shear.hpp"
 #include "simulation/walls.hpp"
 
 namespace fracdem {
@@ -12,6 +13,8 @@ namespace fracdem {
 void step(const Model& model, State& state) {
   if (!state.cache) state.cache.renew();
   detail::Cache& c = *state.cache;
+  if (!c.contact.ready) c.shear.ready = false;  // (the State was changed between steps)
+  const double start = model.domain.shear.on() ? shear::power(model, state, c.shear) : 0.0;
   walls::servo_velocities(model, state);
   switch (model.integrator) {
     case IntegratorKind::Verlet:
@@ -26,6 +29,7 @@ void step(const Model& model, State& state) {
   }
   walls::servo_advance(model, state, model.dt);
   population::after_step(model, state, c);
+  if (model.domain.shear.on()) shear::account(model, state, c.shear, start);
 }
 
 }  // namespace fracdem
