@@ -4,7 +4,7 @@
 # friction mu = -(sxy + kxy) / (syy + kyy) over time. Run: fracdem run examples/shear/cell.yaml -o out/shear
 name: shear-cell
 dimension: 3
-time: {end: 0.5, step: 5.0e-6}
+time: {end: 0.5, step: 4.0e-6}
 domain:
   lower: [0.0, 0.0, 0.0]
   upper: [0.021, 0.021, 0.021]
