@@ -146,7 +146,8 @@ endforeach()
 add_library(public_headers_alone OBJECT ${header_units})
 target_include_directories(public_headers_alone PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(public_headers_alone PRIVATE fracdem_warnings)
-# Beside LAMMPS on a frictional problem (tests/cli/test_lammps.py), where LAMMPS is installed
+# Beside LAMMPS on a frictional problem (tests/cli/test_lammps.py) and a confined compression
+# (tests/cli/test_lammps_compression.py), where LAMMPS is installed
 # (Debian's lammps package; CI installs it).
 find_program(FRACDEM_LMP lmp)
 if(FRACDEM_LMP)
@@ -154,8 +155,19 @@ if(FRACDEM_LMP)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_lammps.py --fracdem $<TARGET_FILE:fracdem_cli>
                    --lmp ${FRACDEM_LMP})
   set_tests_properties(crosscheck.lammps_friction PROPERTIES TIMEOUT 600)
+  # a confined compression's stress-strain curve beside LAMMPS's, within the seeds' spread
+  add_test(NAME crosscheck.lammps_compression
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_lammps_compression.py
+                   --fracdem $<TARGET_FILE:fracdem_cli> --lmp ${FRACDEM_LMP})
+  set_tests_properties(crosscheck.lammps_compression PROPERTIES TIMEOUT 900)
 endif()
 
+# a flat-bottomed silo's discharge through three outlets against Beverloo's correlation (the
+# published C and k), within 10% (examples/walls/beverloo.py: three runs of a few minutes at once)
+add_test(NAME example.beverloo
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/walls/beverloo.py $<TARGET_FILE:fracdem_cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/beverloo --check 0.10)
+set_tests_properties(example.beverloo PROPERTIES TIMEOUT 2400 PROCESSORS 2)
 add_test(NAME example.api COMMAND api-example)
 add_test(NAME architecture.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/test_layers.py
                                           ${PROJECT_SOURCE_DIR})

@@ -3,9 +3,11 @@
 silo.yaml for outlets of 8, 10 and 12 mm (4, 5 and 6 particle diameters), measures each mass flow
 rate over the steady part of the discharge and the settled bed's bulk density, fits C and k
 (W^(2/5) is linear in D), writes beverloo.csv and prints the comparison with the published values
-(C = 0.58, k = 1.5: Beverloo, Leniger and van de Velde 1961; Nedderman 1992).
+(C = 0.58, k = 1.5: Beverloo, Leniger and van de Velde 1961; Nedderman 1992). With --check TOL
+(the test in `make test`) beverloo.csv goes to OUT, and it fails unless every rate is within TOL of
+the published correlation's.
 
-    /usr/bin/python3 beverloo.py [FRACDEM] [OUT]
+    /usr/bin/python3 beverloo.py [FRACDEM] [OUT] [--check TOL]
 """
 import csv
 import math
@@ -54,13 +56,19 @@ def measure(folder):
 
 
 def main():
-    fracdem = sys.argv[1] if len(sys.argv) > 1 else "fracdem"
-    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(HERE, "..", "..", "out", "walls")
+    argv = sys.argv[1:]
+    check = None
+    if "--check" in argv:
+        at = argv.index("--check")
+        check = float(argv[at + 1])
+        del argv[at:at + 2]
+    fracdem = argv[0] if len(argv) > 0 else "fracdem"
+    out = argv[1] if len(argv) > 1 else os.path.join(HERE, "..", "..", "out", "walls")
     os.makedirs(out, exist_ok=True)
     procs = []
     for d in D_MM:
         folder = os.path.join(out, f"silo_{d:g}")
-        if not os.path.exists(os.path.join(folder, "summary.json")):
+        if check is not None or not os.path.exists(os.path.join(folder, "summary.json")):  # (a test runs anew)
             procs.append(subprocess.Popen([fracdem, "run", scenario(d, out), "-o", folder, "--quiet", "--threads", "1"]))
     for p in procs:
         if p.wait() != 0:
@@ -75,14 +83,19 @@ def main():
     slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
     k = -(my - slope * mx) / slope / (2 * R_P)
     c = slope ** 2.5 / (bulk * math.sqrt(G))
-    with open(os.path.join(HERE, "beverloo.csv"), "w") as f:
+    worst = 0.0
+    with open(os.path.join(out if check is not None else HERE, "beverloo.csv"), "w") as f:
         f.write("outlet_m,rate_kg_s,bulk_density,beverloo_rate_kg_s,samples\n")
         for d, w, b, n in results:
             bev = 0.58 * bulk * math.sqrt(G) * (d - 1.5 * 2 * R_P) ** 2.5
+            worst = max(worst, abs(w / bev - 1.0))
             f.write(f"{d:.4g},{w:.6g},{b:.6g},{bev:.6g},{n}\n")
-            print(f"D = {d * 1e3:.0f} mm: W = {w * 1e3:.3f} g/s, Beverloo (C 0.58, k 1.5) {bev * 1e3:.3f} g/s, "
-                  f"bulk density {b:.0f} kg/m^3")
+            print(f"D = {d * 1e3:.0f} mm: W = {w * 1e3:.3f} g/s, Beverloo (C 0.58, k 1.5) {bev * 1e3:.3f} g/s "
+                  f"({w / bev - 1.0:+.1%}), bulk density {b:.0f} kg/m^3")
     print(f"fit: C = {c:.3f} (published 0.58), k = {k:.2f} (published 1.5), bulk density {bulk:.0f} kg/m^3")
+    if check is not None and not worst <= check:
+        print(f"FAIL: a rate is {worst:.1%} from Beverloo's, beyond {check:.0%}")
+        sys.exit(1)
 
 
 if __name__ == "__main__":

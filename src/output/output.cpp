@@ -15,21 +15,23 @@ namespace fracdem::io {
 namespace {
 std::string frame_name(std::int64_t k) { return fmt::format("vtk/frame_{:06d}.vtp", k); }
 std::string chain_name(std::int64_t k) { return fmt::format("vtk/chains_{:06d}.vtp", k); }
-// the walls' surfaces: one file for the run where none moves, else one per frame
-std::string walls_name(const Model* m, std::int64_t k) {
-  return m && !walls_move(*m) ? "vtk/walls.vtp" : fmt::format("vtk/walls_{:06d}.vtp", k);
-}
+// the walls' surfaces: the still ones' in one file for the run, each moving wall's (by its index
+// in the scenario) in one per frame
+constexpr const char* kStillWalls = "vtk/walls.vtp";
+std::string wall_name(std::int32_t wall, std::int64_t k) { return fmt::format("vtk/wall{}_{:06d}.vtp", wall, k); }
 
-// vtk/frame_NNNNNN.vtp or vtk/chains_NNNNNN.vtp (what this class writes there)
-bool is_frame_file(const std::string& name) {
-  const auto numbered = [&](const std::string& prefix) {
-    if (name.size() != prefix.size() + 10 || name.compare(0, prefix.size(), prefix) != 0 ||
-        name.compare(name.size() - 4, 4, ".vtp") != 0)
-      return false;
-    return std::all_of(name.begin() + static_cast<std::ptrdiff_t>(prefix.size()), name.end() - 4,
-                       [](char c) { return c >= '0' && c <= '9'; });
-  };
-  return numbered("frame_") || numbered("chains_") || numbered("walls_") || name == "walls.vtp";
+bool digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+// the frame number of a file this class writes in vtk/ (frame_, chains_, wallW_NNNNNN.vtp; walls_
+// NNNNNN.vtp of earlier versions), -1 for walls.vtp, -2 for any other
+std::int64_t frame_of(const std::string& name) {
+  if (name == "walls.vtp") return -1;
+  if (name.size() < 11 || name.compare(name.size() - 4, 4, ".vtp") != 0 || name[name.size() - 11] != '_') return -2;
+  const std::string number = name.substr(name.size() - 10, 6), prefix = name.substr(0, name.size() - 11);
+  const bool wall = prefix.rfind("wall", 0) == 0 && prefix.size() > 4 && digits(prefix.substr(4));
+  if (!digits(number) || !(prefix == "frame" || prefix == "chains" || prefix == "walls" || wall)) return -2;
+  return std::stoll(number);
 }
 
 // A fresh run into a directory an earlier run wrote: that run's frames (a shorter run would leave
@@ -38,7 +40,7 @@ void clear_earlier(const Scenario& sc, const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   for (fs::directory_iterator it(dir / "vtk", ec), end; !ec && it != end; it.increment(ec))
-    if (is_frame_file(it->path().filename().string())) fs::remove(it->path(), ec);
+    if (frame_of(it->path().filename().string()) > -2) fs::remove(it->path(), ec);
   std::vector<const char*> stale;
   if (!sc.output.csv)
     stale.insert(stale.end(), {"trajectory.csv", "energy.csv", "clusters.csv", "contacts.csv", "walls.csv"});
@@ -134,11 +136,10 @@ Outputs::Outputs(const Scenario& sc, const std::string& directory, const OutputR
   }
   if (resume && (sc.output.vtk || sc.output.forces)) {
     // frames written after the checkpoint belong to the abandoned future: drop them
-    for (std::int64_t k = rec_.frames;; ++k) {
-      const bool a = fs::remove(fs::path(dir_) / frame_name(k), ec), b = fs::remove(fs::path(dir_) / chain_name(k), ec);
-      const bool c = fs::remove(fs::path(dir_) / walls_name(nullptr, k), ec);
-      if (!a && !b && !c) break;
-    }
+    std::vector<fs::path> later;
+    for (fs::directory_iterator it(fs::path(dir_) / "vtk", ec), end; !ec && it != end; it.increment(ec))
+      if (frame_of(it->path().filename().string()) >= rec_.frames) later.push_back(it->path());
+    for (const auto& p : later) fs::remove(p, ec);
     write_collection(true);
   }
 }
@@ -188,12 +189,14 @@ void Outputs::write_frame(const Model& m, const State& st) {
     if (sc_.output.vtk) replace_file((fs::path(dir_) / frame_name(rec_.frames)).string(), vtp_frame(m, st));
     if (sc_.output.forces) replace_file((fs::path(dir_) / chain_name(rec_.frames)).string(), chains_vtp(m, st));
     if (sc_.output.vtk && walls_drawn(m)) {
-      walls_file_ = walls_name(&m, rec_.frames);
-      // (a still wall's file is written once; a resumed run finds it there)
+      still_walls_ = still_walls(m);
+      moving_walls_ = moving_walls(m);
+      // (the still walls' file is written once; a resumed run finds it there)
       std::error_code ec;
-      if (walls_move(m) || !fs::exists(fs::path(dir_) / walls_file_, ec))
-        replace_file((fs::path(dir_) / walls_file_).string(), walls_vtp(m, st));
-      walls_moving_ = walls_move(m);
+      if (still_walls_ && !fs::exists(fs::path(dir_) / kStillWalls, ec))
+        replace_file((fs::path(dir_) / kStillWalls).string(), walls_vtp(m, st, -1));
+      for (const std::int32_t w : moving_walls_)
+        replace_file((fs::path(dir_) / wall_name(w, rec_.frames)).string(), walls_vtp(m, st, w));
     }
     rec_.frame_times.push_back(st.time);
   }
@@ -206,16 +209,19 @@ void Outputs::write_collection(bool force) {
   if (!(sc_.output.vtk || sc_.output.forces) || (!force && collection_frames_ == rec_.frame_times.size())) return;
   const auto now = std::chrono::steady_clock::now();
   if (!force && collection_frames_ > 0 && now - collection_written_ < std::chrono::seconds(1)) return;
-  std::vector<std::pair<double, std::string>> frames, chains, walls;
+  // part 0 the particles, then the still walls (where there are some), then each moving wall
+  std::vector<std::vector<std::pair<double, std::string>>> parts(1 + (still_walls_ ? 1 : 0) + moving_walls_.size());
+  std::vector<std::pair<double, std::string>> chains;
   for (std::size_t k = 0; k < rec_.frame_times.size(); ++k) {
-    frames.emplace_back(rec_.frame_times[k], frame_name(static_cast<std::int64_t>(k)));
-    chains.emplace_back(rec_.frame_times[k], chain_name(static_cast<std::int64_t>(k)));
-    if (!walls_file_.empty())
-      walls.emplace_back(rec_.frame_times[k],
-                         walls_moving_ ? walls_name(nullptr, static_cast<std::int64_t>(k)) : walls_file_);
+    const double t = rec_.frame_times[k];
+    const auto frame = static_cast<std::int64_t>(k);
+    parts[0].emplace_back(t, frame_name(frame));
+    chains.emplace_back(t, chain_name(frame));
+    if (still_walls_) parts[1].emplace_back(t, kStillWalls);
+    for (std::size_t w = 0; w < moving_walls_.size(); ++w)
+      parts[1 + (still_walls_ ? 1 : 0) + w].emplace_back(t, wall_name(moving_walls_[w], frame));
   }
-  if (sc_.output.vtk)
-    replace_file((std::filesystem::path(dir_) / "frames.pvd").string(), pvd_collection(frames, walls));
+  if (sc_.output.vtk) replace_file((std::filesystem::path(dir_) / "frames.pvd").string(), pvd_collection(parts));
   if (sc_.output.forces) replace_file((std::filesystem::path(dir_) / "chains.pvd").string(), pvd_collection(chains));
   collection_written_ = now;
   collection_frames_ = rec_.frame_times.size();

@@ -58,10 +58,10 @@ class Outputs {
   std::string dir_;
   OutputRecord rec_;
   AppendFile trajectory_, energy_, clusters_, contacts_, forces_, walls_;
-  bool has_walls_ = false;     // walls.csv (the scenario has walls)
-  std::string walls_file_;     // the walls' surfaces' file of the last frame ("": none drawn)
-  bool walls_moving_ = false;  // a file per frame
-  std::int64_t next_ = 0;      // the next frame's n on the grid start + n every
+  bool has_walls_ = false;                  // walls.csv (the scenario has walls)
+  bool still_walls_ = false;                // vtk/walls.vtp: the still walls' surfaces (once drawn)
+  std::vector<std::int32_t> moving_walls_;  // the walls drawn per frame (once drawn)
+  std::int64_t next_ = 0;                   // the next frame's n on the grid start + n every
   std::chrono::steady_clock::time_point collection_written_{};
   std::size_t collection_frames_ = 0;
 };

@@ -93,17 +93,22 @@ std::string vtp_frame(const Model& /*m*/, const State& st) {
   return xml;
 }
 
-std::string pvd_collection(const std::vector<std::pair<double, std::string>>& frames,
-                           const std::vector<std::pair<double, std::string>>& second) {
+std::string pvd_collection(const std::vector<std::vector<std::pair<double, std::string>>>& parts) {
   std::string xml =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  "
       "<Collection>\n";
-  for (const auto& [t, file] : frames)
-    xml += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t, file);
-  for (const auto& [t, file] : second)
-    xml += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"1\" file=\"{}\"/>\n", t, file);
+  for (std::size_t p = 0; p < parts.size(); ++p)
+    for (const auto& [t, file] : parts[p])
+      xml += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"{}\" file=\"{}\"/>\n", t, p, file);
   xml += "  </Collection>\n</VTKFile>\n";
   return xml;
+}
+
+std::string pvd_collection(const std::vector<std::pair<double, std::string>>& frames,
+                           const std::vector<std::pair<double, std::string>>& second) {
+  std::vector<std::vector<std::pair<double, std::string>>> parts(1, frames);
+  if (!second.empty()) parts.push_back(second);
+  return pvd_collection(parts);
 }
 
 }  // namespace fracdem::io

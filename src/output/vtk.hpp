@@ -26,8 +26,9 @@ void append_block(std::string& out, const std::vector<T>& data) {
 std::string polydata_head(double time);
 inline constexpr const char* kPolydataTail = "\n  </AppendedData>\n</VTKFile>\n";
 
-/// The collection of frames (time, relative file name), and of a second part beside them (the
-/// walls' surfaces at the frames' times).
+/// The collection of parts, each a list of (time, relative file name): part 0 the particles'
+/// frames, the others beside them (the walls' surfaces at the frames' times).
+std::string pvd_collection(const std::vector<std::vector<std::pair<double, std::string>>>& parts);
 std::string pvd_collection(const std::vector<std::pair<double, std::string>>& frames,
                            const std::vector<std::pair<double, std::string>>& second = {});
 

@@ -192,15 +192,23 @@ std::string walls_rows(const Model& m, const State& st) {
 
 bool walls_drawn(const Model& m) { return m.dim >= 2 && !m.walls.empty(); }
 
-bool walls_move(const Model& m) {
-  return std::any_of(m.walls.begin(), m.walls.end(), [](const Wall& w) { return w.moves(); });
+std::vector<std::int32_t> moving_walls(const Model& m) {
+  std::vector<std::int32_t> out;
+  for (const Wall& w : m.walls)
+    if (w.moves() && (out.empty() || out.back() != w.group)) out.push_back(w.group);
+  return out;
 }
 
-std::string walls_vtp(const Model& m, const State& st) {
+bool still_walls(const Model& m) {
+  return std::any_of(m.walls.begin(), m.walls.end(), [](const Wall& w) { return !w.moves(); });
+}
+
+std::string walls_vtp(const Model& m, const State& st, std::int32_t group) {
   Drawing d;
   const Box b = scene(m, st);
   std::vector<double> points, velocity;
   for (std::size_t w = 0; w < m.walls.size(); ++w) {
+    if (group >= 0 ? m.walls[w].group != group : m.walls[w].moves()) continue;
     const auto first = d.points.size();
     // an infinite wall is cut to the box where the wall stands now (in its own frame)
     const walls::Pose p = walls::pose(m.walls[w], st.walls[w], st.time, st.time);

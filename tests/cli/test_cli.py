@@ -400,23 +400,33 @@ def case_walls():
     drum_fy = [float(r[9]) for r in rows[1:] if r[1] == "drum"]
     if not drum_fy[-1] < 0:
         fail(f"the particles do not rest on the drum: {drum_fy}")
+    # part 1 the still walls' one file, then a file per frame for each moving wall (the drum, the lid)
     sets = [d for d in ET.parse(os.path.join(full, "frames.pvd")).getroot().find("Collection").findall("DataSet")
-            if d.get("part") == "1"]
-    if len(sets) != len(frames):
-        fail(f"{len(sets)} wall surfaces in frames.pvd for {len(frames)} frames")
+            if d.get("part") != "0"]
+    by_part = {p: [d.get("file") for d in sets if d.get("part") == p] for p in ("1", "2", "3")}
+    if (len(sets) != 3 * len(frames) or set(by_part["1"]) != {"vtk/walls.vtp"}
+            or by_part["2"] != [f"vtk/wall0_{k:06d}.vtp" for k in range(len(frames))]
+            or by_part["3"] != [f"vtk/wall5_{k:06d}.vtp" for k in range(len(frames))]):
+        fail(f"wall surfaces in frames.pvd: {by_part}")
     first_angle = []
-    for k, ds in enumerate(sets):
-        reader = vtk.vtkXMLPolyDataReader()
-        reader.SetFileName(os.path.join(full, ds.get("file")))
-        reader.Update()
-        poly = reader.GetOutput()
-        pts = vtk_to_numpy(poly.GetPoints().GetData())
-        wall = vtk_to_numpy(poly.GetCellData().GetArray("wall"))
-        vel = vtk_to_numpy(poly.GetPointData().GetArray("velocity"))
-        conn = vtk_to_numpy(poly.GetPolys().GetConnectivityArray())
-        offsets = vtk_to_numpy(poly.GetPolys().GetOffsetsArray())
-        if poly.GetNumberOfPolys() != len(wall) or set(wall) != set(range(6)):
-            fail(f"frame {k}: {poly.GetNumberOfPolys()} triangles, walls {sorted(set(wall))}")
+    for k in range(len(frames)):
+        pts, wall, vel, conn, offsets = [], [], [], [], [0]
+        for p in ("1", "2", "3"):  # this frame's surfaces, merged
+            reader = vtk.vtkXMLPolyDataReader()
+            reader.SetFileName(os.path.join(full, by_part[p][k]))
+            reader.Update()
+            poly = reader.GetOutput()
+            base = len(pts)
+            pts += list(vtk_to_numpy(poly.GetPoints().GetData()))
+            wall += list(vtk_to_numpy(poly.GetCellData().GetArray("wall")))
+            vel += list(vtk_to_numpy(poly.GetPointData().GetArray("velocity")))
+            o = vtk_to_numpy(poly.GetPolys().GetOffsetsArray())
+            conn += [base + q for q in vtk_to_numpy(poly.GetPolys().GetConnectivityArray())]
+            offsets += [offsets[-1] + q for q in o[1:]]
+            if poly.GetNumberOfPolys() != len(o) - 1:
+                fail(f"frame {k}: {poly.GetNumberOfPolys()} triangles in {by_part[p][k]}")
+        if len(wall) != len(offsets) - 1 or set(wall) != set(range(6)):
+            fail(f"frame {k}: {len(wall)} triangles, walls {sorted(set(wall))}")
         seen = set()
         for c in range(len(wall)):
             w = wall[c]
@@ -446,7 +456,8 @@ def case_walls():
     if abs(summary["energy_balance_error_relative"]) > 1e-4:
         fail(f"energy balance {summary['energy_balance_error_relative']}")
     n = resumed_identical(src, full, part, 0.013, tmp)
-    print(f"{len(frames)} frames of 6 walls in walls.csv and VTK, on their shapes; energy balance "
+    print(f"{len(frames)} frames of 6 walls in walls.csv and VTK (one file for the still ones, one a frame for each "
+          f"moving one), on their shapes; energy balance "
           f"{summary['energy_balance_error_relative']:.1e}; resumed through the servo: {n} files identical")
 
 

@@ -109,7 +109,9 @@ TEST(LeesEdwards, ShearedGasBalancesItsEnergyResumesBitForBitOnAnyThreadCount) {
       State whole = c.state;
       for (int n = 0; n < 1500; ++n) step(c.model, whole);
       const Diagnostics d = diagnostics(c.model, whole);
-      if (sheared) EXPECT_GT(d.external_work, 1e-3 * d.kinetic);  // the shear did work
+      if (sheared) {
+        EXPECT_GT(d.external_work, 1e-3 * d.kinetic);  // the shear did work
+      }
       EXPECT_LT(std::abs(d.energy_error), 2e-4 * d.energy_scale) << "error " << d.energy_error;
       const std::string reference = io::encode_checkpoint(c.model, {whole, {}, 0.0});
       // resumed half way, on two threads
