@@ -14,7 +14,7 @@ namespace fracdem {
 std::string inconsistency(const Model& m, const State& st) {
   const Particles& P = st.particles;
   const Contacts& ct = st.contacts;
-  const neighbor::Box box = neighbor::Box::of(m);
+  const neighbor::Box box = neighbor::Box::of(m).at(st.time);  // (Lees-Edwards: the images where they are now)
   std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
   pairs.reserve(ct.size());
   for (std::size_t k = 0; k < ct.capacity(); ++k) {

@@ -79,6 +79,28 @@ TEST(LeesEdwards, ACollisionThroughTheGradientFaceIsTheSameAsInside) {
   }
 }
 
+// a checkpoint taken while a contact joins a particle to an image (the offset some millimetres)
+// reads back as consistent, and the run resumed from it is the uninterrupted one
+TEST(LeesEdwards, ACheckpointWithAContactThroughAFaceResumesBitForBit) {
+  const double rate = 40.0, speed = rate * kL;
+  Spec s = box_spec(IntegratorKind::Verlet, rate, true);
+  s.particles.push_back({1e-3, 4e-6, "g", {0.010, 0.0175, 0.010}, {0.05, 0.2, 0.01}, {0, 0, 30.0}, std::nullopt});
+  s.particles.push_back({1e-3, 4e-6, "g", {0.0112, 0.0017, 0.0104}, {-0.1 - speed, -0.15, 0.0}, {}, std::nullopt});
+  Compiled c = compile(s);
+  ASSERT_TRUE(c.ok()) << c.problems[0].what;
+  State st = c.state;
+  int n = 0;
+  while (st.contacts.size() == 0 && n < 10000) step(c.model, st), ++n;
+  for (int q = 0; q < 20; ++q) step(c.model, st);
+  ASSERT_EQ(st.contacts.size(), 1u);
+  const neighbor::Box box = neighbor::Box::of(c.model).at(st.time);
+  ASSERT_NE(box.image_of(st.particles.x[0], st.particles.x[1]), 0);  // through the face
+  ASSERT_GT(box.offset, 2e-3);
+  io::Checkpoint back = io::decode_checkpoint(io::encode_checkpoint(c.model, {st, {}, 0.0}), "ck.fdc", c.model);
+  for (int q = 0; q < 2000; ++q) step(c.model, st), step(c.model, back.state);
+  EXPECT_TRUE(io::encode_checkpoint(c.model, {back.state, {}, 0.0}) == io::encode_checkpoint(c.model, {st, {}, 0.0}));
+}
+
 // a frictional gas of 512 spheres in the sheared box (or the same box without shear)
 Spec gas(IntegratorKind integ, bool sheared) {
   Spec s = box_spec(integ, 30.0, true);
