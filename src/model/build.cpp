@@ -257,7 +257,10 @@ void Builder::removes() {
     if (!(n > 0.0)) ck.bad(where + ".normal", "the normal must be a non-zero vector (particles behind it leave)");
     m.removers.push_back({rs.point, n > 0.0 ? rs.normal * (1.0 / n) : Vec3{}});
   }
-  if (m.material_names.empty()) m.material_names.push_back("default"), density.push_back(0.0);
+  if (m.material_names.empty()) {  // (every material table the same length)
+    m.material_names.push_back("default"), density.push_back(0.0);
+    m.material_props.push_back({"default"});
+  }
   m.material_density = density;
   nm = m.material_names.size();
 }
