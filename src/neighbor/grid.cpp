@@ -48,7 +48,7 @@ void Grid::build(const Box& box, const std::vector<Vec3>& x, double width) {
   }
   // Lees-Edwards: with one cell along gradient the images through its faces sit anywhere along
   // flow, so one cell there too
-  if (box.sheared() && n_[box.gradient] == 1) n_[box.flow] = 1, size_[box.flow] = std::max(span[box.flow], 1.0);
+  if (box.sheared() && n_[box.gradient] == 1) n_[box.flow] = 1, size_[box.flow] = span[box.flow];
   // counting sort into cells (CSR)
   const std::int64_t nc = cells();
   start_.assign(static_cast<std::size_t>(nc + 1), 0);
