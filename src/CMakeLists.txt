@@ -11,6 +11,7 @@ add_library(fracdem STATIC
   fractional/calibrate.cpp
   laws/law.cpp
   core/nearest.cpp
+  core/exact_sum.cpp
   model/interaction.cpp
   walls/wall.cpp
   walls/mesh.cpp
