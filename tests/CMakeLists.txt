@@ -36,6 +36,7 @@ fracdem_test(test_simulation
   simulation/test_events.cpp
   simulation/test_external.cpp
   simulation/test_threads.cpp
+  simulation/test_layout.cpp
   simulation/test_population.cpp
   simulation/test_step.cpp
   simulation/test_friction.cpp
@@ -46,7 +47,7 @@ fracdem_test(test_simulation
   simulation/test_hertz_mindlin.cpp
   simulation/test_mesh_walls.cpp
 )
-fracdem_discover(test_simulation THREADED "Threads.*" PROCESSORS 4)
+fracdem_discover(test_simulation THREADED "Threads.*:Layout.*" PROCESSORS 4)
 
 fracdem_test(test_eventdriven
   eventdriven/test_collision.cpp

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include "contact/memory.hpp"
 #include "contact/table.hpp"
@@ -110,27 +112,52 @@ bool servo_walls(const Model& m) {
   return std::ranges::any_of(m.walls, [](const Wall& w) { return w.servo; });
 }
 
+// The particles in the order of their ids: by_id[q] is the index of the q-th, rank[i] the place of
+// index i among them.
+struct IdOrder {
+  std::vector<std::int32_t> by_id, rank;
+  explicit IdOrder(const Particles& P) : by_id(P.size()), rank(P.size()) {
+    std::iota(by_id.begin(), by_id.end(), 0);
+    std::sort(by_id.begin(), by_id.end(), [&](std::int32_t a, std::int32_t b) { return P.id[a] < P.id[b]; });
+    for (std::size_t q = 0; q < by_id.size(); ++q) rank[by_id[q]] = static_cast<std::int32_t>(q);
+  }
+  template <class T>
+  std::vector<T> of(const std::vector<T>& a) const {
+    std::vector<T> out(by_id.size());
+    for (std::size_t q = 0; q < by_id.size(); ++q) out[q] = a[by_id[q]];
+    return out;
+  }
+};
+
+// (particles by id, contacts by their pairs' ids: the same bytes wherever the particles are in
+// memory)
 template <class W>
 void encode_body(const Model& m, const State& st, const OutputRecord& o, double next_checkpoint, W& w) {
   const Particles& P = st.particles;
   const Contacts& ct = st.contacts;
+  const IdOrder ids(P);
   w.put(model_fingerprint(m));
   w.put(st.step), w.put(st.time), w.put(st.next_id);
-  w.vec(P.x), w.vec(P.v), w.vec(P.f), w.vec(P.radius), w.vec(P.mass), w.vec(P.inv_mass), w.vec(P.material), w.vec(P.id);
-  if (m.rotation) w.vec(P.w), w.vec(P.torque), w.vec(P.inv_inertia);
-  if (m.integrator == IntegratorKind::EventDriven) w.vec(P.collided);
+  w.vec(ids.of(P.x)), w.vec(ids.of(P.v)), w.vec(ids.of(P.f)), w.vec(ids.of(P.radius)), w.vec(ids.of(P.mass));
+  w.vec(ids.of(P.inv_mass)), w.vec(ids.of(P.material)), w.vec(ids.of(P.id));
+  if (m.rotation) w.vec(ids.of(P.w)), w.vec(ids.of(P.torque)), w.vec(ids.of(P.inv_inertia));
+  if (m.integrator == IntegratorKind::EventDriven) w.vec(ids.of(P.collided));
   w.put(st.contact_work), w.put(st.external_work), w.put(st.initial_kinetic), w.put(st.removed_kinetic),
       w.put(st.inserted_kinetic);
   w.put(st.contacts_begun), w.put(st.contacts_ended), w.put(st.particles_removed);
   w.vec(st.inserted);
   if (servo_walls(m)) w.vec(st.walls);
-  // contacts by particle pair: a canonical order, whatever their slots
-  const auto order = ct.ordered();
+  // contacts by particle pair (each oriented by id: rank i < rank j), whatever their slots
+  std::vector<std::int32_t> order = ct.ordered();
+  const auto pair_of = [&](std::int32_t k) {
+    return std::pair(ids.rank[ct.i[k]], ct.j[k] < 0 ? ct.j[k] : ids.rank[ct.j[k]]);
+  };
+  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return pair_of(a) < pair_of(b); });
   fractional::History unpacked;
   w.template put<std::uint64_t>(order.size());
   for (const auto k : order) {
-    w.put(ct.i[k]), w.put(ct.j[k]), w.put(ct.rec[k].status), w.put(ct.rec[k].law), w.put(ct.rec[k].coef[0]),
-        w.put(ct.rec[k].coef[1]);
+    w.put(pair_of(k).first), w.put(pair_of(k).second), w.put(ct.rec[k].status), w.put(ct.rec[k].law),
+        w.put(ct.rec[k].coef[0]), w.put(ct.rec[k].coef[1]);
     // the lagged maxima as they mean (the largest committed overlap), whether or not a step folded
     // the last one in already
     w.put(ct.overlap(k)), w.put(ct.force(k)), w.put(ct.t_begin[k]), w.put(ct.t_end[k]), w.put(ct.largest_overlap(k));
@@ -222,8 +249,8 @@ Envelope check_envelope(const std::string& bytes, const std::string& path) {
   Envelope e;
   std::memcpy(&e.version, bytes.data() + 8, 4);
   // 2: the same without forces.csv's length, 3 without walls.csv's
-  if (e.version != kCheckpointVersion && e.version != 2 && e.version != 3)
-    throw bad(fmt::format("checkpoint format version {}, this fracdem reads versions 2, 3 and {}", e.version,
+  if (e.version > kCheckpointVersion || e.version < 2)
+    throw bad(fmt::format("checkpoint format version {}, this fracdem reads versions 2 to {}", e.version,
                           kCheckpointVersion));
   std::memcpy(&e.size, bytes.data() + 16, 8);
   if (bytes.size() != 24 + e.size + 8)
@@ -339,8 +366,10 @@ void read_history(Reader& r, const Model& m, Contacts& ct, std::int32_t k, std::
   }
 }
 
-// contacts, into fresh slots in the order written
-void read_contacts(Reader& r, const Model& m, State& st) {
+// contacts, into fresh slots in the order written. Format 5 orients each pair by id; earlier ones
+// by the particles' places in memory, which a pair without a direction in its state (no friction's
+// springs, no vector overlap) takes in either order.
+void read_contacts(Reader& r, std::uint32_t version, const Model& m, State& st) {
   const std::size_t n = st.particles.size();
   Contacts& ct = st.contacts;
   contact::Table(ct).lay_out(m);
@@ -348,15 +377,24 @@ void read_contacts(Reader& r, const Model& m, State& st) {
   if (nc > (r.end - r.pos) / 16) r.fail("contact count");
   contact::Table(ct).reserve(nc);
   for (std::uint64_t q = 0; q < nc; ++q) {
-    const auto i = r.get<std::int32_t>(), j = r.get<std::int32_t>();
+    auto i = r.get<std::int32_t>(), j = r.get<std::int32_t>();
     const auto status = r.get<ContactStatus>();
     const auto law = r.get<std::int16_t>();
     const bool ok =
         i >= 0 && static_cast<std::size_t>(i) < n &&
-        (j >= 0 ? static_cast<std::size_t>(j) < n && j > i : static_cast<std::size_t>(-1 - j) < m.walls.size()) &&
+        (j >= 0 ? static_cast<std::size_t>(j) < n && j != i : static_cast<std::size_t>(-1 - j) < m.walls.size()) &&
         law >= 0 && static_cast<std::size_t>(law) < m.interactions.size() &&
         static_cast<int>(status) <= static_cast<int>(ContactStatus::Tension);
     if (!ok) r.fail(fmt::format("contact {} refers to particles, walls or laws that do not exist", q));
+    if (j >= 0 && st.particles.id[j] < st.particles.id[i]) {
+      if (version >= 5 || m.rotation || m.vector_offset >= 0)
+        r.fail(fmt::format("the contact of particles {} and {} is not oriented by id{}", st.particles.id[i],
+                           st.particles.id[j],
+                           version >= 5 ? ""
+                                        : " (an earlier fracdem wrote its friction or vector overlap in another "
+                                          "direction: resume it with that version)"));
+      std::swap(i, j);
+    }
     const std::int32_t k = contact::Table(ct).allocate(i, j, law);
     ct.rec[k].status = status;
     ct.rec[k].coef[0] = r.get<double>(), ct.rec[k].coef[1] = r.get<double>();
@@ -405,7 +443,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
   st.next_id = r.get<std::int64_t>();
   read_particles(r, m, st);
   read_counters(r, m, st);
-  read_contacts(r, m, st);
+  read_contacts(r, e.version, m, st);
   read_events(r, st);
   read_output_record(r, e.version, ck.output);
   ck.next_checkpoint = r.get<double>();

@@ -11,7 +11,7 @@
 
 namespace fracdem::io {
 
-constexpr std::uint32_t kCheckpointVersion = 4;
+constexpr std::uint32_t kCheckpointVersion = 5;
 
 /// A digest of everything in the Model that shapes the results (not the run's end, outputs or
 /// neighbour settings): a checkpoint resumes only with the model it was written from.

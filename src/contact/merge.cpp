@@ -2,6 +2,7 @@
 #include "contact/merge.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "contact/friction.hpp"
 #include "contact/memory.hpp"
@@ -66,6 +67,15 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
     const Interaction& in = m.interactions[ct.rec[k].law];
     if (laws::traits(in.kind).memory) memory_begin(in, ct, k);  // (the fractional law's history)
   }
+  // events and ends by their pairs' ids: what they push onto each particle, and the log, in an
+  // order that does not depend on where the particles are in memory
+  const auto key = [&](std::int32_t k) {
+    const std::int64_t a = st.particles.id[ct.i[k]];
+    return std::pair<std::int64_t, std::int64_t>{a, ct.j[k] < 0 ? ct.j[k] : st.particles.id[ct.j[k]]};
+  };
+  std::sort(sc.events.begin(), sc.events.end(),
+            [&](const detail::Event& a, const detail::Event& b) { return key(a.k) < key(b.k); });
+  std::sort(sc.removals.begin(), sc.removals.end(), [&](std::int32_t a, std::int32_t b) { return key(a) < key(b); });
   if (sc.in_event.size() < ct.capacity()) sc.in_event.resize(ct.capacity(), 0);
   if (sc.event_of.size() < ct.capacity()) sc.event_of.resize(ct.capacity(), 0);
   for (std::size_t q = 0; q < sc.events.size(); ++q) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "contact/table.hpp"
+#include "core/exact_sum.hpp"
 #include "fracdem/history.hpp"
 #include "fracdem/model.hpp"
 #include "walls/motion.hpp"
@@ -48,12 +49,12 @@ struct Block {
   std::vector<Candidate> begins;
   std::vector<Event> events;
   std::vector<std::int32_t> removals;  // contacts whose end is confirmed (the pair separated by eps)
-  double work = 0.0, wall_work = 0.0;  // trapezoidal, of the contacts without events
+  core::ExactSum work, wall_work;      // trapezoidal, of the contacts without events (exact: rows in any block)
   std::int32_t unstable = -1;          // a contact overlapping beyond the bound
   double unstable_overlap = 0.0;
   void clear() {
     begins.clear(), events.clear(), removals.clear();
-    work = wall_work = 0.0;
+    work.clear(), wall_work.clear();
     unstable = -1, unstable_overlap = 0.0;
   }
 };

@@ -45,8 +45,7 @@ double ExactSum::value() const {
     return -neg.value();
   }
   double v = 0.0;
-  for (int w = top; w >= 0 && w >= top - 3; --w)
-    v += std::ldexp(static_cast<double>(s.words_[w]), 32 * w - 1074);
+  for (int w = top; w >= 0 && w >= top - 3; --w) v += std::ldexp(static_cast<double>(s.words_[w]), 32 * w - 1074);
   return v;
 }
 

@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/exact_sum.hpp"
+
 namespace fracdem::core {
 
 /// Below this many iterations one thread does the work: a parallel region costs microseconds.
@@ -34,31 +36,24 @@ void parallel_for_blocks(std::size_t blocks, int threads, F&& body) {
   for (std::size_t b = 0; b < blocks; ++b) body(b);
 }
 
-/// sum_i term(i) for i < n, in blocks of a fixed size added in a fixed order: the same bits for
-/// every thread count.
+/// sum_i term(i) for i < n, exactly (core::ExactSum), then rounded: the same bits for every thread
+/// count and every order of the terms.
 template <class F>
 double parallel_sum(std::size_t n, int threads, F&& term) {
-  constexpr std::size_t kBlock = 1024;
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  if (blocks <= 1 || threads <= 1) {
-    double total = 0.0;
-    for (std::size_t b = 0; b < blocks; ++b) {
-      double s = 0.0;
-      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) s += term(i);
-      total += s;
-    }
-    return total;
+  ExactSum total;
+  if (threads <= 1 || n < kParallelMin) {
+    for (std::size_t i = 0; i < n; ++i) total.add(term(i));
+    return total.value();
   }
-  std::vector<double> partial(blocks, 0.0);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t b = 0; b < blocks; ++b) {
-    double s = 0.0;
-    for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) s += term(i);
-    partial[b] = s;
+#pragma omp parallel num_threads(threads)
+  {
+    ExactSum part;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) part.add(term(i));
+#pragma omp critical(fracdem_parallel_sum)
+    total += part;
   }
-  double total = 0.0;
-  for (double s : partial) total += s;
-  return total;
+  return total.value();
 }
 
 }  // namespace fracdem::core

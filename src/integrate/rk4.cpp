@@ -6,6 +6,7 @@
 #include "integrate/rk4.hpp"
 
 #include "contact/pass.hpp"
+#include "core/exact_sum.hpp"
 #include "external/forces.hpp"
 #include "integrate/path.hpp"
 
@@ -187,34 +188,34 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, Rk4Scratch
   contact::gather(m, st, c, r.end_external, end.f1, Rot ? &end.t1 : nullptr);
 }
 
-// the work of the contacts without events from the stages, in row order (each contact once), then
-// the events'
+// the work of the contacts without events from the stages (each contact once, its own terms in a
+// fixed order, all of them summed exactly), then the events'
 struct Work {
   double contacts = 0.0, walls = 0.0;  // int P d(delta), and the moving walls' work on the particles, J
 };
 template <bool Rot>
 Work stage_work(const Model& m, const State& st, const contact::Workspace& c, const Rk4Scratch& r) {
-  // (sums in locals: a sum through a reference could be any of the doubles read)
-  double work = 0.0, wall_work = 0.0;
+  core::ExactSum work, wall_work;
   const double dt = m.dt;
-  const auto stages_of = [&](std::int32_t k, double& w, double& ww) {
+  const auto stages_of = [&](std::int32_t k) {
+    double w = 0.0, ww = 0.0;
     if constexpr (Rot)  // friction's, of every contact its stages saw (events included)
       if (k >= 0 && static_cast<std::size_t>(k) < r.friction_work.size()) w += r.friction_work[k];
     if (k >= 0 && static_cast<std::size_t>(k) < r.off_work.size()) w += r.off_work[k];  // (likewise)
-    if (k < 0 || c.pass.in_event[k] || !st.contacts.touching(k)) return;
-    for (int s = 0; s < 4; ++s) {
-      w += kStageWeight[s] * r.stage_work[k][s] * dt / 6.0;
-      ww += kStageWeight[s] * r.stage_wall[k][s] * dt / 6.0;
-    }
+    if (k >= 0 && !c.pass.in_event[k] && st.contacts.touching(k))
+      for (int s = 0; s < 4; ++s) {
+        w += kStageWeight[s] * r.stage_work[k][s] * dt / 6.0;
+        ww += kStageWeight[s] * r.stage_wall[k][s] * dt / 6.0;
+      }
+    work += w, wall_work += ww;
   };
   const std::size_t n = st.particles.size(), nw = m.walls.size();
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::int32_t s = c.list.row_upper(i); s < c.list.row_end(i); ++s)
-      stages_of(c.list.contact[s], work, wall_work);
-    for (std::size_t w = 0; w < nw; ++w) stages_of(c.wall_contact[i * nw + w], work, wall_work);
+    for (std::int32_t s = c.list.row_upper(i); s < c.list.row_end(i); ++s) stages_of(c.list.contact[s]);
+    for (std::size_t w = 0; w < nw; ++w) stages_of(c.wall_contact[i * nw + w]);
   }
   for (const auto& e : c.pass.events) work += e.work, wall_work += e.wall_work;
-  return {work, wall_work};
+  return {work.value(), wall_work.value()};
 }
 
 template <class L, bool Rot>
@@ -263,9 +264,10 @@ void step(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
 
   st.contact_work += work.contacts;
   st.external_work += ext * dt / 6.0 + work.walls;
-  if (c.box.sheared()) {  // (in order: the boosts' energy is the shear's work)
-    for (std::size_t i = 0; i < n; ++i)
-      st.external_work += neighbor::wrap_particle(c.box, end.x1[i], end.v1[i], ps.mass[i]);
+  if (c.box.sheared()) {  // (the boosts' energy is the shear's work)
+    core::ExactSum boosts;
+    for (std::size_t i = 0; i < n; ++i) boosts += neighbor::wrap_particle(c.box, end.x1[i], end.v1[i], ps.mass[i]);
+    st.external_work += boosts.value();
   } else {
     core::parallel_for(n, m.threads, [&](std::size_t i) { end.x1[i] = c.box.wrap(end.x1[i]); });
   }

@@ -67,8 +67,8 @@ double kick_drift(const Model& m, State& st, contact::Workspace& c, VerletScratc
 // for a contact touching at t0; the event gives its moment instead), the end state, velocities
 // (Verlet gives dt/2 (P0 e0 + P1 e1), the event its impulse instead). Adds the step's contact work.
 template <class L, bool Rot>
-void correct_events(const Model& m, State& st, contact::Workspace& c, const std::vector<Vec3>& vr, double& work,
-                    double& wall_work) {
+void correct_events(const Model& m, State& st, contact::Workspace& c, const std::vector<Vec3>& vr, core::ExactSum& work,
+                    core::ExactSum& wall_work) {
   const Particles& ps = st.particles;
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
   contact::Scratch& sc = c.pass;
@@ -95,7 +95,8 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
 // closing kick, the external forces' power, finiteness, the wrap into the box. Returns the power
 // summed over the particles (both ends of the step).
 template <bool Rot>
-double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratch& s, double t_next, double& boosts) {
+double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratch& s, double t_next,
+                    core::ExactSum& boosts) {
   const Particles& ps = st.particles;
   const std::size_t n = ps.size(), nb = contact::block_count(n);
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
@@ -111,7 +112,9 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
   const double *inv_mass = ps.inv_mass.data(), *mass = ps.mass.data();
   const neighbor::Box& box = c.box;
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
-    double power = 0.0, boost = 0.0;
+    core::ExactSum& power = s.kicks[b].power;
+    core::ExactSum& boost = s.kicks[b].boost;
+    power.clear(), boost.clear();
     bool finite = true;
     for (std::size_t i = b * contact::kRowsPerBlock, last = std::min(n, (b + 1) * contact::kRowsPerBlock); i < last;
          ++i) {
@@ -136,11 +139,9 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
       finite = finite && std::isfinite(x1[i].x + x1[i].y + x1[i].z + v.x + v.y + v.z);
       boost += neighbor::wrap_particle(box, x1[i], v1[i], mass[i]);
     }
-    s.kicks[b].power = power;
-    s.kicks[b].boost = boost;
     s.kicks[b].nonfinite = !finite;
   });
-  double ext = 0.0;
+  core::ExactSum ext;
   for (std::size_t b = 0; b < nb; ++b) {
     if (s.kicks[b].nonfinite) {
       std::int32_t i = static_cast<std::int32_t>(b * contact::kRowsPerBlock);
@@ -155,7 +156,7 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
     ext += s.kicks[b].power;
     boosts += s.kicks[b].boost;
   }
-  return ext;
+  return ext.value();
 }
 
 template <class L, bool Rot>
@@ -193,14 +194,14 @@ void step(const Model& m, State& st, contact::Workspace& c, VerletScratch& s) {
     if (const detail::Block& blk = c.pass.blocks[b]; blk.unstable >= 0)
       contact::fail_overlap(m, st, c, blk.unstable, blk.unstable_overlap, t1);
 
-  double work = 0.0, wall_work = 0.0;
+  core::ExactSum work, wall_work;
   correct_events<L, Rot>(m, st, c, vr, work, wall_work);
-  double boosts = 0.0;  // what Lees-Edwards boosts gave the particles wrapped (the shear's work)
+  core::ExactSum boosts;  // what Lees-Edwards boosts gave the particles wrapped (the shear's work)
   const double ext = closing_kick<Rot>(m, st, c, s, t_next, boosts);
 
   // nothing can fail any more
-  st.contact_work += work;
-  st.external_work += 0.5 * dt * ext + wall_work + boosts;
+  st.contact_work += work.value();
+  st.external_work += 0.5 * dt * ext + wall_work.value() + boosts.value();
   end.f1.swap(c.pass.own);  // commit takes the forces from end.f1 and gives it the old ones: own's storage next step
   contact::commit(m, st, c);
   c.pass.own.swap(end.f1);

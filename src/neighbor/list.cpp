@@ -8,7 +8,8 @@
 namespace fracdem::neighbor {
 
 void List::build(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius, double skin_,
-                 int threads) {
+                 int threads, const std::vector<std::int64_t>& id) {
+  id_ = id;
   const std::size_t n = x.size();
   double rmax = 0.0;
   for (double r : radius) rmax = std::max(rmax, r);
@@ -55,9 +56,10 @@ void List::build(const Box& box, const std::vector<Vec3>& x, const std::vector<d
     std::int32_t* row = partner.data() + start_[i];
     std::int32_t k = 0;
     scan(i, [&](std::int32_t j) { row[k++] = j; });
-    std::sort(row, row + k);
-    upper_[i] =
-        static_cast<std::int32_t>(std::upper_bound(row, row + k, static_cast<std::int32_t>(i)) - partner.data());
+    const auto by_key = [&](std::int32_t a, std::int32_t b) { return key(a) < key(b); };
+    std::sort(row, row + k, by_key);
+    upper_[i] = static_cast<std::int32_t>(std::upper_bound(row, row + k, static_cast<std::int32_t>(i), by_key) -
+                                          partner.data());
   });
   x_ref = x;
   built_at = box.time;
@@ -69,7 +71,7 @@ void List::build(const Box& box, const std::vector<Vec3>& x, const std::vector<d
 std::int32_t List::slot(std::int32_t i, std::int32_t j) const {
   const auto* b = partner.data() + start_[i];
   const auto* e = partner.data() + start_[i + 1];
-  const auto* p = std::lower_bound(b, e, j);
+  const auto* p = std::lower_bound(b, e, j, [&](std::int32_t a, std::int32_t q) { return key(a) < key(q); });
   return p != e && *p == j ? static_cast<std::int32_t>(p - partner.data()) : -1;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // The neighbour list (a Verlet list with skin, built from linked cells): row i holds every
-// particle j != i whose surface gap was below `skin` at the build, sorted by j, so that the
-// pairs of a row in increasing partner order are the same whatever the list's history. Each
-// slot also holds the contact between its two particles (-1 for none): the pair (i, j), i < j,
-// has a slot in both rows, and both name the same contact. A contact is thus found from its
-// pair in O(1) in the step, and its force gathered by both particles in a fixed order.
+// particle j != i whose surface gap was below `skin` at the build, sorted by the partners' ids,
+// so that a row's pairs come in an order that depends neither on the list's history nor on where
+// the particles are in memory (nor, later, on which process holds them). Each slot also holds
+// the contact between its two particles (-1 for none): the pair (i, j), id i < id j, has a slot
+// in both rows, and both name the same contact. A contact is thus found from its pair in O(1) in
+// the step, and its force gathered by both particles in an order fixed by ids.
 //
 // The list stays valid until some particle has moved more than skin / 2 since the build: then no
 // pair can have come closer than touching unlisted. Under Lees-Edwards shear the images through
@@ -22,7 +23,9 @@ class List {
  public:
   /// Every pair with |x_j - x_i| < r_i + r_j + skin (minimum image). Rows are built in parallel,
   /// each independently: the result does not depend on the thread count.
-  void build(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius, double skin, int threads);
+  /// Rows ordered by `id` (empty: by index, for tools and tests).
+  void build(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius, double skin, int threads,
+             const std::vector<std::int64_t>& id = {});
   /// Point every pair contact's two slots at it (the rest -1). Throws std::logic_error if a
   /// contact's pair is not in the list (an engine invariant).
   void attach(const Contacts& contacts);
@@ -34,7 +37,7 @@ class List {
 
   std::size_t rows() const { return upper_.size(); }
   std::int32_t row_begin(std::size_t i) const { return start_[i]; }
-  std::int32_t row_upper(std::size_t i) const { return upper_[i]; }  // first slot with partner > i
+  std::int32_t row_upper(std::size_t i) const { return upper_[i]; }  // first slot with id above i's
   std::int32_t row_end(std::size_t i) const { return start_[i + 1]; }
   std::size_t slots() const { return partner.size(); }
   /// The slot of partner j in row i, or -1.
@@ -50,8 +53,10 @@ class List {
   bool valid = false;  // false: rebuild before use (new run, resume, particles added or moved in memory)
 
  private:
+  std::int64_t key(std::int32_t j) const { return id_.empty() ? j : id_[j]; }
   std::vector<std::int32_t> start_, upper_, count_;
-  std::vector<Vec3> wrapped_;  // (Lees-Edwards) the positions wrapped into the box, for binning
+  std::vector<std::int64_t> id_;  // the ids at the build (empty: rows by index)
+  std::vector<Vec3> wrapped_;     // (Lees-Edwards) the positions wrapped into the box, for binning
   Grid grid_;
 };
 

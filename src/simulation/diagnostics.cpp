@@ -7,6 +7,7 @@
 
 #include "contact/friction.hpp"
 #include "contact/state_geometry.hpp"
+#include "core/exact_sum.hpp"
 #include "fracdem/simulation.hpp"
 #include "neighbor/box.hpp"
 #include "simulation/pair_force.hpp"
@@ -44,10 +45,15 @@ Diagnostics diagnostics(const Model& model, const State& state) {
   const Particles& P = state.particles;
   d.time = state.time;
   d.particles = static_cast<std::int64_t>(P.size());
+  // (every sum exact: the same bits whatever the particles' and contacts' places in memory)
+  core::ExactSum kinetic, momentum[3];
   for (std::size_t i = 0; i < P.size(); ++i) {
-    d.kinetic += P.kinetic(i);
-    d.momentum += P.v[i] * P.mass[i];
+    kinetic += P.kinetic(i);
+    const Vec3 p = P.v[i] * P.mass[i];
+    for (int a = 0; a < 3; ++a) momentum[a] += p[a];
   }
+  d.kinetic = kinetic.value();
+  d.momentum = {momentum[0].value(), momentum[1].value(), momentum[2].value()};
   d.contact_work = state.contact_work;
   d.external_work = state.external_work;
   d.energy_error = d.kinetic + state.removed_kinetic + d.contact_work - d.external_work - state.initial_kinetic -
@@ -60,7 +66,7 @@ Diagnostics diagnostics(const Model& model, const State& state) {
     const neighbor::Box box = neighbor::Box::of(model).at(state.time);
     double volume = 1.0;
     for (int a = 0; a < model.dim; ++a) volume *= model.domain.length()[a];
-    double s[3][3] = {};
+    core::ExactSum s[3][3];
     for (std::size_t k = 0; k < ct.capacity(); ++k) {
       if (!ct.is_live(k) || !ct.touching(k) || ct.j[k] < 0) continue;
       const Vec3 l = box.separation(P.x[ct.i[k]], P.x[ct.j[k]]);
@@ -68,19 +74,20 @@ Diagnostics diagnostics(const Model& model, const State& state) {
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) s[a][b] += 0.5 * (f[a] * l[b] + f[b] * l[a]) / volume;
     }
-    d.stress = {s[0][0], s[1][1], s[2][2], s[1][2], s[0][2], s[0][1]};
+    d.stress = {s[0][0].value(), s[1][1].value(), s[2][2].value(), s[1][2].value(), s[0][2].value(), s[0][1].value()};
     if (box.sheared()) {
       // the kinetic part: the velocities less the shear flow's at each particle's place
       const int fl = box.flow, g = box.gradient;
       const double middle = box.lower[g] + 0.5 * box.len[g], rate = model.domain.shear.rate;
-      double k[3][3] = {};
+      core::ExactSum k[3][3];
       for (std::size_t i = 0; i < P.size(); ++i) {
         Vec3 c = P.v[i];
         c[fl] -= rate * (P.x[i][g] - middle);
         for (int a = 0; a < 3; ++a)
           for (int b = 0; b < 3; ++b) k[a][b] += P.mass[i] * c[a] * c[b] / volume;
       }
-      d.kinetic_stress = {k[0][0], k[1][1], k[2][2], k[1][2], k[0][2], k[0][1]};
+      d.kinetic_stress = {k[0][0].value(), k[1][1].value(), k[2][2].value(),
+                          k[1][2].value(), k[0][2].value(), k[0][1].value()};
     }
   }
   d.clusters = static_cast<std::int64_t>(clusters(model, state).size());

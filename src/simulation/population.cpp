@@ -46,15 +46,12 @@ void permute(State& st, Scratch& s, const std::vector<std::int32_t>& from) {
   if (P.hard) Particles::permute(P.collided, from, s.permuted_double);
 }
 
-// contacts follow their particles: where[old] is the new index; pairs keep i < j
+// contacts follow their particles: where[old] is the new index (a pair stays oriented by id)
 void remap_contacts(Contacts& ct, const std::vector<std::int32_t>& where) {
   for (std::size_t k = 0; k < ct.capacity(); ++k) {
     if (!ct.is_live(k)) continue;
     ct.i[k] = where[ct.i[k]];
-    if (ct.j[k] >= 0) {
-      ct.j[k] = where[ct.j[k]];
-      if (ct.i[k] > ct.j[k]) std::swap(ct.i[k], ct.j[k]);  // the overlap, force and history are symmetric
-    }
+    if (ct.j[k] >= 0) ct.j[k] = where[ct.j[k]];
   }
 }
 
@@ -145,9 +142,14 @@ void sort(const Model& m, State& st, detail::Cache& c) {
   const neighbor::Box box = neighbor::Box::of(m);
   Scratch& s = c.population;
   neighbor::spatial_order(box, P.x, 2.0 * rmax + m.skin, s.grid, s.keys, s.from);
-  s.where.resize(P.size());
-  for (std::size_t k = 0; k < s.from.size(); ++k) s.where[s.from[k]] = static_cast<std::int32_t>(k);
-  permute(st, s, s.from);
+  reorder(st, c, s.from);
+}
+
+void reorder(State& st, detail::Cache& c, const std::vector<std::int32_t>& from) {
+  Scratch& s = c.population;
+  s.where.resize(from.size());
+  for (std::size_t k = 0; k < from.size(); ++k) s.where[from[k]] = static_cast<std::int32_t>(k);
+  permute(st, s, from);
   remap_contacts(st.contacts, s.where);
   st.reindex();
   c.contact.ready = false;

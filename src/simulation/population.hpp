@@ -29,6 +29,9 @@ void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::
 
 /// Re-sort the particles along a Morton curve through the cells of the interaction range.
 void sort(const Model& m, State& st, detail::Cache& c);
+/// Put the particles in the order `from` (from[k]: the index now of the particle to be at k; a
+/// permutation), their contacts with them. Results do not depend on the order.
+void reorder(State& st, detail::Cache& c, const std::vector<std::int32_t>& from);
 
 /// What a sphere at x with radius r would overlap: an empty string if nothing, else what.
 /// `extra` are spheres (x, r) not yet in the State. `grid` is built over the State's particles

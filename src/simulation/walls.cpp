@@ -1,5 +1,7 @@
 // What the particles exert on the walls, and the servo walls' motion from it (docs/model.md, "Walls").
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 #include "contact/friction.hpp"
 #include "contact/state_geometry.hpp"
@@ -17,17 +19,25 @@ std::vector<WallLoad> wall_loads(const Model& m, const State& st) {
     out[w].point = walls::reference(m.walls[w], p);
     out[w].velocity = p.surface_velocity(out[w].point);
   }
-  // in slot order: the same sums for every thread count (the table's order is the run's)
+  // summed in the order of the particles' ids (not of slots, nor of places in memory)
+  struct Part {
+    std::int32_t wall;
+    std::int64_t id;
+    Vec3 f, torque;
+  };
+  std::vector<Part> parts;
   for (std::size_t k = 0; k < ct.capacity(); ++k) {
     if (!ct.is_live(k) || ct.j[k] >= 0 || !ct.touching(k)) continue;
     const contact::WallContact wc = contact::state_wall_contact(m, st, P.x, P.v, st.time, k);
     Vec3 f = wc.g.e * ct.force(k);  // on the wall
     if (m.rotation) f += contact::at3(contact::friction_half(m, ct, k, ct.parity) + laws::friction::kFt);
     if (m.vector_offset >= 0) f += contact::committed_off_normal(m, ct, k);
-    WallLoad& l = out[wall_of(ct.j[k])];
-    l.force += f;
-    l.torque += cross(wc.point - l.point, f);
+    const std::int32_t w = wall_of(ct.j[k]);
+    parts.push_back({w, P.id[ct.i[k]], f, cross(wc.point - out[w].point, f)});
   }
+  std::sort(parts.begin(), parts.end(),
+            [](const Part& a, const Part& b) { return std::pair(a.wall, a.id) < std::pair(b.wall, b.id); });
+  for (const Part& q : parts) out[q.wall].force += q.f, out[q.wall].torque += q.torque;
   return out;
 }
 

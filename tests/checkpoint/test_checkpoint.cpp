@@ -92,7 +92,7 @@ TEST(Checkpoint, RefusesDamage) {
   EXPECT_NE(message(good.substr(0, good.size() - 9), c.model).find("truncated"), std::string::npos);
   bytes = good;
   bytes[8] = 7;
-  EXPECT_EQ(message(bytes, c.model), "ck.fdc: checkpoint format version 7, this fracdem reads versions 2, 3 and 4");
+  EXPECT_EQ(message(bytes, c.model), "ck.fdc: checkpoint format version 7, this fracdem reads versions 2 to 5");
   EXPECT_EQ(message("not a checkpoint at all, but long enough", c.model),
             "ck.fdc: not a fracdem checkpoint (wrong magic bytes)");
   Spec other;

@@ -313,7 +313,7 @@ def case_checkpoint_errors():
     want = {
         "corrupt": "checksum mismatch",
         "truncated": "truncated",
-        "version": "checkpoint format version 9, this fracdem reads versions 2, 3 and 4",
+        "version": "checkpoint format version 9, this fracdem reads versions 2 to 5",
         "empty": "not a fracdem checkpoint",
     }
     for name, data in damaged.items():

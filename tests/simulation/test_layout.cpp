@@ -1,0 +1,86 @@
+// Where the particles are in memory never changes the result: a run started from its particles in
+// a shuffled order, or re-sorted at another rate, ends in the same bytes (its checkpoint encoding,
+// which lists particles by id and contacts by their pairs' ids) with the same event log. Forces
+// are summed in the order of partner ids, events applied in the order of their pairs' ids, and the
+// sums over particles and contacts are exact. This is what lets a run be split between processes
+// (each holding its particles in its own order) and give the same bits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include "checkpoint/checkpoint.hpp"
+#include "fracdem/simulation.hpp"
+#include "scenario/scenario.hpp"
+#include "simulation/cache.hpp"
+#include "simulation/population.hpp"
+
+namespace fracdem {
+namespace {
+
+Spec spec_of(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return io::parse_scenario(text.str(), path).spec;
+}
+
+// the State's particles in a random order (a fixed seed)
+State shuffled(const State& st, unsigned seed) {
+  State out = st;
+  out.cache.renew();
+  std::vector<std::int32_t> from(out.particles.size());
+  std::iota(from.begin(), from.end(), 0);
+  std::mt19937 rng(seed);
+  std::shuffle(from.begin(), from.end(), rng);
+  population::reorder(out, *out.cache, from);
+  return out;
+}
+
+// the bytes of the State after `steps`, and how many contacts began
+std::pair<std::string, std::int64_t> run(const Model& m, State st, int steps) {
+  for (int n = 0; n < steps; ++n) step(m, st);
+  return {io::encode_checkpoint(m, {st, {}, 0.0}), st.contacts_begun};
+}
+
+struct Case {
+  std::string file;
+  int steps;
+  std::optional<Overlap> overlap;  // (the fractional law's vector overlap in place of the scenario's)
+};
+
+TEST(Layout, SameBitsWhereverTheParticlesAreInMemory) {
+  const std::string tests = FRACDEM_TEST_DATA;
+  const Case cases[] = {
+      {tests + "/scenarios/pour.yaml", 12000, {}},       // insertion and removal
+      {tests + "/scenarios/friction2d.yaml", 3000, {}},  // friction and rolling
+      {tests + "/scenarios/cohesive2d.yaml", 3000, {}},  // the fractional law, fast histories
+      {tests + "/scenarios/cohesive2d.yaml", 2000, Overlap::Vector},
+      {tests + "/scenarios/walls3d.yaml", 3000, {}},          // moving, servo and finite walls
+      {tests + "/../examples/shear/cell.yaml", 400, {}},      // Lees-Edwards shear, friction
+      {tests + "/../examples/walls/hopper.yaml", 15000, {}},  // a mesh wall, pouring
+  };
+  for (const Case& k : cases) {
+    Spec spec = spec_of(k.file);
+    if (k.overlap) spec.contact.overlap = k.overlap;
+    for (const IntegratorKind integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+      spec.integrator = integ;
+      Compiled c = compile(spec);
+      ASSERT_TRUE(c.ok()) << k.file << ": " << c.problems[0].where << ": " << c.problems[0].what;
+      const std::string label = k.file + (integ == IntegratorKind::RK4 ? " (RK4)" : " (Verlet)");
+      const auto reference = run(c.model, c.state, k.steps);
+      EXPECT_GT(reference.second, 20) << label;  // contacts came and went
+      EXPECT_TRUE(run(c.model, shuffled(c.state, 1), k.steps) == reference) << label << ": shuffled";
+      Model resorted = c.model;
+      resorted.sort_every = 7;
+      resorted.threads = 2;
+      EXPECT_TRUE(run(resorted, shuffled(c.state, 2), k.steps) == reference) << label << ": re-sorted every 7 steps";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fracdem
