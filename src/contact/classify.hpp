@@ -263,6 +263,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
                               out, tangential);
       sc.own[i] = own;
       if constexpr (Rot) sc.own_t[i] = own_t;
+      out.work.end_row(), out.wall_work.end_row();
     }
   });
 }

@@ -49,7 +49,7 @@ struct Block {
   std::vector<Candidate> begins;
   std::vector<Event> events;
   std::vector<std::int32_t> removals;  // contacts whose end is confirmed (the pair separated by eps)
-  core::ExactSum work, wall_work;      // trapezoidal, of the contacts without events (exact: rows in any block)
+  core::RowSum work, wall_work;        // trapezoidal, of the contacts without events (exact over rows)
   std::int32_t unstable = -1;          // a contact overlapping beyond the bound
   double unstable_overlap = 0.0;
   void clear() {

@@ -8,6 +8,7 @@
 // Each term m 2^e (m < 2^53) lands in 32-bit digits held in signed 64-bit words, so 2^30 terms
 // add before the carries must be propagated (done then, and before a read).
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -15,31 +16,33 @@ namespace fracdem::core {
 
 class ExactSum {
  public:
-  void add(double x) {
+  // (branch-free but for infinities and NaN: the terms' signs are random; zero adds zeros)
+  [[gnu::always_inline]] void add(double x) {
     std::uint64_t bits;
     std::memcpy(&bits, &x, 8);
     const auto field = static_cast<int>((bits >> 52) & 0x7ff);
-    std::uint64_t m = bits & ((std::uint64_t{1} << 52) - 1);
-    if (field == 0x7ff) {  // infinite or NaN: the sum is too
+    if (field == 0x7ff) [[unlikely]] {  // infinite or NaN: the sum is too
       special_ += x;
       return;
     }
-    if (field == 0 && m == 0) return;
-    int p = 0;  // x = m 2^(p - 1074)
-    if (field != 0) m |= std::uint64_t{1} << 52, p = field - 1;
+    // x = m 2^(p - 1074), m < 2^53
+    const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | (static_cast<std::uint64_t>(field != 0) << 52);
+    const int p = field - (field != 0);
     const int w = p >> 5, s = p & 31;
     const std::uint64_t lo = (m & kDigit) << s, hi = (m >> 32) << s;  // < 2^64, < 2^53
-    const std::uint64_t d0 = lo & kDigit, d1 = (lo >> 32) + (hi & kDigit), d2 = hi >> 32;
-    if (bits >> 63) {
-      words_[w] -= static_cast<std::int64_t>(d0), words_[w + 1] -= static_cast<std::int64_t>(d1);
-      words_[w + 2] -= static_cast<std::int64_t>(d2);
-    } else {
-      words_[w] += static_cast<std::int64_t>(d0), words_[w + 1] += static_cast<std::int64_t>(d1);
-      words_[w + 2] += static_cast<std::int64_t>(d2);
-    }
-    if (++terms_ == kTermsBeforeCarry) carry();
+    const auto d0 = static_cast<std::int64_t>(lo & kDigit), d1 = static_cast<std::int64_t>((lo >> 32) + (hi & kDigit)),
+               d2 = static_cast<std::int64_t>(hi >> 32);
+    const std::int64_t neg = -static_cast<std::int64_t>(bits >> 63);  // 0, or all ones: d -> (d ^ neg) - neg = -d
+    words_[w] += (d0 ^ neg) - neg;
+    words_[w + 1] += (d1 ^ neg) - neg;
+    words_[w + 2] += (d2 ^ neg) - neg;
+    if (++terms_ >= kTermsBeforeCarry) [[unlikely]]
+      carry();
   }
-  ExactSum& operator+=(double x) {
+  /// x[0] + ... + x[n - 1], as n adds would give, faster where the terms lie within 2^66 of
+  /// the largest (they add in a 128-bit integer first).
+  void add(const double* x, std::size_t n);
+  [[gnu::always_inline]] ExactSum& operator+=(double x) {
     add(x);
     return *this;
   }
@@ -60,8 +63,43 @@ class ExactSum {
   void carry();  // every word but the top into [0, 2^32)
 
   std::array<std::int64_t, kWords> words_{};
-  std::int64_t terms_ = 0;
-  double special_ = 0.0;  // the sum of the infinite and NaN terms
+  std::int64_t terms_ = 0;  // added since the carries were last propagated
+  double special_ = 0.0;    // the sum of the infinite and NaN terms
+};
+
+/// A sum whose terms come in rows, each row's in an order of its own (a particle's contacts by
+/// partner id): a row's terms add in a double, and the rows' totals exactly, so that the grouping
+/// of rows (into blocks, onto processes) cannot show, for an exact add a row rather than a term.
+class RowSum {
+ public:
+  RowSum& operator+=(double x) {
+    row_ += x;
+    return *this;
+  }
+  void end_row() {
+    if (row_ != 0.0) {  // (most rows of some sums are empty: a moving wall's work)
+      rows_[pending_++] = row_;
+      if (pending_ == kPending) flush();
+    }
+    row_ = 0.0;
+  }
+  /// The rows ended so far.
+  const ExactSum& total() {
+    flush();
+    return total_;
+  }
+  void clear() { total_.clear(), row_ = 0.0, pending_ = 0; }
+
+ private:
+  static constexpr int kPending = 256;  // rows' totals added at once (ExactSum's batch)
+  void flush() {
+    total_.add(rows_, static_cast<std::size_t>(pending_));
+    pending_ = 0;
+  }
+  ExactSum total_;
+  double row_ = 0.0;
+  int pending_ = 0;
+  double rows_[kPending];
 };
 
 }  // namespace fracdem::core

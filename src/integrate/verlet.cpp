@@ -83,7 +83,7 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
   const std::size_t nb = contact::block_count(ps.size());
-  for (std::size_t b = 0; b < nb; ++b) work += sc.blocks[b].work, wall_work += sc.blocks[b].wall_work;
+  for (std::size_t b = 0; b < nb; ++b) work += sc.blocks[b].work.total(), wall_work += sc.blocks[b].wall_work.total();
   for (const auto& e : sc.events) {
     contact::push(st, end.v1, e.k, e.impulse - (start_force(m, st, c, e, t0) + e.end_normal) * (0.5 * dt));
     work += e.work, wall_work += e.wall_work;
@@ -112,9 +112,9 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
   const double *inv_mass = ps.inv_mass.data(), *mass = ps.mass.data();
   const neighbor::Box& box = c.box;
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
-    core::ExactSum& power = s.kicks[b].power;
-    core::ExactSum& boost = s.kicks[b].boost;
-    power.clear(), boost.clear();
+    double power[contact::kRowsPerBlock];  // each particle's, added exactly at the block's end
+    std::size_t powered = 0;
+    core::ExactSum boost;
     bool finite = true;
     for (std::size_t i = b * contact::kRowsPerBlock, last = std::min(n, (b + 1) * contact::kRowsPerBlock); i < last;
          ++i) {
@@ -135,10 +135,14 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
         end.w1[i] = w, end.t1[i] = tq;
         finite = finite && std::isfinite(w.x + w.y + w.z);
       }
-      if (external) power += dot(ext0.at(i, mass[i]), v0[i]) + dot(fe, v);
+      if (external) power[powered++] = dot(ext0.at(i, mass[i]), v0[i]) + dot(fe, v);
       finite = finite && std::isfinite(x1[i].x + x1[i].y + x1[i].z + v.x + v.y + v.z);
-      boost += neighbor::wrap_particle(box, x1[i], v1[i], mass[i]);
+      if (const double e = neighbor::wrap_particle(box, x1[i], v1[i], mass[i]); e != 0.0) [[unlikely]]
+        boost += e;
     }
+    s.kicks[b].power.clear();
+    s.kicks[b].power.add(power, powered);
+    s.kicks[b].boost = boost;
     s.kicks[b].nonfinite = !finite;
   });
   core::ExactSum ext;
