@@ -10,6 +10,7 @@ option(FRACDEM_WERROR "Treat warnings as errors (CI)" OFF)
 option(FRACDEM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(FRACDEM_BUILD_TESTS "Build the test suite" ON)
 option(FRACDEM_BUILD_BENCH "Build the benchmarks" ON)
+option(FRACDEM_MPI "Use MPI where it is found (runs on several processes)" ON)
 set(FRACDEM_ARCH "native" CACHE STRING "Target CPU (-march=...): native for the machine that builds, or e.g. x86-64-v2")
 
 # Code for the CPU at hand. Floating-point contraction (fused multiply-add where the source has

@@ -12,6 +12,7 @@ add_library(fracdem STATIC
   laws/law.cpp
   core/nearest.cpp
   core/exact_sum.cpp
+  comm/comm.cpp
   model/interaction.cpp
   walls/wall.cpp
   walls/mesh.cpp
@@ -68,6 +69,18 @@ target_include_directories(fracdem PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 target_link_libraries(fracdem PUBLIC fmt::fmt OpenMP::OpenMP_CXX PRIVATE yaml-cpp fracdem_warnings)
+# MPI where it is found (FRACDEM_MPI=OFF leaves it out): runs on several processes under mpirun
+if(FRACDEM_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(fracdem PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(fracdem PRIVATE FRACDEM_HAVE_MPI=1)
+  message(STATUS "fracdem: MPI ${MPI_CXX_VERSION} (runs on several processes under mpirun)")
+else()
+  message(STATUS "fracdem: without MPI (runs on one process; install libopenmpi-dev for more)")
+endif()
+set(FRACDEM_HAVE_MPI ${MPI_CXX_FOUND} PARENT_SCOPE)
 
 # the internal headers too, for the CLI, the tests and the benchmarks
 add_library(fracdem_internal INTERFACE)

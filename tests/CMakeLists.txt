@@ -56,6 +56,21 @@ fracdem_test(test_eventdriven
 fracdem_discover(test_eventdriven)
 
 # heap allocations are counted by replacing operator new: its own executable
+# the processes' collective operations: alone, and under mpirun on 1 to 4 processes (label mpi;
+# as root and on fewer cores than processes, with the launcher's leave to)
+add_executable(test_comm comm/test_comm.cpp)
+target_link_libraries(test_comm PRIVATE fracdem_internal GTest::gtest fracdem_warnings)
+add_test(NAME comm.alone COMMAND test_comm)
+if(FRACDEM_HAVE_MPI)
+  set(FRACDEM_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+                      OMPI_MCA_btl_vader_single_copy_mechanism=none)
+  foreach(np 1 2 3 4)
+    add_test(NAME mpi.comm_${np} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:test_comm>)
+    set_tests_properties(mpi.comm_${np} PROPERTIES ENVIRONMENT "${FRACDEM_MPI_ENV}" PROCESSORS ${np} LABELS mpi
+                                                      TIMEOUT 120)
+  endforeach()
+endif()
+
 fracdem_test(test_alloc simulation/test_alloc.cpp)
 fracdem_discover(test_alloc THREADED "Alloc.*" PROCESSORS 2)
 
@@ -100,6 +115,19 @@ foreach(case resume_every resume_branch resume_backwards sigterm left_domain loc
                    --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
   set_tests_properties(robust.${case} PROPERTIES TIMEOUT 600)
 endforeach()
+if(FRACDEM_HAVE_MPI)
+  add_test(NAME mpi.several_processes
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_robust.py several_processes
+                   --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mpi.several_processes PROPERTIES ENVIRONMENT "${FRACDEM_MPI_ENV};FRACDEM_MPIEXEC=${MPIEXEC_EXECUTABLE}"
+                                                           PROCESSORS 3 LABELS mpi TIMEOUT 300)
+endif()
+
+# Memory order never shows in the outputs (tests/cli/test_order.py).
+add_test(NAME order.memory_order
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_order.py memory_order
+                 --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(order.memory_order PROPERTIES TIMEOUT 600)
 
 # Checkpoints at sizes and in situations the small runs do not reach (tests/cli/test_checkpoints.py).
 foreach(case big_resume not_a_file second_signal output_sizes)

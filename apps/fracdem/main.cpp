@@ -9,13 +9,16 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <new>
+#include <string>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <numbers>
 
+#include "comm/comm.hpp"
 #include "fracdem/version.hpp"
 #include "fractional/calibrate.hpp"
 #include "io/files.hpp"
@@ -321,7 +324,24 @@ CLI::App* add_calibrate(CLI::App& app, CalibrateArgs& a) {
 
 }  // namespace
 
+// Launched on several processes (mpirun -np N): a scenario runs on one process in this version, so
+// N copies of one run would write the same files at once. Refused before anything is read or
+// written, the message printed once.
+int several_processes(const fracdem::comm::Session& session) {
+  const int n = fracdem::comm::Session::launched();
+  const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
+  if (session.world().root() && (rank == nullptr || std::string(rank) == "0"))
+    print_error(fmt::format(
+        "launched on {} processes: fracdem runs a scenario on one process{} (N processes would each run it and "
+        "write the same files); run it without mpirun, or with -np 1, and give the cores of one machine to "
+        "--threads",
+        n, fracdem::comm::Session::built_with_mpi() ? "" : " (and this one was built without MPI)"));
+  return 2;
+}
+
 int main(int argc, char** argv) {
+  const fracdem::comm::Session session(argc, argv);
+  if (fracdem::comm::Session::launched() > 1) return several_processes(session);
   CLI::App app{"fracdem: granular dynamics (soft-sphere DEM) with the fractional interaction law", "fracdem"};
   app.set_version_flag("--version", std::string("fracdem ") + fracdem::kVersion);
   app.require_subcommand(0, 1);

@@ -52,9 +52,20 @@ class ExactSum {
   void clear() { *this = ExactSum{}; }
   bool empty() const;
 
-  /// The words, for sending the sum to another process and adding it there (ExactSum::from_words).
+  /// The sum as words of 32-bit digits (every one in [0, 2^32) but the top, which is signed), for
+  /// adding sums of other processes as integers; of_words makes the sum such words hold.
   static constexpr int kWords = 68;  // 32 bits each: 2^-1074 up to beyond 2^1024, with room to carry
-  const std::array<std::int64_t, kWords>& words() const { return words_; }
+  using Words = std::array<std::int64_t, kWords>;
+  Words carried_words() const {
+    ExactSum s = *this;
+    s.carry();
+    return s.words_;
+  }
+  static ExactSum of_words(const Words& w, double special) {
+    ExactSum s;
+    s.words_ = w, s.special_ = special, s.terms_ = kTermsBeforeCarry / 2;  // (carried before any more terms)
+    return s;
+  }
   double special() const { return special_; }
 
  private:

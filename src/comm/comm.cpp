@@ -1,0 +1,150 @@
+// The processes of a run (comm/comm.hpp): MPI where the build has it, this process alone otherwise.
+#include "comm/comm.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#ifdef FRACDEM_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace fracdem::comm {
+
+struct Comm::Handle {
+#ifdef FRACDEM_HAVE_MPI
+  MPI_Comm comm = MPI_COMM_NULL;
+#endif
+};
+
+Comm::Comm() = default;
+
+#ifdef FRACDEM_HAVE_MPI
+namespace {
+MPI_Comm of(const std::shared_ptr<const Comm::Handle>& h) { return h ? h->comm : MPI_COMM_NULL; }
+}  // namespace
+#endif
+
+core::ExactSum Comm::sum(const core::ExactSum& mine) const {
+  if (size_ == 1) return mine;
+#ifdef FRACDEM_HAVE_MPI
+  // carried words are below 2^32 each: the sum over fewer than 2^31 processes cannot overflow
+  const core::ExactSum::Words w = mine.carried_words();
+  core::ExactSum::Words total{};
+  MPI_Allreduce(w.data(), total.data(), static_cast<int>(w.size()), MPI_INT64_T, MPI_SUM, of(handle_));
+  double special = mine.special(), specials = 0.0;  // infinities and NaN: their sum has no order to it
+  MPI_Allreduce(&special, &specials, 1, MPI_DOUBLE, MPI_SUM, of(handle_));
+  return core::ExactSum::of_words(total, specials);
+#else
+  return mine;
+#endif
+}
+
+std::int64_t Comm::sum(std::int64_t mine) const {
+#ifdef FRACDEM_HAVE_MPI
+  if (size_ > 1) {
+    std::int64_t total = 0;
+    MPI_Allreduce(&mine, &total, 1, MPI_INT64_T, MPI_SUM, of(handle_));
+    return total;
+  }
+#endif
+  return mine;
+}
+
+double Comm::max(double mine) const {
+#ifdef FRACDEM_HAVE_MPI
+  if (size_ > 1) {
+    double top = mine;
+    MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE, MPI_MAX, of(handle_));
+    return top;
+  }
+#endif
+  return mine;
+}
+
+bool Comm::any(bool mine) const { return sum(std::int64_t{mine ? 1 : 0}) > 0; }
+
+std::vector<std::string> Comm::gather(const std::string& mine) const {
+  if (size_ == 1) return {mine};
+#ifdef FRACDEM_HAVE_MPI
+  const auto n = static_cast<std::int64_t>(mine.size());
+  std::vector<std::int64_t> sizes(root() ? static_cast<std::size_t>(size_) : 0);
+  MPI_Gather(&n, 1, MPI_INT64_T, sizes.data(), 1, MPI_INT64_T, 0, of(handle_));
+  std::vector<std::string> out;
+  if (root()) {
+    out.resize(static_cast<std::size_t>(size_));
+    out[0] = mine;
+    for (int r = 1; r < size_; ++r) {
+      out[r].resize(static_cast<std::size_t>(sizes[r]));
+      MPI_Recv(out[r].data(), static_cast<int>(sizes[r]), MPI_CHAR, r, 0, of(handle_), MPI_STATUS_IGNORE);
+    }
+  } else {
+    MPI_Send(mine.data(), static_cast<int>(n), MPI_CHAR, 0, 0, of(handle_));
+  }
+  return out;
+#else
+  return {mine};
+#endif
+}
+
+std::string Comm::broadcast(const std::string& from_root) const {
+  if (size_ == 1) return from_root;
+#ifdef FRACDEM_HAVE_MPI
+  auto n = static_cast<std::int64_t>(from_root.size());
+  MPI_Bcast(&n, 1, MPI_INT64_T, 0, of(handle_));
+  std::string out = root() ? from_root : std::string(static_cast<std::size_t>(n), '\0');
+  MPI_Bcast(out.data(), static_cast<int>(n), MPI_CHAR, 0, of(handle_));
+  return out;
+#else
+  return from_root;
+#endif
+}
+
+void Comm::barrier() const {
+#ifdef FRACDEM_HAVE_MPI
+  if (size_ > 1) MPI_Barrier(of(handle_));
+#endif
+}
+
+int Session::launched() {
+  // OpenMPI's launcher and PMI's (MPICH's, Slurm's srun) say how many they started
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* v = std::getenv(name)) {
+      const int n = std::atoi(v);
+      if (n > 0) return n;
+    }
+  return 1;
+}
+
+bool Session::built_with_mpi() {
+#ifdef FRACDEM_HAVE_MPI
+  return true;
+#else
+  return false;
+#endif
+}
+
+Session::Session(int& argc, char**& argv) {
+#ifdef FRACDEM_HAVE_MPI
+  // only under a launcher: a plain `fracdem` does not start MPI (nor its daemons)
+  if (launched() <= 1 && !std::getenv("OMPI_COMM_WORLD_RANK") && !std::getenv("PMI_RANK")) return;
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);  // OpenMP threads, MPI from the main one
+  started_ = true;
+  auto h = std::make_shared<Comm::Handle>();
+  h->comm = MPI_COMM_WORLD;
+  MPI_Comm_rank(h->comm, &world_.rank_);
+  MPI_Comm_size(h->comm, &world_.size_);
+  world_.handle_ = std::move(h);
+#else
+  (void)argc, (void)argv;
+#endif
+}
+
+Session::~Session() {
+#ifdef FRACDEM_HAVE_MPI
+  if (started_) MPI_Finalize();
+#endif
+}
+
+}  // namespace fracdem::comm

@@ -1,0 +1,62 @@
+#pragma once
+// The processes of a run: MPI's, where fracdem was built with MPI and launched by mpirun, or this
+// process alone. A Session starts MPI (and ends it); a Comm is the group a run's collective
+// operations go over, a value passed to what needs it (no global state beyond MPI's own).
+// Every operation is collective: every process of the group calls it, in the same order.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/exact_sum.hpp"
+
+namespace fracdem::comm {
+
+class Comm {
+ public:
+  Comm();  // this process alone
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool root() const { return rank_ == 0; }
+
+  /// The sum over processes of each one's exact sum, on every process: exact (the accumulators'
+  /// words add as integers), so the same bits however the terms were shared out.
+  core::ExactSum sum(const core::ExactSum& mine) const;
+  std::int64_t sum(std::int64_t mine) const;
+  double max(double mine) const;
+  /// Whether any process says true (an error on one stops all).
+  bool any(bool mine) const;
+  /// Each process's bytes, at the root in rank order (elsewhere: empty).
+  std::vector<std::string> gather(const std::string& mine) const;
+  /// The root's bytes, on every process.
+  std::string broadcast(const std::string& from_root) const;
+  void barrier() const;
+
+  struct Handle;  // the MPI communicator (comm.cpp)
+
+ private:
+  friend class Session;
+  std::shared_ptr<const Handle> handle_;
+  int rank_ = 0, size_ = 1;
+};
+
+/// MPI for the life of the object, where this process was launched by mpirun (or an equivalent
+/// launcher) and fracdem was built with MPI; otherwise nothing, and world() is this process alone.
+class Session {
+ public:
+  Session(int& argc, char**& argv);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  const Comm& world() const { return world_; }
+  /// The number of processes a launcher started, from its environment (1 if none), whether or not
+  /// this build can join them.
+  static int launched();
+  static bool built_with_mpi();
+
+ private:
+  Comm world_;
+  bool started_ = false;
+};
+
+}  // namespace fracdem::comm
