@@ -329,8 +329,7 @@ CLI::App* add_calibrate(CLI::App& app, CalibrateArgs& a) {
 // written, the message printed once.
 int several_processes(const fracdem::comm::Session& session) {
   const int n = fracdem::comm::Session::launched();
-  const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
-  if (session.world().root() && (rank == nullptr || std::string(rank) == "0"))
+  if (session.world().root() && fracdem::comm::Session::launched_rank() == 0)
     print_error(fmt::format(
         "launched on {} processes: fracdem runs a scenario on one process{} (N processes would each run it and "
         "write the same files); run it without mpirun, or with -np 1, and give the cores of one machine to "

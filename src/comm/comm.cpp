@@ -28,7 +28,8 @@ MPI_Comm of(const std::shared_ptr<const Comm::Handle>& h) { return h ? h->comm :
 core::ExactSum Comm::sum(const core::ExactSum& mine) const {
   if (size_ == 1) return mine;
 #ifdef FRACDEM_HAVE_MPI
-  // carried words are below 2^32 each: the sum over fewer than 2^31 processes cannot overflow
+  // carried words are below 2^32 each: summed over up to 2^29 processes they leave room for 2^28 more terms
+  // (of_words)
   const core::ExactSum::Words w = mine.carried_words();
   core::ExactSum::Words total{};
   MPI_Allreduce(w.data(), total.data(), static_cast<int>(w.size()), MPI_INT64_T, MPI_SUM, of(handle_));
@@ -106,9 +107,16 @@ void Comm::barrier() const {
 #endif
 }
 
+int Session::launched_rank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "SLURM_PROCID"})
+    if (const char* v = std::getenv(name)) return std::atoi(v);
+  return 0;
+}
+
 int Session::launched() {
-  // OpenMPI's launcher and PMI's (MPICH's, Slurm's srun) say how many they started
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+  // OpenMPI's launcher, PMI's (MPICH's hydra) and Slurm's srun (inside a job step only) say how
+  // many they started
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"})
     if (const char* v = std::getenv(name)) {
       const int n = std::atoi(v);
       if (n > 0) return n;
@@ -128,8 +136,10 @@ Session::Session(int& argc, char**& argv) {
 #ifdef FRACDEM_HAVE_MPI
   // only under a launcher: a plain `fracdem` does not start MPI (nor its daemons)
   if (launched() <= 1 && !std::getenv("OMPI_COMM_WORLD_RANK") && !std::getenv("PMI_RANK")) return;
+  // OpenMP threads, MPI called from the main one only (what MPI gives beyond single is all it needs:
+  // no call is made while other threads run)
   int provided = 0;
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);  // OpenMP threads, MPI from the main one
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   started_ = true;
   auto h = std::make_shared<Comm::Handle>();
   h->comm = MPI_COMM_WORLD;

@@ -52,6 +52,8 @@ class Session {
   /// The number of processes a launcher started, from its environment (1 if none), whether or not
   /// this build can join them.
   static int launched();
+  /// This process's rank among them, from the launcher's environment (0 if none).
+  static int launched_rank();
   static bool built_with_mpi();
 
  private:

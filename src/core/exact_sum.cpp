@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace fracdem::core {
 
@@ -96,7 +97,7 @@ bool ExactSum::empty() const {
 }
 
 double ExactSum::value() const {
-  if (special_ != 0.0) return special_;
+  if (special_ != 0.0) return std::isnan(special_) ? std::numeric_limits<double>::quiet_NaN() : special_;  // (one NaN)
   ExactSum s = *this;
   s.carry();
   // the digits are canonical now (every one in [0, 2^32), the top signed): the rounding below

@@ -5,7 +5,7 @@
 // particles or contacts use it where their order follows the particles' place in memory (or the
 // process that owns them), which must not change results.
 //
-// Each term m 2^e (m < 2^53) lands in 32-bit digits held in signed 64-bit words, so 2^30 terms
+// Each term m 2^e (m < 2^53) lands in 32-bit digits held in signed 64-bit words, so 2^29 terms
 // add before the carries must be propagated (done then, and before a read).
 #include <array>
 #include <cstddef>

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "contact/geometry.hpp"
 #include "contact/state_geometry.hpp"
+#include "core/exact_sum.hpp"
 #include "fmt/core.h"
 #include "fracdem/simulation.hpp"
 #include "model/build.hpp"
@@ -104,11 +106,18 @@ std::int32_t append(const Model& m, State& st, const Vec3& x, const Vec3& v, dou
 void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::uint8_t>& flag) {
   Particles& P = st.particles;
   Contacts& ct = st.contacts;
-  // their contacts end now (released ones at their located end), in a canonical order
-  for (const auto k : ct.ordered()) {
-    if (!flag[ct.i[k]] && (ct.j[k] < 0 || !flag[ct.j[k]])) continue;
-    std::int64_t a = P.id[ct.i[k]], b = ct.j[k] >= 0 ? P.id[ct.j[k]] : ct.j[k];
-    if (b >= 0 && b < a) std::swap(a, b);
+  // their contacts end now (released ones at their located end), in the order of their pairs' ids
+  // (a pair is oriented by id: i's is the smaller; a wall's code is negative)
+  const auto pair = [&](std::int32_t k) {
+    return std::pair(P.id[ct.i[k]], ct.j[k] >= 0 ? P.id[ct.j[k]] : std::int64_t{ct.j[k]});
+  };
+  std::vector<std::int32_t> ending;
+  for (std::size_t k = 0; k < ct.capacity(); ++k)
+    if (ct.is_live(k) && (flag[ct.i[k]] || (ct.j[k] >= 0 && flag[ct.j[k]])))
+      ending.push_back(static_cast<std::int32_t>(k));
+  std::sort(ending.begin(), ending.end(), [&](std::int32_t x, std::int32_t y) { return pair(x) < pair(y); });
+  for (const auto k : ending) {
+    const auto [a, b] = pair(k);
     const double end = ct.touching(k) ? st.time : ct.t_end[k];
     st.events.push_back({ContactEvent::Type::End, a, b, end, ct.largest_overlap(k), ct.t_begin[k]});
     ++st.contacts_ended;
@@ -118,15 +127,17 @@ void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::
   Scratch& s = c.population;
   s.from.clear();
   s.where.assign(P.size(), -1);
+  core::ExactSum carried;  // (exact: the same bits in any order of the particles)
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (flag[i]) {
-      st.removed_kinetic += P.kinetic(i);
+      carried += P.kinetic(i);
       ++st.particles_removed;
       continue;
     }
     s.where[i] = static_cast<std::int32_t>(s.from.size());
     s.from.push_back(static_cast<std::int32_t>(i));
   }
+  st.removed_kinetic += carried.value();
   permute(st, s, s.from);
   remap_contacts(ct, s.where);
   st.reindex();

@@ -82,5 +82,30 @@ TEST(Layout, SameBitsWhereverTheParticlesAreInMemory) {
   }
 }
 
+// many particles removed at once (their contacts' ends logged, their kinetic energy carried out):
+// the same bytes from any memory order
+TEST(Layout, RemovingManyAtOnceIsTheSameWhereverTheyAre) {
+  Compiled c = compile(spec_of(std::string(FRACDEM_TEST_DATA) + "/../examples/shear/cell.yaml"));
+  ASSERT_TRUE(c.ok());
+  State st = c.state;
+  for (int n = 0; n < 300; ++n) step(c.model, st);
+  std::string reference;
+  for (const unsigned seed : {0u, 1u, 2u}) {
+    State s = seed == 0 ? st : shuffled(st, seed);
+    if (!s.cache) s.cache.renew();
+    std::vector<std::uint8_t> flag(s.particles.size());
+    for (std::size_t i = 0; i < flag.size(); ++i) flag[i] = s.particles.id[i] % 3 == 0;
+    population::remove(c.model, s, *s.cache, flag);
+    for (int n = 0; n < 200; ++n) step(c.model, s);
+    const std::string bytes = io::encode_checkpoint(c.model, {s, {}, 0.0});
+    if (seed == 0) {
+      reference = bytes;
+      EXPECT_GT(st.contacts.size(), 10u);  // contacts ended with the particles
+    } else {
+      EXPECT_TRUE(bytes == reference) << "shuffled with seed " << seed;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fracdem
