@@ -58,6 +58,7 @@ add_library(fracdem STATIC
   output/forces.cpp
   output/walls.cpp
   output/output.cpp
+  checkpoint/contact_codec.cpp
   checkpoint/checkpoint.cpp
   run/summary.cpp
   run/recorder.cpp

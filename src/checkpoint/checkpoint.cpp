@@ -12,6 +12,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "checkpoint/contact_codec.hpp"
 #include "contact/memory.hpp"
 #include "contact/table.hpp"
 #include "core/hash.hpp"
@@ -27,33 +28,6 @@ namespace fracdem::io {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'R', 'A', 'C', 'D', 'E', 'M', 'C'};
-
-struct Reader {
-  const std::string& in;
-  std::size_t pos = 0, end = 0;
-  const std::string& path;
-  [[noreturn]] void fail(const std::string& what) const {
-    throw input_error({path, 0, 0}, fmt::format("corrupt checkpoint: {} (at byte {})", what, pos));
-  }
-  template <class T>
-  T get() {
-    static_assert(std::is_trivially_copyable_v<T>);
-    if (end - pos < sizeof(T)) fail("truncated");
-    T v;
-    std::memcpy(&v, in.data() + pos, sizeof(T));
-    pos += sizeof(T);
-    return v;
-  }
-  template <class T>
-  std::vector<T> vec() {
-    const auto n = get<std::uint64_t>();
-    if (n > (end - pos) / sizeof(T)) fail("a length runs past the end");
-    std::vector<T> v(n);
-    if (n) std::memcpy(v.data(), in.data() + pos, n * sizeof(T));
-    pos += n * sizeof(T);
-    return v;
-  }
-};
 
 }  // namespace
 
@@ -153,43 +127,10 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
     return std::pair(ids.rank[ct.i[k]], ct.j[k] < 0 ? ct.j[k] : ids.rank[ct.j[k]]);
   };
   std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return pair_of(a) < pair_of(b); });
-  fractional::History unpacked;
   w.template put<std::uint64_t>(order.size());
   for (const auto k : order) {
-    w.put(pair_of(k).first), w.put(pair_of(k).second), w.put(ct.rec[k].status), w.put(ct.rec[k].law),
-        w.put(ct.rec[k].coef[0]), w.put(ct.rec[k].coef[1]);
-    // the lagged maxima as they mean (the largest committed overlap), whether or not a step folded
-    // the last one in already
-    w.put(ct.overlap(k)), w.put(ct.force(k)), w.put(ct.t_begin[k]), w.put(ct.t_end[k]), w.put(ct.largest_overlap(k));
-    // the law's lagged state likewise (Walton-Braun's peak: the last committed overlap folded in)
-    double state[laws::kMaxStateSize];
-    std::copy_n(ct.state(k), ct.state_size, state);
-    laws::fold(m.interactions[ct.rec[k].law].kind, state, ct.overlap(k));
-    // friction's two halves as the committed one first and zeros (what a fresh table reads at
-    // parity 0), whatever the parity now
-    const int halves = m.rotation ? m.friction_offset + laws::friction::kHalves : ct.state_size;
-    for (int q = 0; q < ct.state_size; ++q) {
-      const int from = q < halves ? q : q + m.friction_half * ct.parity;
-      w.put(q >= halves + m.friction_half ? 0.0 : state[from]);
-    }
-    // the history: 0 none, 1 a History (an old slot is written as the History it packs), 2 a young
-    // slot (its intervals, first length, f0 and values)
-    // (the vector overlap's components one after the other)
-    const Memory where = ct.memory_kind(k);
-    w.template put<std::uint8_t>(where == Memory::Young ? 2 : where == Memory::None ? 0 : 1);
-    const Interaction& in = m.interactions[ct.rec[k].law];
-    for (int c = 0; where != Memory::None && c < in.components; ++c) {
-      if (where == Memory::Young) {
-        const double* y = ct.young_of(k) + c * in.caputo->young_stride();
-        const auto mi = static_cast<std::size_t>(y[0]);
-        for (std::size_t q = 0; q < 3 + mi; ++q) w.put(y[q]);
-        continue;
-      }
-      if (where == Memory::Old) in.caputo->old_unpack(ct.old_of(k) + c * in.caputo->old_stride(), unpacked);
-      const auto& h = where == Memory::Old ? unpacked : ct.history_of(k, c);
-      w.put(h.f0), w.vec(h.h), w.vec(h.f), w.template put<std::uint8_t>(h.compressed),
-          w.template put<std::uint8_t>(h.irregular), w.put(h.merged), w.put(h.f_merged), w.vec(h.soe);
-    }
+    w.put(pair_of(k).first), w.put(pair_of(k).second);
+    put_contact(m, ct, k, w);
   }
   w.template put<std::uint64_t>(st.events.size());
   for (const auto& e : st.events)
@@ -263,7 +204,7 @@ Envelope check_envelope(const std::string& bytes, const std::string& path) {
 }
 
 // the particle arrays, checked: lengths, ids, materials and finite values
-void read_particles(Reader& r, const Model& m, State& st) {
+void read_particles(ByteReader& r, const Model& m, State& st) {
   Particles& P = st.particles;
   P.x = r.vec<Vec3>(), P.v = r.vec<Vec3>(), P.f = r.vec<Vec3>();
   P.radius = r.vec<double>(), P.mass = r.vec<double>(), P.inv_mass = r.vec<double>();
@@ -304,7 +245,7 @@ void read_particles(Reader& r, const Model& m, State& st) {
 }
 
 // the work integrals, the counters and the inserters' counts
-void read_counters(Reader& r, const Model& m, State& st) {
+void read_counters(ByteReader& r, const Model& m, State& st) {
   const std::size_t n = st.particles.size();
   st.contact_work = r.get<double>(), st.external_work = r.get<double>(), st.initial_kinetic = r.get<double>();
   st.removed_kinetic = r.get<double>(), st.inserted_kinetic = r.get<double>();
@@ -322,54 +263,10 @@ void read_counters(Reader& r, const Model& m, State& st) {
   }
 }
 
-// a contact's fractional history: young (a slot of the direct sum) or old (packed where it fits),
-// one per component of the vector overlap, on one time grid
-void read_history(Reader& r, const Model& m, Contacts& ct, std::int32_t k, std::int16_t law) {
-  const auto history_kind = r.get<std::uint8_t>();
-  const Interaction& in = m.interactions[law];
-  const bool fractional = laws::traits(in.kind).memory;
-  const std::size_t stride = fractional ? in.caputo->young_stride() : 0;
-  if ((history_kind != 0) != fractional || history_kind > 2 || (history_kind == 2 && stride == 0))
-    r.fail("a contact's history is missing or out of place");
-  if (history_kind == 2) {
-    double* y0 = contact::Table(ct).attach_young(k);
-    for (int c = 0; c < in.components; ++c) {
-      double* y = y0 + c * stride;
-      y[0] = r.get<double>(), y[1] = r.get<double>(), y[2] = r.get<double>();
-      if (!(y[0] >= 0.0 && y[0] + 3.0 <= static_cast<double>(stride) && y[0] == std::floor(y[0])) ||
-          (c > 0 && (y[0] != y0[0] || y[1] != y0[1])))
-        r.fail("a young history's length is out of range");
-      for (std::size_t s = 0; s < static_cast<std::size_t>(y[0]); ++s) y[3 + s] = r.get<double>();
-    }
-  } else if (history_kind == 1) {
-    const fractional::Caputo& op = *in.caputo;
-    contact::Table(ct).attach_history(k);
-    for (int c = 0; c < in.components; ++c) {
-      fractional::History& h = ct.history_of(static_cast<std::size_t>(k), c);
-      h.f0 = r.get<double>(), h.h = r.vec<double>(), h.f = r.vec<double>(), h.compressed = r.get<std::uint8_t>() != 0;
-      h.irregular = r.get<std::uint8_t>() != 0;
-      h.merged = r.get<std::int64_t>(), h.f_merged = r.get<double>(), h.soe = r.vec<double>();
-      if (h.h.size() != h.f.size()) r.fail("a history's intervals and values differ in number");
-      if (h.compressed && (!op.kernel() || h.soe.size() != op.kernel()->size()))
-        r.fail("a fast history does not fit this model's kernel");
-      const fractional::History& h0 = ct.history_of(static_cast<std::size_t>(k), 0);
-      if (c > 0 &&
-          (h.h != h0.h || h.merged != h0.merged || h.compressed != h0.compressed || h.irregular != h0.irregular))
-        r.fail("a contact's history components lie on different time grids");
-    }
-    if (op.packable(ct.history_of(static_cast<std::size_t>(k), 0))) {  // where the engine keeps it (the same sums)
-      std::array<fractional::History, contact::kMaxComponents> hs;
-      for (int c = 0; c < in.components; ++c) hs[c] = ct.history_of(static_cast<std::size_t>(k), c);
-      double* y = contact::Table(ct).exchange_history_for_old(k);
-      for (int c = 0; c < in.components; ++c) op.old_pack(hs[c], y + c * op.old_stride());
-    }
-  }
-}
-
 // contacts, into fresh slots in the order written. Format 5 orients each pair by id; earlier ones
 // by the particles' places in memory, which a pair without a direction in its state (no friction's
 // springs, no vector overlap) takes in either order.
-void read_contacts(Reader& r, std::uint32_t version, const Model& m, State& st) {
+void read_contacts(ByteReader& r, std::uint32_t version, const Model& m, State& st) {
   const std::size_t n = st.particles.size();
   Contacts& ct = st.contacts;
   contact::Table(ct).lay_out(m);
@@ -378,15 +275,10 @@ void read_contacts(Reader& r, std::uint32_t version, const Model& m, State& st) 
   contact::Table(ct).reserve(nc);
   for (std::uint64_t q = 0; q < nc; ++q) {
     auto i = r.get<std::int32_t>(), j = r.get<std::int32_t>();
-    const auto status = r.get<ContactStatus>();
-    const auto law = r.get<std::int16_t>();
     const bool ok =
         i >= 0 && static_cast<std::size_t>(i) < n &&
-        (j >= 0 ? static_cast<std::size_t>(j) < n && j != i : static_cast<std::size_t>(-1 - j) < m.walls.size()) &&
-        law >= 0 && static_cast<std::size_t>(law) < m.interactions.size() &&
-        static_cast<int>(status) <= static_cast<int>(ContactStatus::Tension);
-    if (!ok) r.fail(fmt::format("contact {} refers to particles, walls or laws that do not exist", q));
-    if (j >= 0 && st.particles.id[j] < st.particles.id[i]) {
+        (j >= 0 ? static_cast<std::size_t>(j) < n && j != i : static_cast<std::size_t>(-1 - j) < m.walls.size());
+    if (ok && j >= 0 && st.particles.id[j] < st.particles.id[i]) {
       if (version >= 5 || m.rotation || m.vector_offset >= 0)
         r.fail(fmt::format("the contact of particles {} and {} is not oriented by id{}", st.particles.id[i],
                            st.particles.id[j],
@@ -395,18 +287,11 @@ void read_contacts(Reader& r, std::uint32_t version, const Model& m, State& st) 
                                           "direction: resume it with that version)"));
       std::swap(i, j);
     }
-    const std::int32_t k = contact::Table(ct).allocate(i, j, law);
-    ct.rec[k].status = status;
-    ct.rec[k].coef[0] = r.get<double>(), ct.rec[k].coef[1] = r.get<double>();
-    ct.rec[k].no_tension = m.interactions[law].no_tension;
-    ct.rec[k].overlap[ct.parity] = r.get<double>(), ct.rec[k].force[ct.parity] = r.get<double>();
-    ct.t_begin[k] = r.get<double>(), ct.t_end[k] = r.get<double>(), ct.rec[k].max_overlap = r.get<double>();
-    for (int s = 0; s < ct.state_size; ++s) ct.state(k)[s] = r.get<double>();
-    read_history(r, m, ct, k, law);
+    get_contact(r, m, ct, i, j, ok, q);
   }
 }
 
-void read_events(Reader& r, State& st) {
+void read_events(ByteReader& r, State& st) {
   const auto ne = r.get<std::uint64_t>();
   if (ne > (r.end - r.pos) / 8) r.fail("event count");
   for (std::uint64_t k = 0; k < ne; ++k) {
@@ -419,7 +304,7 @@ void read_events(Reader& r, State& st) {
   }
 }
 
-void read_output_record(Reader& r, std::uint32_t version, OutputRecord& o) {
+void read_output_record(ByteReader& r, std::uint32_t version, OutputRecord& o) {
   o.frames = r.get<std::int64_t>(), o.frame_times = r.vec<double>();
   o.trajectory = r.get<std::uint64_t>(), o.energy = r.get<std::uint64_t>(), o.clusters = r.get<std::uint64_t>();
   o.contacts = r.get<std::uint64_t>();
@@ -431,7 +316,7 @@ void read_output_record(Reader& r, std::uint32_t version, OutputRecord& o) {
 
 Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, const Model& m) {
   const Envelope e = check_envelope(bytes, path);
-  Reader r{bytes, 24, 24 + e.size, path};
+  ByteReader r{bytes, 24, 24 + e.size, path};
   if (r.get<std::uint64_t>() != model_fingerprint(m))
     throw input_error(
         {path, 0, 0},
