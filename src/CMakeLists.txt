@@ -60,6 +60,7 @@ add_library(fracdem STATIC
   output/output.cpp
   checkpoint/contact_codec.cpp
   checkpoint/checkpoint.cpp
+  domain/migrate.cpp
   run/summary.cpp
   run/recorder.cpp
   run/run.cpp

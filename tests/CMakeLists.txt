@@ -92,6 +92,7 @@ fracdem_test(test_io
   scenario/test_stl.cpp
   checkpoint/test_checkpoint.cpp
   checkpoint/test_checkpoint_sizes.cpp
+  domain/test_migrate.cpp
   run/test_run.cpp
   fractional/test_calibrate.cpp
 )

@@ -1,0 +1,128 @@
+// Particles moved from one State to another, in random batches, with their contacts: the State
+// they arrive in is the same (its checkpoint bytes) and goes on the same bits as the one they left.
+#include "domain/migrate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include "checkpoint/checkpoint.hpp"
+#include "fracdem/simulation.hpp"
+#include "scenario/scenario.hpp"
+
+namespace fracdem::domain {
+namespace {
+
+Spec spec_of(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return io::parse_scenario(text.str(), path).spec;
+}
+
+std::string bytes(const Model& m, const State& st) { return io::encode_checkpoint(m, {st, {}, 0.0}); }
+
+// every particle of `from` moved into an emptied copy of it, in random batches (and, with `flip`,
+// into a table that commits at the other parity)
+State moved(const Model& m, const State& from, unsigned seed, bool flip) {
+  State to = from;
+  drop_particles(to, std::vector<std::uint8_t>(to.particles.size(), 1));
+  EXPECT_EQ(to.particles.size(), 0u);
+  EXPECT_EQ(to.contacts.size(), 0u);
+  if (flip) to.contacts.parity = 1 - to.contacts.parity;
+  std::vector<std::int32_t> rows(from.particles.size());
+  std::iota(rows.begin(), rows.end(), 0);
+  std::mt19937 rng(seed);
+  std::shuffle(rows.begin(), rows.end(), rng);
+  for (std::size_t first = 0; first < rows.size();) {
+    const std::size_t n = std::min(rows.size() - first, std::size_t{1} + rng() % 40);
+    const std::vector<std::int32_t> batch(rows.begin() + first, rows.begin() + first + n);
+    EXPECT_EQ(unpack_particles(m, to, pack_particles(m, from, batch)), n);
+    first += n;
+  }
+  return to;
+}
+
+struct Case {
+  std::string file;
+  int steps;
+  std::optional<Overlap> overlap;
+};
+
+TEST(Migrate, MovedParticlesGoOnAsIfTheyHadStayed) {
+  const std::string tests = FRACDEM_TEST_DATA;
+  const Case cases[] = {
+      {tests + "/scenarios/cohesive2d.yaml", 6000, {}},  // the fractional law, fast histories
+      {tests + "/scenarios/cohesive2d.yaml", 6000, Overlap::Vector},
+      {tests + "/scenarios/walls3d.yaml", 15000, {}},     // wall contacts, moving and servo walls, friction
+      {tests + "/../examples/shear/cell.yaml", 300, {}},  // Lees-Edwards shear, friction's springs
+  };
+  for (const Case& k : cases) {
+    Spec spec = spec_of(k.file);
+    if (k.overlap) spec.contact.overlap = k.overlap;
+    Compiled c = compile(spec);
+    ASSERT_TRUE(c.ok()) << k.file;
+    State a = c.state;
+    for (int n = 0; n < k.steps; ++n) step(c.model, a);
+    ASSERT_GT(a.contacts.size(), 5u) << k.file;
+    for (const bool flip : {false, true}) {
+      State b = moved(c.model, a, 3 + flip, flip);
+      EXPECT_EQ(b.contacts.size(), a.contacts.size()) << k.file;
+      EXPECT_TRUE(bytes(c.model, b) == bytes(c.model, a)) << k.file << ": as moved";
+      State a2 = a;
+      for (int n = 0; n < 500; ++n) step(c.model, a2), step(c.model, b);
+      EXPECT_TRUE(bytes(c.model, b) == bytes(c.model, a2))
+          << k.file << (flip ? " (other parity)" : "") << ": 500 steps on";
+    }
+  }
+}
+
+// a particle resting on a floor with the fractional law for 10^5 steps, and one on top of it: their
+// contacts' histories (compressed) move with them
+TEST(Migrate, AContactHistoryOfATenthOfAMillionStepsMoves) {
+  Spec s;
+  s.dimension = 2;
+  s.step = 2e-6;
+  s.gravity = {0, -9.81, 0};
+  s.contact.kind = laws::Kind::Fractional;
+  s.contact.alpha = 0.3;
+  s.contact.contact_time = 1e-4;
+  s.contact.restitution = 0.5;
+  s.contact.history = fractional::Scheme::Fast;
+  s.walls = {{"floor", {0, 0, 0}, {0, 1, 0}, std::nullopt}};
+  s.particles.push_back({1e-3, 1e-5, "g", {0.01, 0.001, 0}, {}, {}, std::nullopt});
+  s.particles.push_back({1e-3, 1e-5, "g", {0.01, 0.003, 0}, {}, {}, std::nullopt});
+  Compiled c = compile(s);
+  ASSERT_TRUE(c.ok()) << c.problems[0].where << ": " << c.problems[0].what;
+  State a = c.state;
+  for (int n = 0; n < 100000; ++n) step(c.model, a);
+  ASSERT_EQ(a.contacts.size(), 2u);  // the floor's and the pair's, from the first steps
+  for (std::size_t k = 0; k < a.contacts.capacity(); ++k)
+    if (a.contacts.is_live(k)) {
+      EXPECT_LT(a.contacts.t_begin[k], 0.01);
+    }
+  State b = moved(c.model, a, 9, false);
+  EXPECT_TRUE(bytes(c.model, b) == bytes(c.model, a));
+  for (int n = 0; n < 2000; ++n) step(c.model, a), step(c.model, b);
+  EXPECT_TRUE(bytes(c.model, b) == bytes(c.model, a));
+}
+
+TEST(Migrate, BadBytesAndAParticleHereAlreadyAreRefused) {
+  Compiled c = compile(spec_of(std::string(FRACDEM_TEST_DATA) + "/scenarios/friction2d.yaml"));
+  ASSERT_TRUE(c.ok());
+  State st = c.state;
+  const std::string packed = pack_particles(c.model, st, {0, 1});
+  EXPECT_THROW(unpack_particles(c.model, st, packed), std::invalid_argument);  // particle 0 is here
+  State other = st;
+  drop_particles(other, std::vector<std::uint8_t>(other.particles.size(), 1));
+  EXPECT_THROW(unpack_particles(c.model, other, packed.substr(0, packed.size() - 3)), std::invalid_argument);
+  EXPECT_EQ(other.particles.size(), 0u);  // as it was
+  EXPECT_EQ(unpack_particles(c.model, other, packed), 2u);
+}
+
+}  // namespace
+}  // namespace fracdem::domain
