@@ -61,6 +61,7 @@ add_library(fracdem STATIC
   checkpoint/contact_codec.cpp
   checkpoint/checkpoint.cpp
   domain/migrate.cpp
+  domain/bricks.cpp
   run/summary.cpp
   run/recorder.cpp
   run/run.cpp

@@ -93,6 +93,7 @@ fracdem_test(test_io
   checkpoint/test_checkpoint.cpp
   checkpoint/test_checkpoint_sizes.cpp
   domain/test_migrate.cpp
+  domain/test_bricks.cpp
   run/test_run.cpp
   fractional/test_calibrate.cpp
 )
