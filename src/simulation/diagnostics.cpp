@@ -121,10 +121,6 @@ std::vector<ContactForce> contact_forces(const Model& m, const State& st) {
     }
     if (m.rotation) f.tangential = contact::at3(contact::friction_half(m, ct, k, ct.parity) + laws::friction::kFt);
     if (m.vector_offset >= 0) f.tangential += contact::committed_off_normal(m, ct, k);  // (the vector overlap's)
-    if (j >= 0 && f.i > f.j) {  // ordered by id: the force on the other partner
-      std::swap(f.i, f.j), std::swap(f.xi, f.xj);
-      f.tangential = -f.tangential;
-    }
     out.push_back(f);
   }
   std::sort(out.begin(), out.end(),
