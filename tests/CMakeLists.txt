@@ -55,13 +55,12 @@ fracdem_test(test_eventdriven
 )
 fracdem_discover(test_eventdriven)
 
-# heap allocations are counted by replacing operator new: its own executable
 # the processes' collective operations: alone, and under mpirun on 1 to 4 processes (label mpi;
 # as root and on fewer cores than processes, with the launcher's leave to)
 add_executable(test_comm comm/test_comm.cpp)
 target_link_libraries(test_comm PRIVATE fracdem_internal GTest::gtest fracdem_warnings)
 add_test(NAME comm.alone COMMAND test_comm)
-if(FRACDEM_HAVE_MPI)
+if(FRACDEM_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   set(FRACDEM_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
                       OMPI_MCA_btl_vader_single_copy_mechanism=none)
   foreach(np 1 2 3 4)
@@ -71,6 +70,7 @@ if(FRACDEM_HAVE_MPI)
   endforeach()
 endif()
 
+# heap allocations are counted by replacing operator new: its own executable
 fracdem_test(test_alloc simulation/test_alloc.cpp)
 fracdem_discover(test_alloc THREADED "Alloc.*" PROCESSORS 2)
 
@@ -117,7 +117,7 @@ foreach(case resume_every resume_branch resume_backwards sigterm left_domain loc
                    --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
   set_tests_properties(robust.${case} PROPERTIES TIMEOUT 600)
 endforeach()
-if(FRACDEM_HAVE_MPI)
+if(FRACDEM_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   add_test(NAME mpi.several_processes
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_robust.py several_processes
                    --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})

@@ -332,8 +332,7 @@ int several_processes(const fracdem::comm::Session& session) {
   if (session.world().root() && fracdem::comm::Session::launched_rank() == 0)
     print_error(fmt::format(
         "launched on {} processes: fracdem runs a scenario on one process{} (N processes would each run it and "
-        "write the same files); run it without mpirun, or with -np 1, and give the cores of one machine to "
-        "--threads",
+        "write the same files); run it without mpirun, the machine's cores through --threads",
         n, fracdem::comm::Session::built_with_mpi() ? "" : " (and this one was built without MPI)"));
   return 2;
 }

@@ -12,7 +12,7 @@
 namespace fracdem::io {
 
 void ByteReader::fail(const std::string& what) const {
-  throw input_error({path, 0, 0}, fmt::format("corrupt checkpoint: {} (at byte {})", what, pos));
+  throw input_error({path, 0, 0}, fmt::format("corrupt {}: {} (at byte {})", kind, what, pos));
 }
 
 namespace {
@@ -71,6 +71,17 @@ std::int32_t get_contact(ByteReader& r, const Model& m, Contacts& ct, std::int32
       static_cast<int>(status) > static_cast<int>(ContactStatus::Tension))
     r.fail(fmt::format("contact {} refers to particles, walls or laws that do not exist", index));
   const std::int32_t k = contact::Table(ct).allocate(i, j, law);
+  try {
+    read_contact_body(r, m, ct, k, law, status);
+  } catch (...) {  // (bytes that end early leave no half-read contact behind)
+    contact::Table(ct).release(k);
+    throw;
+  }
+  return k;
+}
+
+void read_contact_body(ByteReader& r, const Model& m, Contacts& ct, std::int32_t k, std::int16_t law,
+                       ContactStatus status) {
   ct.rec[k].status = status;
   ct.rec[k].coef[0] = r.get<double>(), ct.rec[k].coef[1] = r.get<double>();
   ct.rec[k].no_tension = m.interactions[law].no_tension;
@@ -89,7 +100,6 @@ std::int32_t get_contact(ByteReader& r, const Model& m, Contacts& ct, std::int32
       state[q - m.friction_half * ct.parity] = 0.0;
   }
   read_history(r, m, ct, k, law);
-  return k;
 }
 
 }  // namespace fracdem::io

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 #ifdef FRACDEM_HAVE_MPI
@@ -65,6 +66,16 @@ double Comm::max(double mine) const {
 
 bool Comm::any(bool mine) const { return sum(std::int64_t{mine ? 1 : 0}) > 0; }
 
+#ifdef FRACDEM_HAVE_MPI
+namespace {
+// MPI counts are ints: a message longer than that is refused, not cut
+int count_of(std::int64_t n) {
+  if (n > std::numeric_limits<int>::max()) throw std::length_error("a message between processes beyond 2 GiB");
+  return static_cast<int>(n);
+}
+}  // namespace
+#endif
+
 std::vector<std::string> Comm::gather(const std::string& mine) const {
   if (size_ == 1) return {mine};
 #ifdef FRACDEM_HAVE_MPI
@@ -77,10 +88,10 @@ std::vector<std::string> Comm::gather(const std::string& mine) const {
     out[0] = mine;
     for (int r = 1; r < size_; ++r) {
       out[r].resize(static_cast<std::size_t>(sizes[r]));
-      MPI_Recv(out[r].data(), static_cast<int>(sizes[r]), MPI_CHAR, r, 0, of(handle_), MPI_STATUS_IGNORE);
+      MPI_Recv(out[r].data(), count_of(sizes[r]), MPI_BYTE, r, 0, of(handle_), MPI_STATUS_IGNORE);
     }
   } else {
-    MPI_Send(mine.data(), static_cast<int>(n), MPI_CHAR, 0, 0, of(handle_));
+    MPI_Send(mine.data(), count_of(n), MPI_BYTE, 0, 0, of(handle_));
   }
   return out;
 #else
@@ -94,7 +105,7 @@ std::string Comm::broadcast(const std::string& from_root) const {
   auto n = static_cast<std::int64_t>(from_root.size());
   MPI_Bcast(&n, 1, MPI_INT64_T, 0, of(handle_));
   std::string out = root() ? from_root : std::string(static_cast<std::size_t>(n), '\0');
-  MPI_Bcast(out.data(), static_cast<int>(n), MPI_CHAR, 0, of(handle_));
+  MPI_Bcast(out.data(), count_of(n), MPI_BYTE, 0, of(handle_));
   return out;
 #else
   return from_root;
@@ -139,7 +150,8 @@ Session::Session(int& argc, char**& argv) {
   // OpenMP threads, MPI called from the main one only (what MPI gives beyond single is all it needs:
   // no call is made while other threads run)
   int provided = 0;
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+    throw std::runtime_error("MPI did not start");
   started_ = true;
   auto h = std::make_shared<Comm::Handle>();
   h->comm = MPI_COMM_WORLD;

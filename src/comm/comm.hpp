@@ -58,7 +58,7 @@ class Session {
 
  private:
   Comm world_;
-  bool started_ = false;
+  [[maybe_unused]] bool started_ = false;  // (MPI's: without it, never set)
 };
 
 }  // namespace fracdem::comm

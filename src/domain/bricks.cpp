@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "fmt/core.h"
@@ -20,7 +21,9 @@ int Bricks::rank_of(const Vec3& x) const {
     const double len = upper[a] - lower[a];
     double s = (x[a] - lower[a]) / len;
     if (periodic[a]) s -= std::floor(s);
-    c[a] = std::clamp(static_cast<int>(std::floor(s * counts[a])), 0, counts[a] - 1);
+    // (clamped as a double: a position far out, infinite or NaN, goes to an outer brick)
+    const double cell = std::floor(s * counts[a]);
+    c[a] = cell >= 1.0 ? std::min(static_cast<int>(std::min(cell, 1e9)), counts[a] - 1) : 0;
   }
   return rank_at(c);
 }
@@ -55,11 +58,15 @@ std::optional<Bricks> bricks_for(const Model& m, const std::vector<Vec3>& x, int
     const double pad = std::max(1e-9, 1e-9 * (std::abs(lo) + std::abs(hi)));
     b.lower[a] = lo - pad, b.upper[a] = hi + pad;
   }
+  if (n < 1) {
+    why = fmt::format("{} processes", n);
+    return std::nullopt;
+  }
   if (given) {
     const auto& g = *given;
-    if (g[0] < 1 || g[1] < 1 || g[2] < 1 || g[0] * g[1] * g[2] != n) {
-      why = fmt::format("the decomposition {} x {} x {} is {} bricks, for {} processes", g[0], g[1], g[2],
-                        g[0] * g[1] * g[2], n);
+    const std::int64_t bricks = std::int64_t{g[0]} * g[1] * g[2];
+    if (g[0] < 1 || g[1] < 1 || g[2] < 1 || bricks != n) {
+      why = fmt::format("the decomposition {} x {} x {} is {} bricks, for {} processes", g[0], g[1], g[2], bricks, n);
       return std::nullopt;
     }
     for (int a = m.dim; a < 3; ++a)

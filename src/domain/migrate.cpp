@@ -2,6 +2,7 @@
 #include "domain/migrate.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <unordered_set>
 #include <utility>
@@ -65,7 +66,7 @@ std::string pack_particles(const Model& m, const State& st, const std::vector<st
 
 std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes) {
   static const std::string what = "particles moving between processes";
-  io::ByteReader r{bytes, 0, bytes.size(), what};
+  io::ByteReader r{bytes, 0, bytes.size(), what, "bytes"};
   Particles& P = st.particles;
   Contacts& ct = st.contacts;
   const std::size_t before = P.size();
@@ -93,10 +94,12 @@ std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes
       const auto radius = r.get<double>(), mass = r.get<double>(), inv_mass = r.get<double>();
       const auto material = r.get<std::int32_t>();
       const auto id = r.get<std::int64_t>();
-      if (id < 0 || id >= st.next_id || st.index_of(id) >= 0) {
-        undo();
-        throw std::invalid_argument("particle " + std::to_string(id) + " is already here, or was never given out");
-      }
+      if (id < 0 || id >= st.next_id || st.index_of(id) >= 0)
+        r.fail("particle " + std::to_string(id) + " is already here, or was never given out");
+      const auto finite = [](const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); };
+      if (material < 0 || static_cast<std::size_t>(material) >= m.material_names.size() || !(radius > 0.0) ||
+          !(mass > 0.0) || !(inv_mass > 0.0) || !finite(x) || !finite(v) || !finite(f))
+        r.fail("particle " + std::to_string(id) + " has an unusable radius, mass, material, position or velocity");
       const std::int32_t i = P.push_back(x, v, radius, mass, material, id);
       P.f[static_cast<std::size_t>(i)] = f, P.inv_mass[static_cast<std::size_t>(i)] = inv_mass;
       if (P.rotating) P.w[i] = r.get<Vec3>(), P.torque[i] = r.get<Vec3>(), P.inv_inertia[i] = r.get<double>();
@@ -107,6 +110,9 @@ std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes
       const auto nc = r.get<std::uint64_t>();
       for (std::uint64_t c = 0; c < nc; ++c) {
         const auto a = r.get<std::int64_t>(), b = r.get<std::int64_t>();
+        // a contact of this particle, oriented by id (a wall's code negative, a wall there is)
+        if ((a != id && b != id) || (b >= 0 ? !(a < b) : static_cast<std::size_t>(-1 - b) >= m.walls.size()))
+          r.fail("a contact of particle " + std::to_string(id) + " names other partners");
         carried.push_back({a, b, r.pos});
         const std::int32_t k = io::get_contact(r, m, ct, 0, -1, true, c);  // (parsed past; placed below)
         contact::Table(ct).release(k);
@@ -117,15 +123,17 @@ std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes
     for (const Carried& c : carried) {
       const std::int32_t ia = st.index_of(c.a), ib = c.b >= 0 ? st.index_of(c.b) : static_cast<std::int32_t>(c.b);
       if (ia < 0 || (c.b >= 0 && ib < 0) || !held.insert({c.a, c.b}).second) continue;
-      io::ByteReader again{bytes, c.at, bytes.size(), what};
-      io::get_contact(again, m, ct, ia, ib, c.b >= 0 ? c.a < c.b : static_cast<std::size_t>(-1 - c.b) < m.walls.size(),
-                      0);
+      io::ByteReader again{bytes, c.at, bytes.size(), what, "bytes"};
+      io::get_contact(again, m, ct, ia, ib, true, 0);
     }
     if (st.cache) st.cache.renew();
     return n;
   } catch (const io::InputError& e) {
     undo();
-    throw std::invalid_argument(what + ": " + (e.diagnostics.empty() ? "bad bytes" : e.diagnostics[0].message));
+    throw std::invalid_argument(e.diagnostics.empty() ? what + ": bad bytes" : io::format(e.diagnostics[0]));
+  } catch (...) {
+    undo();
+    throw;
   }
 }
 

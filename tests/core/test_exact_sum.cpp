@@ -101,6 +101,27 @@ TEST(ExactSum, BatchedAddIsTheSameSum) {
   EXPECT_EQ(s.value(), inf);
 }
 
+// the words another process adds as integers: a sum rebuilt from its carried words is the same sum,
+// and two sums' words added are their sum's
+TEST(ExactSum, CarriedWordsHoldTheSum) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  ExactSum a, b, both;
+  for (int q = 0; q < 5000; ++q) {
+    const double x = std::ldexp(unit(rng), q % 90 - 45);
+    (q % 2 ? a : b).add(x);
+    both.add(x);
+  }
+  EXPECT_EQ(ExactSum::of_words(a.carried_words(), a.special()).value(), a.value());
+  ExactSum::Words w = a.carried_words();
+  const ExactSum::Words wb = b.carried_words();
+  for (int k = 0; k < ExactSum::kWords; ++k) w[k] += wb[k];
+  ExactSum joined = ExactSum::of_words(w, 0.0);
+  EXPECT_EQ(joined.value(), both.value());
+  joined.add(1e-3), both.add(1e-3);  // and it goes on adding
+  EXPECT_EQ(joined.value(), both.value());
+}
+
 // where a plain double sum of the same terms depends on their order, the exact one does not
 TEST(ExactSum, DiffersFromTheNaiveSumWhereThatDependsOnOrder) {
   const std::vector<double> terms{1.0, 1e-16, 1e-16, 1e-16, 1e-16};

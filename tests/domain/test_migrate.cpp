@@ -111,17 +111,39 @@ TEST(Migrate, AContactHistoryOfATenthOfAMillionStepsMoves) {
   EXPECT_TRUE(bytes(c.model, b) == bytes(c.model, a));
 }
 
+// bytes that do not decode, or a particle the State holds already: refused, and the State that
+// receives them (holding particles and contacts of its own) is as it was
 TEST(Migrate, BadBytesAndAParticleHereAlreadyAreRefused) {
-  Compiled c = compile(spec_of(std::string(FRACDEM_TEST_DATA) + "/scenarios/friction2d.yaml"));
+  Compiled c = compile(spec_of(std::string(FRACDEM_TEST_DATA) + "/scenarios/cohesive2d.yaml"));
   ASSERT_TRUE(c.ok());
   State st = c.state;
-  const std::string packed = pack_particles(c.model, st, {0, 1});
-  EXPECT_THROW(unpack_particles(c.model, st, packed), std::invalid_argument);  // particle 0 is here
-  State other = st;
-  drop_particles(other, std::vector<std::uint8_t>(other.particles.size(), 1));
-  EXPECT_THROW(unpack_particles(c.model, other, packed.substr(0, packed.size() - 3)), std::invalid_argument);
-  EXPECT_EQ(other.particles.size(), 0u);  // as it was
-  EXPECT_EQ(unpack_particles(c.model, other, packed), 2u);
+  for (int n = 0; n < 6000; ++n) step(c.model, st);
+  // the half with the lower ids leaves for another State holding the rest
+  std::vector<std::int32_t> rows;
+  std::vector<std::uint8_t> flag(st.particles.size(), 0);
+  for (std::size_t i = 0; i < st.particles.size(); ++i)
+    if (st.particles.id[i] < static_cast<std::int64_t>(st.particles.size() / 2))
+      rows.push_back(static_cast<std::int32_t>(i)), flag[i] = 1;
+  const std::string packed = pack_particles(c.model, st, rows);
+  EXPECT_THROW(unpack_particles(c.model, st, packed), std::invalid_argument);  // here already
+  State rest = st;
+  drop_particles(rest, flag);
+  ASSERT_GT(rest.contacts.size(), 5u);
+  const std::string before = bytes(c.model, rest);
+  for (const std::size_t cut : {std::size_t{3}, packed.size() / 2, packed.size() - 1}) {
+    EXPECT_THROW(unpack_particles(c.model, rest, packed.substr(0, cut)), std::invalid_argument) << cut;
+    EXPECT_TRUE(bytes(c.model, rest) == before) << "cut at " << cut << " of " << packed.size();
+  }
+  std::string bent = packed;
+  bent[8 + 3 * 24 + 8 + 7] ^=
+      static_cast<char>(0x80);  // the first particle's mass (after count, x, v, f, radius) negative
+  EXPECT_THROW(unpack_particles(c.model, rest, bent), std::invalid_argument);
+  EXPECT_TRUE(bytes(c.model, rest) == before);
+  // and whole, every contact is back: the State as it was before the half left
+  EXPECT_EQ(unpack_particles(c.model, rest, packed), rows.size());
+  EXPECT_EQ(rest.contacts.size(), st.contacts.size());
+  for (const auto i : rows) EXPECT_GE(rest.index_of(st.particles.id[i]), 0);
+  EXPECT_TRUE(bytes(c.model, rest) == bytes(c.model, st));
 }
 
 }  // namespace
