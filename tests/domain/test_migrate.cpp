@@ -5,24 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
 #include <numeric>
 #include <random>
-#include <sstream>
 
 #include "checkpoint/checkpoint.hpp"
 #include "fracdem/simulation.hpp"
-#include "scenario/scenario.hpp"
+#include "support/scenario_file.hpp"
 
 namespace fracdem::domain {
 namespace {
 
-Spec spec_of(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return io::parse_scenario(text.str(), path).spec;
-}
+using testing::spec_of;
 
 std::string bytes(const Model& m, const State& st) { return io::encode_checkpoint(m, {st, {}, 0.0}); }
 

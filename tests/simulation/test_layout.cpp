@@ -7,26 +7,19 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
 #include <numeric>
 #include <random>
-#include <sstream>
 
 #include "checkpoint/checkpoint.hpp"
 #include "fracdem/simulation.hpp"
-#include "scenario/scenario.hpp"
 #include "simulation/cache.hpp"
 #include "simulation/population.hpp"
+#include "support/scenario_file.hpp"
 
 namespace fracdem {
 namespace {
 
-Spec spec_of(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return io::parse_scenario(text.str(), path).spec;
-}
+using testing::spec_of;
 
 // the State's particles in a random order (a fixed seed)
 State shuffled(const State& st, unsigned seed) {
