@@ -1,10 +1,10 @@
 // What the particles exert on the walls, and the servo walls' motion from it (docs/model.md, "Walls").
 #include <algorithm>
-#include <utility>
 #include <vector>
 
 #include "contact/friction.hpp"
 #include "contact/state_geometry.hpp"
+#include "core/exact_sum.hpp"
 #include "fracdem/simulation.hpp"
 #include "simulation/walls.hpp"
 
@@ -19,10 +19,10 @@ std::vector<WallLoad> wall_loads(const Model& m, const State& st) {
     out[w].point = walls::reference(m.walls[w], p);
     out[w].velocity = p.surface_velocity(out[w].point);
   }
-  // summed in the order of the particles' ids (not of slots, nor of places in memory)
+  // each wall's contacts summed exactly (the same bits in any order of slots or of particles in
+  // memory, and split between processes: their sums add as the words of exact sums)
   struct Part {
     std::int32_t wall;
-    std::int64_t id;
     Vec3 f, torque;
   };
   std::vector<Part> parts;
@@ -33,11 +33,19 @@ std::vector<WallLoad> wall_loads(const Model& m, const State& st) {
     if (m.rotation) f += contact::at3(contact::friction_half(m, ct, k, ct.parity) + laws::friction::kFt);
     if (m.vector_offset >= 0) f += contact::committed_off_normal(m, ct, k);
     const std::int32_t w = wall_of(ct.j[k]);
-    parts.push_back({w, P.id[ct.i[k]], f, cross(wc.point - out[w].point, f)});
+    parts.push_back({w, f, cross(wc.point - out[w].point, f)});
   }
-  std::sort(parts.begin(), parts.end(),
-            [](const Part& a, const Part& b) { return std::pair(a.wall, a.id) < std::pair(b.wall, b.id); });
-  for (const Part& q : parts) out[q.wall].force += q.f, out[q.wall].torque += q.torque;
+  std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.wall < b.wall; });
+  for (std::size_t first = 0; first < parts.size();) {
+    const std::int32_t w = parts[first].wall;
+    core::ExactSum sum[6];  // force, torque
+    std::size_t q = first;
+    for (; q < parts.size() && parts[q].wall == w; ++q)
+      for (int a = 0; a < 3; ++a) sum[a] += parts[q].f[a], sum[3 + a] += parts[q].torque[a];
+    out[w].force = {sum[0].value(), sum[1].value(), sum[2].value()};
+    out[w].torque = {sum[3].value(), sum[4].value(), sum[5].value()};
+    first = q;
+  }
   return out;
 }
 
