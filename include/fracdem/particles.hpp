@@ -19,6 +19,11 @@ struct Particles {
   std::vector<double> inv_mass;        // 1/kg
   std::vector<std::int32_t> material;  // index into Model::material_names
   std::vector<std::int64_t> id;        // stable id
+  // each particle's share of the energy balance's work since it joined the run, J: of the contacts
+  // it is the lower id of (and its walls'), int P d(delta); of external forces and moving walls on
+  // it. Kept per particle so that a step adds to them without a sum over all particles (the sums
+  // are taken when read: Diagnostics); State::contact_work and external_work hold the rest.
+  std::vector<double> contact_work, external_work;
   // rotation, where the model has friction (Model::rotation); otherwise these stay empty
   bool rotating = false;
   std::vector<Vec3> w;              // angular velocity, rad/s (2-D: about z)
@@ -41,6 +46,7 @@ struct Particles {
     x.push_back(position), v.push_back(velocity), f.push_back(Vec3{});
     radius.push_back(r), mass.push_back(m), inv_mass.push_back(1.0 / m);
     material.push_back(mat), id.push_back(particle_id);
+    contact_work.push_back(0.0), external_work.push_back(0.0);
     if (rotating) w.push_back(Vec3{}), torque.push_back(Vec3{}), inv_inertia.push_back(0.0);  // set by the caller
     if (hard) collided.push_back(-std::numeric_limits<double>::infinity());
     return static_cast<std::int32_t>(x.size()) - 1;

@@ -45,9 +45,11 @@ struct State {
   std::int64_t next_id = 0;  // the id the next inserted particle takes
   Contacts contacts;
   std::vector<ContactEvent> events;  // since the sink last drained them
-  // running integrals since the start (diagnostics)
+  // running integrals since the start (diagnostics), besides what the particles alive hold
+  // (Particles::contact_work, external_work): the removed particles' shares, the shear's work
+  // through the Lees-Edwards faces, the event-driven integrator's; Diagnostics gives the totals
   double contact_work = 0.0;   // sum over contacts of int P d(delta), J
-  double external_work = 0.0;  // work of gravity, body forces and moving walls on particles, J
+  double external_work = 0.0;  // work of gravity, body forces, moving walls and the shear on particles, J
   double initial_kinetic = 0.0;
   double removed_kinetic = 0.0;   // kinetic energy carried out by removed particles, J
   double inserted_kinetic = 0.0;  // kinetic energy brought in by inserted particles, J

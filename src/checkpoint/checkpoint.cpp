@@ -114,6 +114,7 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
   w.put(st.step), w.put(st.time), w.put(st.next_id);
   w.vec(ids.of(P.x)), w.vec(ids.of(P.v)), w.vec(ids.of(P.f)), w.vec(ids.of(P.radius)), w.vec(ids.of(P.mass));
   w.vec(ids.of(P.inv_mass)), w.vec(ids.of(P.material)), w.vec(ids.of(P.id));
+  w.vec(ids.of(P.contact_work)), w.vec(ids.of(P.external_work));
   if (m.rotation) w.vec(ids.of(P.w)), w.vec(ids.of(P.torque)), w.vec(ids.of(P.inv_inertia));
   if (m.integrator == IntegratorKind::EventDriven) w.vec(ids.of(P.collided));
   w.put(st.contact_work), w.put(st.external_work), w.put(st.initial_kinetic), w.put(st.removed_kinetic),
@@ -204,14 +205,20 @@ Envelope check_envelope(const std::string& bytes, const std::string& path) {
 }
 
 // the particle arrays, checked: lengths, ids, materials and finite values
-void read_particles(ByteReader& r, const Model& m, State& st) {
+// (format 5 on: each particle's shares of the work integrals; before: none, all in the State's)
+void read_particles(ByteReader& r, std::uint32_t version, const Model& m, State& st) {
   Particles& P = st.particles;
   P.x = r.vec<Vec3>(), P.v = r.vec<Vec3>(), P.f = r.vec<Vec3>();
   P.radius = r.vec<double>(), P.mass = r.vec<double>(), P.inv_mass = r.vec<double>();
   P.material = r.vec<std::int32_t>(), P.id = r.vec<std::int64_t>();
   const std::size_t n = P.x.size();
+  if (version >= 5) {
+    P.contact_work = r.vec<double>(), P.external_work = r.vec<double>();
+  } else {
+    P.contact_work.assign(n, 0.0), P.external_work.assign(n, 0.0);
+  }
   if (P.v.size() != n || P.f.size() != n || P.radius.size() != n || P.mass.size() != n || P.inv_mass.size() != n ||
-      P.material.size() != n || P.id.size() != n)
+      P.material.size() != n || P.id.size() != n || P.contact_work.size() != n || P.external_work.size() != n)
     r.fail("the particle arrays differ in length");
   if (m.rotation) {
     P.rotating = true;
@@ -239,7 +246,8 @@ void read_particles(ByteReader& r, const Model& m, State& st) {
         !(P.radius[i] > 0.0) || !(P.mass[i] > 0.0) || (P.rotating && !(P.inv_inertia[i] > 0.0)))
       r.fail(fmt::format("particle {} has an unusable radius, mass or material", P.id[i]));
     const auto finite = [](const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); };
-    if (!finite(P.x[i]) || !finite(P.v[i]) || !finite(P.f[i]) || (P.rotating && !finite(P.w[i])))
+    if (!finite(P.x[i]) || !finite(P.v[i]) || !finite(P.f[i]) || (P.rotating && !finite(P.w[i])) ||
+        !std::isfinite(P.contact_work[i] + P.external_work[i]))
       r.fail(fmt::format("particle {} has a position, velocity or force that is not finite", P.id[i]));
   }
 }
@@ -326,7 +334,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path, 
   st.step = r.get<std::int64_t>();
   st.time = r.get<double>();
   st.next_id = r.get<std::int64_t>();
-  read_particles(r, m, st);
+  read_particles(r, e.version, m, st);
   read_counters(r, m, st);
   read_contacts(r, e.version, m, st);
   read_events(r, st);

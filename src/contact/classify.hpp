@@ -181,7 +181,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
   const std::size_t nb = block_count(n);
   if (sc.blocks.size() < nb) sc.blocks.resize(nb);
   if (sc.F.size() < ct.capacity()) sc.F.resize(ct.capacity());
-  sc.own.resize(n);
+  sc.own.resize(n), sc.row_work.resize(n), sc.row_external.resize(n);
   if constexpr (Rot) {
     sc.own_t.resize(n);
     if (sc.tangent.size() < ct.capacity()) sc.tangent.resize(ct.capacity());
@@ -263,7 +263,8 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
                               out, tangential);
       sc.own[i] = own;
       if constexpr (Rot) sc.own_t[i] = own_t;
-      out.work.end_row(), out.wall_work.end_row();
+      sc.row_work[i] = out.work, sc.row_external[i] = out.wall_work;
+      out.work = out.wall_work = 0.0;
     }
   });
 }

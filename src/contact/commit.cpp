@@ -153,9 +153,14 @@ void commit_ends(const Model& m, State& st, Workspace& c) {
   }
 }
 
-// the particles (end.x1 wrapped into the box already), the step count and time
-void commit_particles(const Model& m, State& st, StepEnd& end) {
+// the particles (end.x1 wrapped into the box already), their shares of the work, the step count
+// and time
+void commit_particles(const Model& m, State& st, StepEnd& end, const Scratch& sc) {
   Particles& ps = st.particles;
+  core::parallel_for(ps.size(), m.threads, [&](std::size_t i) {
+    ps.contact_work[i] += sc.row_work[i];
+    ps.external_work[i] += sc.row_external[i];
+  });
   ps.x.swap(end.x1);
   ps.v.swap(end.v1);
   ps.f.swap(end.f1);
@@ -173,7 +178,7 @@ void commit(const Model& m, State& st, Workspace& c) {
   st.contacts.parity = next(st.contacts);
   commit_ends(m, st, c);
   c.pass.created.clear();
-  commit_particles(m, st, c.end);
+  commit_particles(m, st, c.end, c.pass);
 }
 
 }  // namespace fracdem::contact

@@ -49,12 +49,12 @@ struct Block {
   std::vector<Candidate> begins;
   std::vector<Event> events;
   std::vector<std::int32_t> removals;  // contacts whose end is confirmed (the pair separated by eps)
-  core::RowSum work, wall_work;        // trapezoidal, of the contacts without events (exact over rows)
+  double work = 0.0, wall_work = 0.0;  // the row in hand's, trapezoidal, of its contacts without events
   std::int32_t unstable = -1;          // a contact overlapping beyond the bound
   double unstable_overlap = 0.0;
   void clear() {
     begins.clear(), events.clear(), removals.clear();
-    work.clear(), wall_work.clear();
+    work = wall_work = 0.0;
     unstable = -1, unstable_overlap = 0.0;
   }
 };
@@ -89,15 +89,19 @@ struct Scratch {
   std::vector<Vec3> own;                 // per particle: the force on it of its own contacts (upper slots, walls)
   std::vector<Vec3> own_t;               // per particle: its own contacts' torque on it
   std::vector<detail::Tangent> tangent;  // per contact slot: its friction
-  std::vector<std::uint8_t> row_mark;    // per particle: its own sum is to be formed again
-  std::vector<std::int32_t> rows;        // the rows so marked
-  std::vector<detail::Block> blocks;     // what classify found, per block of rows
-  std::vector<detail::Event> events;     // the step's events, in block order, the new contacts' last
-  std::vector<std::int32_t> removals;    // confirmed ends, in row order
-  std::vector<std::int32_t> created;     // the new contacts' slots
-  std::vector<std::size_t> offsets;      // per block: where its new contacts start
-  std::vector<std::uint8_t> in_event;    // per contact slot: 1 while it is an event of this step (2: a begin)
-  std::vector<std::int32_t> event_of;    // per contact slot: its event's index in `events` while in_event
+  // per particle: the step's contact work of its own contacts (walls' included) and the external
+  // work on it (the integrators add their events' and the external forces'; commit adds both to
+  // the particle's shares)
+  std::vector<double> row_work, row_external;
+  std::vector<std::uint8_t> row_mark;              // per particle: its own sum is to be formed again
+  std::vector<std::int32_t> rows;                  // the rows so marked
+  std::vector<detail::Block> blocks;               // what classify found, per block of rows
+  std::vector<detail::Event> events;               // the step's events, in block order, the new contacts' last
+  std::vector<std::int32_t> removals;              // confirmed ends, in row order
+  std::vector<std::int32_t> created;               // the new contacts' slots
+  std::vector<std::size_t> offsets;                // per block: where its new contacts start
+  std::vector<std::uint8_t> in_event;              // per contact slot: 1 while it is an event of this step (2: a begin)
+  std::vector<std::int32_t> event_of;              // per contact slot: its event's index in `events` while in_event
   std::vector<std::vector<std::int32_t>> promote;  // per block of slots: histories to move to another pool
   std::array<fractional::History, 3> promoted;     // scratch for one of them (a History per component)
   std::vector<walls::Pose> poses0, poses1;         // per wall: its pose at the step's start and end

@@ -1,8 +1,6 @@
 #include "core/exact_sum.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 namespace fracdem::core {
@@ -36,56 +34,6 @@ ExactSum& ExactSum::operator+=(const ExactSum& o) {
   for (int w = 0; w < kWords; ++w) words_[w] += o.words_[w];
   terms_ += o.terms_ + 1;  // (+1: o's carried words, below 2^32 each, count as a term)
   return *this;
-}
-
-namespace {
-__extension__ typedef __int128 Int128;
-__extension__ typedef unsigned __int128 Uint128;
-}  // namespace
-
-void ExactSum::add(const double* x, std::size_t n) {
-  constexpr std::size_t kBatch = 256;  // 2^53 2^66 2^8 < 2^127: a batch cannot overflow
-  constexpr int kSpan = 66;
-  for (std::size_t first = 0; first < n; first += kBatch) {
-    const std::size_t last = std::min(n, first + kBatch);
-    int top = 0;  // the largest exponent field
-    for (std::size_t i = first; i < last; ++i) {
-      std::uint64_t bits;
-      std::memcpy(&bits, x + i, 8);
-      top = std::max(top, static_cast<int>((bits >> 52) & 0x7ff));
-    }
-    if (top == 0x7ff) {  // an infinity or a NaN: one by one
-      for (std::size_t i = first; i < last; ++i) add(x[i]);
-      continue;
-    }
-    const int anchor = std::max(top - 1 - kSpan, 0);  // bit places from 2^-1074
-    Int128 acc = 0;
-    for (std::size_t i = first; i < last; ++i) {
-      std::uint64_t bits;
-      std::memcpy(&bits, x + i, 8);
-      const auto field = static_cast<int>((bits >> 52) & 0x7ff);
-      const int p = field - (field != 0);
-      if (p < anchor) [[unlikely]] {
-        add(x[i]);
-        continue;
-      }
-      const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | (static_cast<std::uint64_t>(field != 0) << 52);
-      const Int128 v = static_cast<Int128>(static_cast<Uint128>(m) << (p - anchor));
-      acc += (bits >> 63) ? -v : v;
-    }
-    // acc 2^anchor into the words: its magnitude's four 32-bit digits, each shifted into two words
-    const bool negative = acc < 0;
-    Uint128 a = negative ? static_cast<Uint128>(-acc) : static_cast<Uint128>(acc);
-    const int w = anchor >> 5, s = anchor & 31;
-    for (int k = 0; k < 4; ++k, a >>= 32) {
-      const std::uint64_t d = static_cast<std::uint64_t>(a) & kDigit, shifted = d << s;  // < 2^63
-      const auto lo = static_cast<std::int64_t>(shifted & kDigit), hi = static_cast<std::int64_t>(shifted >> 32);
-      words_[w + k] += negative ? -lo : lo;
-      words_[w + k + 1] += negative ? -hi : hi;
-    }
-    terms_ += 2;
-    if (terms_ >= kTermsBeforeCarry) carry();
-  }
 }
 
 bool ExactSum::empty() const {

@@ -8,7 +8,6 @@
 // Each term m 2^e (m < 2^53) lands in 32-bit digits held in signed 64-bit words, so 2^29 terms
 // add before the carries must be propagated (done then, and before a read).
 #include <array>
-#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -39,9 +38,6 @@ class ExactSum {
     if (++terms_ >= kTermsBeforeCarry) [[unlikely]]
       carry();
   }
-  /// x[0] + ... + x[n - 1], as n adds would give, faster where the terms lie within 2^66 of
-  /// the largest (they add in a 128-bit integer first).
-  void add(const double* x, std::size_t n);
   [[gnu::always_inline]] ExactSum& operator+=(double x) {
     add(x);
     return *this;
@@ -76,41 +72,6 @@ class ExactSum {
   std::array<std::int64_t, kWords> words_{};
   std::int64_t terms_ = 0;  // added since the carries were last propagated
   double special_ = 0.0;    // the sum of the infinite and NaN terms
-};
-
-/// A sum whose terms come in rows, each row's in an order of its own (a particle's contacts by
-/// partner id): a row's terms add in a double, and the rows' totals exactly, so that the grouping
-/// of rows (into blocks, onto processes) cannot show, for an exact add a row rather than a term.
-class RowSum {
- public:
-  RowSum& operator+=(double x) {
-    row_ += x;
-    return *this;
-  }
-  void end_row() {
-    if (row_ != 0.0) {  // (most rows of some sums are empty: a moving wall's work)
-      rows_[pending_++] = row_;
-      if (pending_ == kPending) flush();
-    }
-    row_ = 0.0;
-  }
-  /// The rows ended so far.
-  const ExactSum& total() {
-    flush();
-    return total_;
-  }
-  void clear() { total_.clear(), row_ = 0.0, pending_ = 0; }
-
- private:
-  static constexpr int kPending = 256;  // rows' totals added at once (ExactSum's batch)
-  void flush() {
-    total_.add(rows_, static_cast<std::size_t>(pending_));
-    pending_ = 0;
-  }
-  ExactSum total_;
-  double row_ = 0.0;
-  int pending_ = 0;
-  double rows_[kPending];
 };
 
 }  // namespace fracdem::core

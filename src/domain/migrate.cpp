@@ -52,6 +52,7 @@ std::string pack_particles(const Model& m, const State& st, const std::vector<st
     const std::int32_t i = rows[q];
     put_row(w, P.x, i), put_row(w, P.v, i), put_row(w, P.f, i), put_row(w, P.radius, i), put_row(w, P.mass, i);
     put_row(w, P.inv_mass, i), put_row(w, P.material, i), put_row(w, P.id, i);
+    put_row(w, P.contact_work, i), put_row(w, P.external_work, i);
     if (P.rotating) put_row(w, P.w, i), put_row(w, P.torque, i), put_row(w, P.inv_inertia, i);
     if (P.hard) put_row(w, P.collided, i);
     w.put<std::uint64_t>(theirs[q].size());
@@ -94,14 +95,18 @@ std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes
       const auto radius = r.get<double>(), mass = r.get<double>(), inv_mass = r.get<double>();
       const auto material = r.get<std::int32_t>();
       const auto id = r.get<std::int64_t>();
+      const auto contact_work = r.get<double>(), external_work = r.get<double>();
       if (id < 0 || id >= st.next_id || st.index_of(id) >= 0)
         r.fail("particle " + std::to_string(id) + " is already here, or was never given out");
       const auto finite = [](const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); };
       if (material < 0 || static_cast<std::size_t>(material) >= m.material_names.size() || !(radius > 0.0) ||
-          !(mass > 0.0) || !(inv_mass > 0.0) || !finite(x) || !finite(v) || !finite(f))
+          !(mass > 0.0) || !(inv_mass > 0.0) || !finite(x) || !finite(v) || !finite(f) ||
+          !std::isfinite(contact_work + external_work))
         r.fail("particle " + std::to_string(id) + " has an unusable radius, mass, material, position or velocity");
       const std::int32_t i = P.push_back(x, v, radius, mass, material, id);
       P.f[static_cast<std::size_t>(i)] = f, P.inv_mass[static_cast<std::size_t>(i)] = inv_mass;
+      P.contact_work[static_cast<std::size_t>(i)] = contact_work;
+      P.external_work[static_cast<std::size_t>(i)] = external_work;
       if (P.rotating) P.w[i] = r.get<Vec3>(), P.torque[i] = r.get<Vec3>(), P.inv_inertia[i] = r.get<double>();
       if (P.hard) P.collided[i] = r.get<double>();
       if (st.index_of_id.size() <= static_cast<std::size_t>(id))
@@ -151,6 +156,7 @@ void drop_particles(State& st, const std::vector<std::uint8_t>& flag) {
     if (flag[i]) continue;
     where[i] = kept.push_back(P.x[i], P.v[i], P.radius[i], P.mass[i], P.material[i], P.id[i]);
     kept.f.back() = P.f[i], kept.inv_mass.back() = P.inv_mass[i];
+    kept.contact_work.back() = P.contact_work[i], kept.external_work.back() = P.external_work[i];
     if (P.rotating)
       kept.w.back() = P.w[i], kept.torque.back() = P.torque[i], kept.inv_inertia.back() = P.inv_inertia[i];
     if (P.hard) kept.collided.back() = P.collided[i];

@@ -6,7 +6,6 @@
 #include "integrate/rk4.hpp"
 
 #include "contact/pass.hpp"
-#include "core/exact_sum.hpp"
 #include "external/forces.hpp"
 #include "integrate/path.hpp"
 
@@ -16,17 +15,19 @@ namespace {
 constexpr double kStageTime[4] = {0.0, 0.5, 0.5, 1.0};
 constexpr double kStageWeight[4] = {1.0, 2.0, 2.0, 1.0};
 
-// accelerations at a stage from the contacts touching at t0; records each contact's force there.
-// Returns the power of the external forces.
+// accelerations at a stage from the contacts touching at t0; records each contact's force there,
+// and adds the stage's weight times each particle's external power to r.power.
 template <class L, bool Rot>
-double stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, int s, double t0) {
+void stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, int s, double t0) {
   const Particles& ps = st.particles;
   Contacts& ct = st.contacts;
   contact::Scratch& sc = c.pass;
   const double tau = t0 + kStageTime[s] * m.dt;
   external::forces(m, st, tau, r.stage_external);
-  const double power =
-      core::parallel_sum(ps.size(), m.threads, [&](std::size_t i) { return dot(r.stage_external[i], r.V[i]); });
+  core::parallel_for(ps.size(), m.threads, [&](std::size_t i) {
+    const double p = kStageWeight[s] * dot(r.stage_external[i], r.V[i]);
+    r.power[i] = s == 0 ? p : r.power[i] + p;
+  });
   // each contact's force (its own record only), then the sums per particle in a fixed order
   const double h = kStageTime[s] * m.dt, w6 = kStageWeight[s] * m.dt / 6.0;
   core::parallel_for(ct.capacity(), m.threads, [&](std::size_t k) {
@@ -80,7 +81,6 @@ double stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, in
     r.A[i] *= ps.inv_mass[i];
     if constexpr (Rot) r.AW[i] *= ps.inv_inertia[i];
   });
-  return power;
 }
 
 // what RK4 gave contact k's partners: dt^2/6 (F1 + F2 + F3) in position, dt/6 (F1 + 2F2 + 2F3 + F4)
@@ -94,9 +94,9 @@ void own(const Rk4Scratch& r, const detail::Event& e, double dt, Vec3& moment, V
 }
 
 // the four stages, and the step's end from them (end.x1, v1, w1). Returns the external forces'
-// power summed with the stages' weights.
+// power summed with the stages' weights (r.power).
 template <class L, bool Rot>
-double stages(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
+void stages(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
   const Particles& ps = st.particles;
   const std::size_t n = ps.size();
   const double dt = m.dt, t0 = st.time;
@@ -118,7 +118,7 @@ double stages(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
   r.X = ps.x, r.V = ps.v;
   r.A.resize(n);
   r.sumV.assign(n, Vec3{}), r.sumA.assign(n, Vec3{});
-  double ext = 0.0;
+  r.power.resize(n);
   for (int s = 0; s < 4; ++s) {
     if (s > 0) {
       const double h = kStageTime[s] * dt;
@@ -128,7 +128,7 @@ double stages(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
         if constexpr (Rot) r.W[i] = ps.w[i] + r.AW[i] * h;
       });
     }
-    ext += kStageWeight[s] * stage<L, Rot>(m, st, c, r, s, t0);
+    stage<L, Rot>(m, st, c, r, s, t0);
     core::parallel_for(n, m.threads, [&](std::size_t i) {
       r.sumV[i] += r.V[i] * kStageWeight[s];
       r.sumA[i] += r.A[i] * kStageWeight[s];
@@ -145,7 +145,6 @@ double stages(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
     end.w1.resize(n), end.t1.resize(n);
     core::parallel_for(n, m.threads, [&](std::size_t i) { end.w1[i] = ps.w[i] + r.sumAW[i] * (dt / 6.0); });
   }
-  return ext;
 }
 
 // each particle's displacement over the step / dt (r.chord), and the largest displacement (pairs
@@ -188,34 +187,35 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, Rk4Scratch
   contact::gather(m, st, c, r.end_external, end.f1, Rot ? &end.t1 : nullptr);
 }
 
-// the work of the contacts without events from the stages (each contact once, its own terms in a
-// fixed order, all of them summed exactly), then the events'
-struct Work {
-  double contacts = 0.0, walls = 0.0;  // int P d(delta), and the moving walls' work on the particles, J
-};
+// each row's work over the step: its contacts' without events from the stages (in row order), the
+// external forces' from their power at the stages and the moving walls'; then the events', each
+// to its contact's lower id's row
 template <bool Rot>
-Work stage_work(const Model& m, const State& st, const contact::Workspace& c, const Rk4Scratch& r) {
-  core::ExactSum work, wall_work;
+void stage_work(const Model& m, State& st, contact::Workspace& c, const Rk4Scratch& r) {
   const double dt = m.dt;
-  const auto stages_of = [&](std::int32_t k) {
-    double w = 0.0, ww = 0.0;
+  contact::Scratch& sc = c.pass;
+  const auto stages_of = [&](std::int32_t k, double& w, double& ww) {
     if constexpr (Rot)  // friction's, of every contact its stages saw (events included)
       if (k >= 0 && static_cast<std::size_t>(k) < r.friction_work.size()) w += r.friction_work[k];
     if (k >= 0 && static_cast<std::size_t>(k) < r.off_work.size()) w += r.off_work[k];  // (likewise)
-    if (k >= 0 && !c.pass.in_event[k] && st.contacts.touching(k))
-      for (int s = 0; s < 4; ++s) {
-        w += kStageWeight[s] * r.stage_work[k][s] * dt / 6.0;
-        ww += kStageWeight[s] * r.stage_wall[k][s] * dt / 6.0;
-      }
-    work += w, wall_work += ww;
+    if (k < 0 || sc.in_event[k] || !st.contacts.touching(k)) return;
+    for (int s = 0; s < 4; ++s) {
+      w += kStageWeight[s] * r.stage_work[k][s] * dt / 6.0;
+      ww += kStageWeight[s] * r.stage_wall[k][s] * dt / 6.0;
+    }
   };
   const std::size_t n = st.particles.size(), nw = m.walls.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::int32_t s = c.list.row_upper(i); s < c.list.row_end(i); ++s) stages_of(c.list.contact[s]);
-    for (std::size_t w = 0; w < nw; ++w) stages_of(c.wall_contact[i * nw + w]);
+  core::parallel_for(n, m.threads, [&](std::size_t i) {
+    double w = 0.0, ww = 0.0;
+    for (std::int32_t s = c.list.row_upper(i); s < c.list.row_end(i); ++s) stages_of(c.list.contact[s], w, ww);
+    for (std::size_t q = 0; q < nw; ++q) stages_of(c.wall_contact[i * nw + q], w, ww);
+    sc.row_work[i] = w;
+    sc.row_external[i] = ww + r.power[i] * dt / 6.0;
+  });
+  for (const auto& e : sc.events) {  // (in the order of their pairs' ids)
+    const std::int32_t i = st.contacts.i[e.k];
+    sc.row_work[i] += e.work, sc.row_external[i] += e.wall_work;
   }
-  for (const auto& e : c.pass.events) work += e.work, wall_work += e.wall_work;
-  return {work.value(), wall_work.value()};
 }
 
 template <class L, bool Rot>
@@ -227,7 +227,7 @@ void step(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
   if (c.renumber_due) contact::renumber(m, st, c);
   contact::box_for_step(c, t0, t1);
   contact::StepEnd& end = c.end;
-  const double ext = stages<L, Rot>(m, st, c, r);
+  stages<L, Rot>(m, st, c, r);
   if (!contact::all_finite(m, end.x1, end.v1))
     contact::fail_nonfinite(m, st, c, contact::first_nonfinite(end.x1, end.v1), t1);
   r.path_x1 = end.x1, r.path_v1 = end.v1;  // the path is RK4's own, before any correction
@@ -258,16 +258,13 @@ void step(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
       contact::fail_overlap(m, st, c, blk.unstable, blk.unstable_overlap, t1);
 
   correct_events<L, Rot>(m, st, c, r);
-  const Work work = stage_work<Rot>(m, st, c, r);
+  stage_work<Rot>(m, st, c, r);
   if (!contact::all_finite(m, end.x1, end.v1))
     contact::fail_nonfinite(m, st, c, contact::first_nonfinite(end.x1, end.v1), t1);
 
-  st.contact_work += work.contacts;
-  st.external_work += ext * dt / 6.0 + work.walls;
   if (c.box.sheared()) {  // (the boosts' energy is the shear's work)
-    core::ExactSum boosts;
-    for (std::size_t i = 0; i < n; ++i) boosts += neighbor::wrap_particle(c.box, end.x1[i], end.v1[i], ps.mass[i]);
-    st.external_work += boosts.value();
+    for (std::size_t i = 0; i < n; ++i)
+      c.pass.row_external[i] += neighbor::wrap_particle(c.box, end.x1[i], end.v1[i], ps.mass[i]);
   } else {
     core::parallel_for(n, m.threads, [&](std::size_t i) { end.x1[i] = c.box.wrap(end.x1[i]); });
   }

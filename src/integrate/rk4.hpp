@@ -27,6 +27,7 @@ struct Rk4Scratch {
   std::vector<Vec3> path_x1, path_v1;              // RK4's own end of the step, before any event correction
   std::vector<Vec3> chord;                         // each particle's displacement over the step / dt
   std::vector<Vec3> stage_external, end_external;  // external forces at a stage, at the step's end
+  std::vector<double> power;                       // per particle: the external forces' power, the stages weighted
 };
 
 void rk4_step(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& s);

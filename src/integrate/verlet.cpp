@@ -65,10 +65,10 @@ double kick_drift(const Model& m, State& st, contact::Workspace& c, VerletScratc
 
 // the events on Verlet's own path, and their corrections: positions (Verlet moved by dt^2/2 P0 e0
 // for a contact touching at t0; the event gives its moment instead), the end state, velocities
-// (Verlet gives dt/2 (P0 e0 + P1 e1), the event its impulse instead). Adds the step's contact work.
+// (Verlet gives dt/2 (P0 e0 + P1 e1), the event its impulse instead). Adds the events' work to
+// their contacts' lower ids' rows.
 template <class L, bool Rot>
-void correct_events(const Model& m, State& st, contact::Workspace& c, const std::vector<Vec3>& vr, core::ExactSum& work,
-                    core::ExactSum& wall_work) {
+void correct_events(const Model& m, State& st, contact::Workspace& c, const std::vector<Vec3>& vr) {
   const Particles& ps = st.particles;
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
   contact::Scratch& sc = c.pass;
@@ -82,21 +82,19 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
   contact::refresh<L, Rot>(m, st, c, end.x1, vr, t0, true, &end.v1);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
-  const std::size_t nb = contact::block_count(ps.size());
-  for (std::size_t b = 0; b < nb; ++b) work += sc.blocks[b].work.total(), wall_work += sc.blocks[b].wall_work.total();
-  for (const auto& e : sc.events) {
+  for (const auto& e : sc.events) {  // (in the order of their pairs' ids)
     contact::push(st, end.v1, e.k, e.impulse - (start_force(m, st, c, e, t0) + e.end_normal) * (0.5 * dt));
-    work += e.work, wall_work += e.wall_work;
+    const std::int32_t i = st.contacts.i[e.k];
+    sc.row_work[i] += e.work, sc.row_external[i] += e.wall_work;
   }
   contact::resum_own(m, st, c);
 }
 
 // one pass: forces at the step's end (external, own contacts, the partners' contacts below), the
-// closing kick, the external forces' power, finiteness, the wrap into the box. Returns the power
-// summed over the particles (both ends of the step).
+// closing kick, the external forces' work (the trapezoid of their power at the step's ends) and
+// the Lees-Edwards boosts' into each particle's row, finiteness, the wrap into the box.
 template <bool Rot>
-double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratch& s, double t_next,
-                    core::ExactSum& boosts) {
+void closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratch& s, double t_next) {
   const Particles& ps = st.particles;
   const std::size_t n = ps.size(), nb = contact::block_count(n);
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
@@ -109,12 +107,10 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
   const Vec3 *F = sc.F.data(), *v0 = ps.v.data();
   const std::int32_t* slot_contact = list.contact.data();
   Vec3 *own = sc.own.data(), *v1 = end.v1.data(), *x1 = end.x1.data();
+  double* external_work = sc.row_external.data();  // (the moving walls' and events' already)
   const double *inv_mass = ps.inv_mass.data(), *mass = ps.mass.data();
   const neighbor::Box& box = c.box;
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
-    double power[contact::kRowsPerBlock];  // each particle's, added exactly at the block's end
-    std::size_t powered = 0;
-    core::ExactSum boost;
     bool finite = true;
     for (std::size_t i = b * contact::kRowsPerBlock, last = std::min(n, (b + 1) * contact::kRowsPerBlock); i < last;
          ++i) {
@@ -135,17 +131,13 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
         end.w1[i] = w, end.t1[i] = tq;
         finite = finite && std::isfinite(w.x + w.y + w.z);
       }
-      if (external) power[powered++] = dot(ext0.at(i, mass[i]), v0[i]) + dot(fe, v);
+      if (external) external_work[i] += 0.5 * dt * (dot(ext0.at(i, mass[i]), v0[i]) + dot(fe, v));
       finite = finite && std::isfinite(x1[i].x + x1[i].y + x1[i].z + v.x + v.y + v.z);
       if (const double e = neighbor::wrap_particle(box, x1[i], v1[i], mass[i]); e != 0.0) [[unlikely]]
-        boost += e;
+        external_work[i] += e;  // (the shear's work: what the boost gave it)
     }
-    s.kicks[b].power.clear();
-    s.kicks[b].power.add(power, powered);
-    s.kicks[b].boost = boost;
     s.kicks[b].nonfinite = !finite;
   });
-  core::ExactSum ext;
   for (std::size_t b = 0; b < nb; ++b) {
     if (s.kicks[b].nonfinite) {
       std::int32_t i = static_cast<std::int32_t>(b * contact::kRowsPerBlock);
@@ -157,10 +149,7 @@ double closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScra
       while (ok(i)) ++i;
       contact::fail_nonfinite(m, st, c, i, t1);
     }
-    ext += s.kicks[b].power;
-    boosts += s.kicks[b].boost;
   }
-  return ext.value();
 }
 
 template <class L, bool Rot>
@@ -198,14 +187,10 @@ void step(const Model& m, State& st, contact::Workspace& c, VerletScratch& s) {
     if (const detail::Block& blk = c.pass.blocks[b]; blk.unstable >= 0)
       contact::fail_overlap(m, st, c, blk.unstable, blk.unstable_overlap, t1);
 
-  core::ExactSum work, wall_work;
-  correct_events<L, Rot>(m, st, c, vr, work, wall_work);
-  core::ExactSum boosts;  // what Lees-Edwards boosts gave the particles wrapped (the shear's work)
-  const double ext = closing_kick<Rot>(m, st, c, s, t_next, boosts);
+  correct_events<L, Rot>(m, st, c, vr);
+  closing_kick<Rot>(m, st, c, s, t_next);
 
   // nothing can fail any more
-  st.contact_work += work.value();
-  st.external_work += 0.5 * dt * ext + wall_work.value() + boosts.value();
   end.f1.swap(c.pass.own);  // commit takes the forces from end.f1 and gives it the old ones: own's storage next step
   contact::commit(m, st, c);
   c.pass.own.swap(end.f1);

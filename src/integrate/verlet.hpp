@@ -4,20 +4,17 @@
 #include <vector>
 
 #include "contact/workspace.hpp"
-#include "core/exact_sum.hpp"
 #include "fracdem/model.hpp"
 #include "fracdem/state.hpp"
 
 namespace fracdem::integrate {
 
 /// What one block of rows found in Verlet's own passes over particles (kick and drift, the
-/// closing kick), merged in block order (the sums exactly: a block's rows depend on memory order).
+/// closing kick), merged in block order.
 struct KickBlock {
   bool moved = false;      // some particle moved more than skin / 2 since the list was built
   double reach = 0.0;      // the largest displacement of a particle over the step, m
-  core::ExactSum power;    // the external forces' power summed over the step's ends, W
   bool nonfinite = false;  // some particle ends the step with a non-finite x, v or w
-  core::ExactSum boost;    // kinetic energy Lees-Edwards boosts gave the particles wrapped, J
 };
 
 struct VerletScratch {

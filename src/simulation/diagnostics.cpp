@@ -46,16 +46,18 @@ Diagnostics diagnostics(const Model& model, const State& state) {
   d.time = state.time;
   d.particles = static_cast<std::int64_t>(P.size());
   // (every sum exact: the same bits whatever the particles' and contacts' places in memory)
-  core::ExactSum kinetic, momentum[3];
+  core::ExactSum kinetic, momentum[3], contact_work, external_work;
+  contact_work += state.contact_work, external_work += state.external_work;
   for (std::size_t i = 0; i < P.size(); ++i) {
     kinetic += P.kinetic(i);
+    contact_work += P.contact_work[i], external_work += P.external_work[i];
     const Vec3 p = P.v[i] * P.mass[i];
     for (int a = 0; a < 3; ++a) momentum[a] += p[a];
   }
   d.kinetic = kinetic.value();
   d.momentum = {momentum[0].value(), momentum[1].value(), momentum[2].value()};
-  d.contact_work = state.contact_work;
-  d.external_work = state.external_work;
+  d.contact_work = contact_work.value();
+  d.external_work = external_work.value();
   d.energy_error = d.kinetic + state.removed_kinetic + d.contact_work - d.external_work - state.initial_kinetic -
                    state.inserted_kinetic;
   d.energy_scale = d.kinetic + state.removed_kinetic + std::abs(d.contact_work) + std::abs(d.external_work) +

@@ -40,6 +40,8 @@ void permute(State& st, Scratch& s, const std::vector<std::int32_t>& from) {
   Particles::permute(P.inv_mass, from, s.permuted_double);
   Particles::permute(P.material, from, s.permuted_int);
   Particles::permute(P.id, from, s.permuted_id);
+  Particles::permute(P.contact_work, from, s.permuted_double);
+  Particles::permute(P.external_work, from, s.permuted_double);
   if (P.rotating) {
     Particles::permute(P.w, from, s.permuted_vec3);
     Particles::permute(P.torque, from, s.permuted_vec3);
@@ -127,10 +129,11 @@ void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::
   Scratch& s = c.population;
   s.from.clear();
   s.where.assign(P.size(), -1);
-  core::ExactSum carried;  // (exact: the same bits in any order of the particles)
+  core::ExactSum carried, contact_work, external_work;  // (exact: the same bits in any order of the particles)
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (flag[i]) {
       carried += P.kinetic(i);
+      contact_work += P.contact_work[i], external_work += P.external_work[i];
       ++st.particles_removed;
       continue;
     }
@@ -138,6 +141,7 @@ void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::
     s.from.push_back(static_cast<std::int32_t>(i));
   }
   st.removed_kinetic += carried.value();
+  st.contact_work += contact_work.value(), st.external_work += external_work.value();  // (their shares stay)
   permute(st, s, s.from);
   remap_contacts(ct, s.where);
   st.reindex();

@@ -71,36 +71,6 @@ TEST(ExactSum, IsTheTrueSumRoundedAndTheSameBitsInAnyOrder) {
   }
 }
 
-// the batched add (terms within 2^66 of a batch's largest in a 128-bit integer first, the rest
-// one by one) is the same sum: narrow and wide exponent ranges, zeros, subnormals, batches of
-// every length around its 256
-TEST(ExactSum, BatchedAddIsTheSameSum) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (const int spread : {0, 10, 60, 70, 200, 2000}) {
-    std::uniform_int_distribution<int> exponent(-spread / 2, spread / 2);
-    for (const std::size_t n :
-         {std::size_t{1}, std::size_t{255}, std::size_t{256}, std::size_t{257}, std::size_t{1000}}) {
-      std::vector<double> terms(n);
-      for (double& x : terms) x = std::ldexp(unit(rng), exponent(rng));
-      terms[n / 2] = 0.0;
-      if (n > 3) terms[1] = std::numeric_limits<double>::denorm_min() * 3, terms[2] = -0.0;
-      ExactSum batched, one_by_one;
-      batched.add(terms.data(), terms.size());
-      for (double x : terms) one_by_one.add(x);
-      EXPECT_EQ(batched.value(), one_by_one.value()) << "spread " << spread << ", " << n << " terms";
-      ExactSum difference = batched;
-      for (double x : terms) difference.add(-x);
-      EXPECT_TRUE(difference.empty()) << "spread " << spread << ", " << n << " terms";
-    }
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  const std::vector<double> special{1.0, inf, 2.0};
-  ExactSum s;
-  s.add(special.data(), special.size());
-  EXPECT_EQ(s.value(), inf);
-}
-
 // the words another process adds as integers: a sum rebuilt from its carried words is the same sum,
 // and two sums' words added are their sum's
 TEST(ExactSum, CarriedWordsHoldTheSum) {

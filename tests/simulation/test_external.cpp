@@ -127,7 +127,7 @@ TEST(External, VibratingPlateWorkClosesTheBalance) {
     }
     EXPECT_GT(st.contacts_begun, 3);
     // the plate did real work: what is left of the external work after gravity's
-    const double wall_work = st.external_work - 1e-5 * -9.81 * (st.position(0).x - 1.5e-3);
+    const double wall_work = diagnostics(c.model, st).external_work - 1e-5 * -9.81 * (st.position(0).x - 1.5e-3);
     EXPECT_GT(std::abs(wall_work), 0.1 * scale);
     const double rel = worst / scale;
     std::printf("dt = %.1e: %lld impacts, max |energy error| %.2e of the peak kinetic energy\n", s.step,

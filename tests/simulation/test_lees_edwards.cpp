@@ -62,7 +62,7 @@ PairEnd collide(IntegratorKind integ, double ya) {
   const Particles& P = st.particles;
   const int ia = P.id[0] == 0 ? 0 : 1, ib = 1 - ia;
   return {box.separation(P.x[ia], P.x[ib]), box.relative_velocity(P.x[ia], P.x[ib], P.v[ib] - P.v[ia]), P.w[ia],
-          P.w[ib], st.contact_work};
+          P.w[ib], diagnostics(c.model, st).contact_work};
 }
 
 TEST(LeesEdwards, ACollisionThroughTheGradientFaceIsTheSameAsInside) {

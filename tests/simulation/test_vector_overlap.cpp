@@ -99,7 +99,8 @@ TEST(VectorOverlap, OneDimensionGivesTheNormalForm) {
         EXPECT_NEAR(a.particles.x[i].x, b.particles.x[i].x, tol * kRadius) << pair << " " << static_cast<int>(integ);
         EXPECT_NEAR(a.particles.v[i].x, b.particles.v[i].x, tol * kSpeed) << pair << " " << static_cast<int>(integ);
       }
-      EXPECT_NEAR(a.contact_work, b.contact_work, tol * a.initial_kinetic);
+      EXPECT_NEAR(diagnostics(cn.model, a).contact_work, diagnostics(cv.model, b).contact_work,
+                  tol * a.initial_kinetic);
     }
 }
 
