@@ -123,7 +123,9 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
   w.vec(st.inserted);
   if (servo_walls(m)) w.vec(st.walls);
   // contacts by particle pair (each oriented by id: rank i < rank j), whatever their slots
-  std::vector<std::int32_t> order = ct.ordered();
+  std::vector<std::int32_t> order;
+  for (std::size_t k = 0; k < ct.capacity(); ++k)
+    if (ct.is_live(k)) order.push_back(static_cast<std::int32_t>(k));
   const auto pair_of = [&](std::int32_t k) {
     return std::pair(ids.rank[ct.i[k]], ct.j[k] < 0 ? ct.j[k] : ids.rank[ct.j[k]]);
   };

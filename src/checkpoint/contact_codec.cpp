@@ -61,25 +61,7 @@ void read_history(ByteReader& r, const Model& m, Contacts& ct, std::int32_t k, s
   }
 }
 
-}  // namespace
-
-std::int32_t get_contact(ByteReader& r, const Model& m, Contacts& ct, std::int32_t i, std::int32_t j, bool partners_ok,
-                         std::uint64_t index) {
-  const auto status = r.get<ContactStatus>();
-  const auto law = r.get<std::int16_t>();
-  if (!partners_ok || law < 0 || static_cast<std::size_t>(law) >= m.interactions.size() ||
-      static_cast<int>(status) > static_cast<int>(ContactStatus::Tension))
-    r.fail(fmt::format("contact {} refers to particles, walls or laws that do not exist", index));
-  const std::int32_t k = contact::Table(ct).allocate(i, j, law);
-  try {
-    read_contact_body(r, m, ct, k, law, status);
-  } catch (...) {  // (bytes that end early leave no half-read contact behind)
-    contact::Table(ct).release(k);
-    throw;
-  }
-  return k;
-}
-
+// everything of a contact after its status and law, into slot k
 void read_contact_body(ByteReader& r, const Model& m, Contacts& ct, std::int32_t k, std::int16_t law,
                        ContactStatus status) {
   ct.rec[k].status = status;
@@ -100,6 +82,25 @@ void read_contact_body(ByteReader& r, const Model& m, Contacts& ct, std::int32_t
       state[q - m.friction_half * ct.parity] = 0.0;
   }
   read_history(r, m, ct, k, law);
+}
+
+}  // namespace
+
+std::int32_t get_contact(ByteReader& r, const Model& m, Contacts& ct, std::int32_t i, std::int32_t j, bool partners_ok,
+                         std::uint64_t index) {
+  const auto status = r.get<ContactStatus>();
+  const auto law = r.get<std::int16_t>();
+  if (!partners_ok || law < 0 || static_cast<std::size_t>(law) >= m.interactions.size() ||
+      static_cast<int>(status) > static_cast<int>(ContactStatus::Tension))
+    r.fail(fmt::format("contact {} refers to particles, walls or laws that do not exist", index));
+  const std::int32_t k = contact::Table(ct).allocate(i, j, law);
+  try {
+    read_contact_body(r, m, ct, k, law, status);
+  } catch (...) {  // (bytes that end early leave no half-read contact behind)
+    contact::Table(ct).release(k);
+    throw;
+  }
+  return k;
 }
 
 }  // namespace fracdem::io

@@ -87,8 +87,5 @@ void put_contact(const Model& m, const Contacts& ct, std::size_t k, W& w) {
 /// says whether i and j exist (the caller checks them): if not, fail is called.
 std::int32_t get_contact(ByteReader& r, const Model& m, Contacts& ct, std::int32_t i, std::int32_t j, bool partners_ok,
                          std::uint64_t index);
-/// (get_contact's part after the slot is taken: everything but the status and the law)
-void read_contact_body(ByteReader& r, const Model& m, Contacts& ct, std::int32_t k, std::int16_t law,
-                       ContactStatus status);
 
 }  // namespace fracdem::io

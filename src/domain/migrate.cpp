@@ -11,6 +11,8 @@
 #include "contact/table.hpp"
 #include "core/hash.hpp"
 #include "io/diagnostic.hpp"
+#include "simulation/cache.hpp"
+#include "simulation/population.hpp"
 
 namespace fracdem::domain {
 namespace {
@@ -20,13 +22,11 @@ void put_row(core::ByteWriter& w, const std::vector<T>& a, std::int32_t i) {
   w.put(a[static_cast<std::size_t>(i)]);
 }
 
-// a pair of ids as one key (ids are below 2^40, wall codes above -2^23)
-std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
-  return static_cast<std::uint64_t>(a) * 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(b + (1ll << 23));
-}
-
+// a pair of ids (a wall's code negative) hashed
 struct PairHash {
-  std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& p) const { return pair_key(p.first, p.second); }
+  std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& p) const {
+    return static_cast<std::uint64_t>(p.first) * 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(p.second);
+  }
 };
 
 }  // namespace
@@ -143,32 +143,8 @@ std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes
 }
 
 void drop_particles(State& st, const std::vector<std::uint8_t>& flag) {
-  Particles& P = st.particles;
-  Contacts& ct = st.contacts;
-  for (std::size_t k = 0; k < ct.capacity(); ++k)
-    if (ct.is_live(k) &&
-        (flag[static_cast<std::size_t>(ct.i[k])] || (ct.j[k] >= 0 && flag[static_cast<std::size_t>(ct.j[k])])))
-      contact::Table(ct).release(static_cast<std::int32_t>(k));
-  std::vector<std::int32_t> where(P.size(), -1);
-  Particles kept;
-  kept.rotating = P.rotating, kept.hard = P.hard;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (flag[i]) continue;
-    where[i] = kept.push_back(P.x[i], P.v[i], P.radius[i], P.mass[i], P.material[i], P.id[i]);
-    kept.f.back() = P.f[i], kept.inv_mass.back() = P.inv_mass[i];
-    kept.contact_work.back() = P.contact_work[i], kept.external_work.back() = P.external_work[i];
-    if (P.rotating)
-      kept.w.back() = P.w[i], kept.torque.back() = P.torque[i], kept.inv_inertia.back() = P.inv_inertia[i];
-    if (P.hard) kept.collided.back() = P.collided[i];
-  }
-  P = std::move(kept);
-  for (std::size_t k = 0; k < ct.capacity(); ++k) {
-    if (!ct.is_live(k)) continue;
-    ct.i[k] = where[static_cast<std::size_t>(ct.i[k])];
-    if (ct.j[k] >= 0) ct.j[k] = where[static_cast<std::size_t>(ct.j[k])];
-  }
-  st.reindex();
-  if (st.cache) st.cache.renew();
+  if (!st.cache) st.cache.renew();
+  population::take_out(st, *st.cache, flag);
 }
 
 }  // namespace fracdem::domain

@@ -125,27 +125,16 @@ void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::
     ++st.contacts_ended;
     contact::Table(ct).release(k);
   }
-  // the rest keep their order
-  Scratch& s = c.population;
-  s.from.clear();
-  s.where.assign(P.size(), -1);
   core::ExactSum carried, contact_work, external_work;  // (exact: the same bits in any order of the particles)
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  for (std::size_t i = 0; i < P.size(); ++i)
     if (flag[i]) {
       carried += P.kinetic(i);
       contact_work += P.contact_work[i], external_work += P.external_work[i];
       ++st.particles_removed;
-      continue;
     }
-    s.where[i] = static_cast<std::int32_t>(s.from.size());
-    s.from.push_back(static_cast<std::int32_t>(i));
-  }
   st.removed_kinetic += carried.value();
   st.contact_work += contact_work.value(), st.external_work += external_work.value();  // (their shares stay)
-  permute(st, s, s.from);
-  remap_contacts(ct, s.where);
-  st.reindex();
-  c.contact.ready = false;
+  take_out(st, c, flag);
   (void)m;
 }
 
@@ -158,6 +147,27 @@ void sort(const Model& m, State& st, detail::Cache& c) {
   Scratch& s = c.population;
   neighbor::spatial_order(box, P.x, 2.0 * rmax + m.skin, s.grid, s.keys, s.from);
   reorder(st, c, s.from);
+}
+
+void take_out(State& st, detail::Cache& c, const std::vector<std::uint8_t>& flag) {
+  Particles& P = st.particles;
+  Contacts& ct = st.contacts;
+  for (std::size_t k = 0; k < ct.capacity(); ++k)
+    if (ct.is_live(k) && (flag[ct.i[k]] || (ct.j[k] >= 0 && flag[ct.j[k]])))
+      contact::Table(ct).release(static_cast<std::int32_t>(k));
+  // the rest keep their order
+  Scratch& s = c.population;
+  s.from.clear();
+  s.where.assign(P.size(), -1);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (flag[i]) continue;
+    s.where[i] = static_cast<std::int32_t>(s.from.size());
+    s.from.push_back(static_cast<std::int32_t>(i));
+  }
+  permute(st, s, s.from);
+  remap_contacts(ct, s.where);
+  st.reindex();
+  c.contact.ready = false;
 }
 
 void reorder(State& st, detail::Cache& c, const std::vector<std::int32_t>& from) {

@@ -29,6 +29,10 @@ void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::
 
 /// Re-sort the particles along a Morton curve through the cells of the interaction range.
 void sort(const Model& m, State& st, detail::Cache& c);
+/// Take the particles with flag[i] != 0 out of the State with every contact they are in, logging
+/// and counting nothing (remove() logs the ends and counts the removals first); the rest keep
+/// their order.
+void take_out(State& st, detail::Cache& c, const std::vector<std::uint8_t>& flag);
 /// Put the particles in the order `from` (from[k]: the index now of the particle to be at k; a
 /// permutation), their contacts with them. Results do not depend on the order.
 void reorder(State& st, detail::Cache& c, const std::vector<std::int32_t>& from);
