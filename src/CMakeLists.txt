@@ -62,8 +62,10 @@ add_library(fracdem STATIC
   checkpoint/checkpoint.cpp
   domain/migrate.cpp
   domain/bricks.cpp
+  domain/split.cpp
   run/summary.cpp
   run/recorder.cpp
+  run/split_run.cpp
   run/run.cpp
 )
 # the public API is include/fracdem/ alone

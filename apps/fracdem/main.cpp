@@ -88,21 +88,29 @@ struct ProgressPrinter {
 };
 
 int cmd_run(const std::string& scenario, const std::optional<std::string>& outdir, const std::string& resume,
-            int threads, bool quiet) {
+            int threads, bool quiet, const fracdem::comm::Comm& comm) {
+  // (on several processes the root alone speaks)
+  quiet = quiet || !comm.root();
   fracdem::io::RunOptions opt;
+  opt.comm = &comm;
   opt.scenario = scenario;
   opt.output_directory = outdir;
   if (!resume.empty()) opt.resume = resume;
   opt.threads = threads;
   opt.interrupt = &g_interrupt;
-  opt.warning = [](const fracdem::io::Diagnostic& d) {
-    fmt::print(stderr, "fracdem: warning: {}\n", fracdem::io::format(d));
-  };
+  if (comm.root())
+    opt.warning = [](const fracdem::io::Diagnostic& d) {
+      fmt::print(stderr, "fracdem: warning: {}\n", fracdem::io::format(d));
+    };
   ProgressPrinter printer;
   printer.tty = isatty(fileno(stderr)) != 0;
   if (!quiet) opt.progress = [&printer](const fracdem::io::Progress& p) { printer(p); };
   for (const int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, on_signal);
   const auto r = fracdem::io::run(opt);
+  if (!comm.root())
+    return r.status == fracdem::io::RunStatus::Completed     ? 0
+           : r.status == fracdem::io::RunStatus::Interrupted ? 128 + (g_signal ? static_cast<int>(g_signal) : SIGINT)
+                                                             : 3;
   switch (r.status) {
     case fracdem::io::RunStatus::Completed:
       if (!quiet)
@@ -324,22 +332,23 @@ CLI::App* add_calibrate(CLI::App& app, CalibrateArgs& a) {
 
 }  // namespace
 
-// Launched on several processes (mpirun -np N): a scenario runs on one process in this version, so
-// N copies of one run would write the same files at once. Refused before anything is read or
-// written, the message printed once.
+// Launched on several processes (mpirun -np N) that this build cannot join (built without MPI, or
+// another MPI's launcher): N copies of one run would write the same files at once. Refused before
+// anything is read or written, the message printed once.
 int several_processes(const fracdem::comm::Session& session) {
   const int n = fracdem::comm::Session::launched();
   if (session.world().root() && fracdem::comm::Session::launched_rank() == 0)
     print_error(fmt::format(
-        "launched on {} processes: fracdem runs a scenario on one process{} (N processes would each run it and "
-        "write the same files); run it without mpirun, the machine's cores through --threads",
-        n, fracdem::comm::Session::built_with_mpi() ? "" : " (and this one was built without MPI)"));
+        "launched on {} processes, which this fracdem cannot join{} (N processes would each run the scenario "
+        "and write the same files); run it without mpirun, the machine's cores through --threads",
+        n, fracdem::comm::Session::built_with_mpi() ? " (another MPI's launcher?)" : " (it was built without MPI)"));
   return 2;
 }
 
 int main(int argc, char** argv) {
   const fracdem::comm::Session session(argc, argv);
-  if (fracdem::comm::Session::launched() > 1) return several_processes(session);
+  const fracdem::comm::Comm& world = session.world();
+  if (fracdem::comm::Session::launched() > 1 && world.size() == 1) return several_processes(session);
   CLI::App app{"fracdem: granular dynamics (soft-sphere DEM) with the fractional interaction law", "fracdem"};
   app.set_version_flag("--version", std::string("fracdem ") + fracdem::kVersion);
   app.require_subcommand(0, 1);
@@ -363,21 +372,33 @@ int main(int argc, char** argv) {
     print_error(what + " (fracdem --help, or fracdem COMMAND --help)");
     return 2;
   }
+  if (world.size() > 1 && !run->parsed()) {
+    if (world.root())
+      print_error(
+          fmt::format("launched on {} processes: only `fracdem run` runs on several; run `fracdem {}` without "
+                      "mpirun",
+                      world.size(),
+                      check->parsed() ? "check"
+                      : cal->parsed() ? "calibrate"
+                                      : "--help"));
+    return 2;
+  }
   try {
     if (run->parsed())
       return cmd_run(ra.scenario, ra.output->count() ? std::optional(ra.outdir) : std::nullopt, ra.resume, ra.threads,
-                     ra.quiet);
+                     ra.quiet, world);
     if (check->parsed()) return cmd_check(check_path);
     if (cal->parsed()) return cmd_calibrate(ca);
   } catch (const fracdem::io::InputError& err) {
-    return input_failure(err);
+    return world.root() ? input_failure(err) : 2;
   } catch (const std::bad_alloc&) {
-    print_error(
-        "out of memory: this run needs more memory than the machine could give (fewer particles, or a "
-        "machine with more memory)");
+    if (world.root())
+      print_error(
+          "out of memory: this run needs more memory than the machine could give (fewer particles, or a "
+          "machine with more memory)");
     return 1;
   } catch (const std::exception& err) {
-    print_error(err.what());
+    if (world.root()) print_error(err.what());
     return 1;
   }
   fmt::print("{}", app.help());

@@ -57,6 +57,12 @@ struct State {
   std::vector<std::int64_t> inserted;  // per Model::inserters: particles placed so far
   std::int64_t particles_removed = 0;
   std::vector<WallState> walls;  // per Model::walls (the servo walls' motion)
+  // A run split between processes: the last `ghosts` particles are copies of particles other
+  // processes own, there for their contacts with this one's (no contact between two ghosts, none
+  // with a wall; their own results are the owners'). 0 in a run on one process.
+  std::size_t ghosts = 0;
+  std::size_t owned() const { return particles.size() - ghosts; }
+  bool owns(std::int32_t index) const { return static_cast<std::size_t>(index) < owned(); }
 
   /// The index of particle `id` now, or -1 if it is not (or no longer) in the run.
   std::int32_t index_of(std::int64_t id) const {

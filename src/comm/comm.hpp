@@ -28,6 +28,9 @@ class Comm {
   bool any(bool mine) const;
   /// Each process's bytes, at the root in rank order (elsewhere: empty).
   std::vector<std::string> gather(const std::string& mine) const;
+  /// Each process's bytes for each other (to[r]: for rank r), exchanged: what each sent to this
+  /// one, by sender's rank (its own to[rank()] comes back as it was).
+  std::vector<std::string> exchange(std::vector<std::string> to) const;
   /// The root's bytes, on every process.
   std::string broadcast(const std::string& from_root) const;
   void barrier() const;

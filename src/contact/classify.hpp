@@ -177,7 +177,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
   const Particles& ps = st.particles;
   Contacts& ct = st.contacts;
   Scratch& sc = c.pass;
-  const std::size_t n = ps.size(), nw = m.walls.size();
+  const std::size_t n = ps.size(), nw = m.walls.size(), owned = st.owned();
   const std::size_t nb = block_count(n);
   if (sc.blocks.size() < nb) sc.blocks.resize(nb);
   if (sc.F.size() < ct.capacity()) sc.F.resize(ct.capacity());
@@ -259,8 +259,9 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
                      pair_partners(ri, radius[j], g.overlap, box.relative_velocity(xi, x[j], u[j] - u[i]),
                                    Rot ? w1[i] : Vec3{}, Rot ? w1[j] : Vec3{}));
       }
-      own -= wall_row<L, Rot>(m, st, sc, F, wall_contact + i * nw, i, xi, vi, u[i], Rot ? w1[i] : Vec3{}, pr, trapezoid,
-                              out, tangential);
+      if (i < owned)  // (a ghost's walls are its owner's)
+        own -= wall_row<L, Rot>(m, st, sc, F, wall_contact + i * nw, i, xi, vi, u[i], Rot ? w1[i] : Vec3{}, pr,
+                                trapezoid, out, tangential);
       sc.own[i] = own;
       if constexpr (Rot) sc.own_t[i] = own_t;
       sc.row_work[i] = out.work, sc.row_external[i] = out.wall_work;

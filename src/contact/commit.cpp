@@ -28,6 +28,7 @@ std::pair<std::int64_t, std::int64_t> ids(const State& st, std::size_t k) {
 
 void log_begin(State& st, std::size_t k) {
   const Contacts& ct = st.contacts;
+  if (!st.owns(ct.i[k])) return;  // (a pair split between processes: its lower id's logs it)
   const auto [a, b] = ids(st, k);
   st.events.push_back({ContactEvent::Type::Begin, a, b, ct.t_begin[k], 0.0, ct.t_begin[k]});
   ++st.contacts_begun;
@@ -146,9 +147,11 @@ void commit_ends(const Model& m, State& st, Workspace& c) {
   const Scratch& sc = c.pass;
   core::parallel_for(sc.removals.size(), m.threads, [&](std::size_t r) { point_slots(m, st, c, sc.removals[r], -1); });
   for (const auto k : sc.removals) {
-    const auto [a, b] = ids(st, k);
-    st.events.push_back({ContactEvent::Type::End, a, b, ct.t_end[k], ct.largest_overlap(k), ct.t_begin[k]});
-    ++st.contacts_ended;
+    if (st.owns(ct.i[k])) {  // (a pair split between processes: its lower id's logs it)
+      const auto [a, b] = ids(st, k);
+      st.events.push_back({ContactEvent::Type::End, a, b, ct.t_end[k], ct.largest_overlap(k), ct.t_begin[k]});
+      ++st.contacts_ended;
+    }
     Table(ct).release(k);
   }
 }

@@ -22,7 +22,7 @@ void point_slots(const Model& m, const State& st, Workspace& c, std::int32_t k, 
 
 void rebuild(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x, bool renumber_now) {
   Contacts& ct = st.contacts;
-  c.list.build(c.box, x, st.particles.radius, m.skin, m.threads, st.particles.id);
+  c.list.build(c.box, x, st.particles.radius, m.skin, m.threads, st.particles.id, st.owned());
   c.list.attach(ct);
   const std::size_t n = st.particles.size(), nw = m.walls.size();
   c.wall_contact.assign(n * nw, -1);

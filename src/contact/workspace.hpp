@@ -4,6 +4,7 @@
 // part of the results: it is rebuilt from the State after a resume, a re-sort or a change of the
 // particle set.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "contact/scratch.hpp"
@@ -22,6 +23,13 @@ struct Workspace {
   std::vector<std::int32_t> wall_contact;  // particle i, wall w: [i * nw + w], the contact or -1
   Scratch pass;                            // the passes' own
   StepEnd end;                             // the step's end, until commit
+  // a run split between processes (State::ghosts): sets the ghosts' positions at the step's end,
+  // once the events have corrected them, to their owners' (the events of theirs this process does
+  // not see moved them too), before the event contacts' end states are computed there
+  std::function<void(std::vector<Vec3>& x1)> ghosts_corrected;
+  // and once nothing of the step can fail any more, before it commits: the processes agree that
+  // each one's step succeeded (a process that failed makes the others roll theirs back)
+  std::function<void()> before_commit;
 };
 
 /// The boxes of a step from t0 to t1.

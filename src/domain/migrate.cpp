@@ -31,14 +31,14 @@ struct PairHash {
 
 }  // namespace
 
-std::string pack_particles(const Model& m, const State& st, const std::vector<std::int32_t>& rows) {
+std::string pack_particles(const Model& m, const State& st, const std::vector<std::int32_t>& rows, bool with_contacts) {
   const Particles& P = st.particles;
   const Contacts& ct = st.contacts;
   // each row's contacts, found in one pass over the table
   std::vector<std::int32_t> place(P.size(), -1);
   for (std::size_t q = 0; q < rows.size(); ++q) place[static_cast<std::size_t>(rows[q])] = static_cast<std::int32_t>(q);
   std::vector<std::vector<std::int32_t>> theirs(rows.size());
-  for (std::size_t k = 0; k < ct.capacity(); ++k) {
+  for (std::size_t k = 0; k < (with_contacts ? ct.capacity() : 0); ++k) {
     if (!ct.is_live(k)) continue;
     if (const auto q = place[static_cast<std::size_t>(ct.i[k])]; q >= 0)
       theirs[q].push_back(static_cast<std::int32_t>(k));
@@ -65,12 +65,17 @@ std::string pack_particles(const Model& m, const State& st, const std::vector<st
   return w.out;
 }
 
-std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes) {
+namespace {
+
+enum class Mode { Particles, Ghosts, Contacts };
+
+std::size_t unpack(const Model& m, State& st, const std::string& bytes, Mode mode) {
+  const bool as_ghosts = mode == Mode::Ghosts, only_contacts = mode == Mode::Contacts;
   static const std::string what = "particles moving between processes";
   io::ByteReader r{bytes, 0, bytes.size(), what, "bytes"};
   Particles& P = st.particles;
   Contacts& ct = st.contacts;
-  const std::size_t before = P.size();
+  const std::size_t before = P.size(), owned = st.owned();
   // (bytes that fail to decode leave st as it was: the particles added so far go again)
   const auto undo = [&] {
     std::vector<std::uint8_t> added(P.size(), 0);
@@ -90,28 +95,37 @@ std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes
       std::size_t at;  // where its state begins in the bytes
     };
     std::vector<Carried> carried;
+    std::size_t added = 0;  // contacts
     for (std::uint64_t q = 0; q < n; ++q) {
       const auto x = r.get<Vec3>(), v = r.get<Vec3>(), f = r.get<Vec3>();
       const auto radius = r.get<double>(), mass = r.get<double>(), inv_mass = r.get<double>();
       const auto material = r.get<std::int32_t>();
       const auto id = r.get<std::int64_t>();
       const auto contact_work = r.get<double>(), external_work = r.get<double>();
-      if (id < 0 || id >= st.next_id || st.index_of(id) >= 0)
+      if (only_contacts) {
+        if (st.index_of(id) < 0) r.fail("particle " + std::to_string(id) + " is not here");
+      } else if (id < 0 || id >= st.next_id || st.index_of(id) >= 0) {
         r.fail("particle " + std::to_string(id) + " is already here, or was never given out");
+      }
       const auto finite = [](const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); };
       if (material < 0 || static_cast<std::size_t>(material) >= m.material_names.size() || !(radius > 0.0) ||
           !(mass > 0.0) || !(inv_mass > 0.0) || !finite(x) || !finite(v) || !finite(f) ||
           !std::isfinite(contact_work + external_work))
         r.fail("particle " + std::to_string(id) + " has an unusable radius, mass, material, position or velocity");
-      const std::int32_t i = P.push_back(x, v, radius, mass, material, id);
-      P.f[static_cast<std::size_t>(i)] = f, P.inv_mass[static_cast<std::size_t>(i)] = inv_mass;
-      P.contact_work[static_cast<std::size_t>(i)] = contact_work;
-      P.external_work[static_cast<std::size_t>(i)] = external_work;
-      if (P.rotating) P.w[i] = r.get<Vec3>(), P.torque[i] = r.get<Vec3>(), P.inv_inertia[i] = r.get<double>();
-      if (P.hard) P.collided[i] = r.get<double>();
-      if (st.index_of_id.size() <= static_cast<std::size_t>(id))
-        st.index_of_id.resize(static_cast<std::size_t>(id) + 1, -1);
-      st.index_of_id[static_cast<std::size_t>(id)] = i;
+      if (only_contacts) {
+        if (P.rotating) r.get<Vec3>(), r.get<Vec3>(), r.get<double>();
+        if (P.hard) r.get<double>();
+      } else {
+        const std::int32_t i = P.push_back(x, v, radius, mass, material, id);
+        P.f[static_cast<std::size_t>(i)] = f, P.inv_mass[static_cast<std::size_t>(i)] = inv_mass;
+        P.contact_work[static_cast<std::size_t>(i)] = contact_work;
+        P.external_work[static_cast<std::size_t>(i)] = external_work;
+        if (P.rotating) P.w[i] = r.get<Vec3>(), P.torque[i] = r.get<Vec3>(), P.inv_inertia[i] = r.get<double>();
+        if (P.hard) P.collided[i] = r.get<double>();
+        if (st.index_of_id.size() <= static_cast<std::size_t>(id))
+          st.index_of_id.resize(static_cast<std::size_t>(id) + 1, -1);
+        st.index_of_id[static_cast<std::size_t>(id)] = i;
+      }
       const auto nc = r.get<std::uint64_t>();
       for (std::uint64_t c = 0; c < nc; ++c) {
         const auto a = r.get<std::int64_t>(), b = r.get<std::int64_t>();
@@ -127,12 +141,17 @@ std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes
     // the contacts whose partners are both here, each once
     for (const Carried& c : carried) {
       const std::int32_t ia = st.index_of(c.a), ib = c.b >= 0 ? st.index_of(c.b) : static_cast<std::int32_t>(c.b);
-      if (ia < 0 || (c.b >= 0 && ib < 0) || !held.insert({c.a, c.b}).second) continue;
+      if (ia < 0 || (c.b >= 0 && ib < 0)) continue;
+      const auto mine = [&](std::int32_t q) { return q >= 0 && static_cast<std::size_t>(q) < owned; };
+      if (mode != Mode::Particles && !(mine(ia) || mine(ib))) continue;  // (between two ghosts, or a ghost's wall)
+      if (!held.insert({c.a, c.b}).second) continue;
       io::ByteReader again{bytes, c.at, bytes.size(), what, "bytes"};
       io::get_contact(again, m, ct, ia, ib, true, 0);
+      ++added;
     }
+    if (as_ghosts) st.ghosts += n;
     if (st.cache) st.cache.renew();
-    return n;
+    return only_contacts ? added : n;
   } catch (const io::InputError& e) {
     undo();
     throw std::invalid_argument(e.diagnostics.empty() ? what + ": bad bytes" : io::format(e.diagnostics[0]));
@@ -140,6 +159,16 @@ std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes
     undo();
     throw;
   }
+}
+
+}  // namespace
+
+std::size_t unpack_particles(const Model& m, State& st, const std::string& bytes, bool as_ghosts) {
+  return unpack(m, st, bytes, as_ghosts ? Mode::Ghosts : Mode::Particles);
+}
+
+std::size_t unpack_contacts(const Model& m, State& st, const std::string& bytes) {
+  return unpack(m, st, bytes, Mode::Contacts);
 }
 
 void drop_particles(State& st, const std::vector<std::uint8_t>& flag) {

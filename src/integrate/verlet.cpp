@@ -79,6 +79,7 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
     if (e.kind == detail::Event::Tension) continue;  // a no-tension release changes velocities only
     contact::push(st, end.x1, e.k, e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt));
   }
+  if (c.ghosts_corrected) c.ghosts_corrected(end.x1);
   contact::refresh<L, Rot>(m, st, c, end.x1, vr, t0, true, &end.v1);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
@@ -191,6 +192,7 @@ void step(const Model& m, State& st, contact::Workspace& c, VerletScratch& s) {
   closing_kick<Rot>(m, st, c, s, t_next);
 
   // nothing can fail any more
+  if (c.before_commit) c.before_commit();
   end.f1.swap(c.pass.own);  // commit takes the forces from end.f1 and gives it the old ones: own's storage next step
   contact::commit(m, st, c);
   c.pass.own.swap(end.f1);

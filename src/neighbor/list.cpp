@@ -8,7 +8,7 @@
 namespace fracdem::neighbor {
 
 void List::build(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius, double skin_,
-                 int threads, const std::vector<std::int64_t>& id) {
+                 int threads, const std::vector<std::int64_t>& id, std::size_t owned) {
   id_ = id;
   const std::size_t n = x.size();
   double rmax = 0.0;
@@ -28,10 +28,11 @@ void List::build(const Box& box, const std::vector<Vec3>& x, const std::vector<d
     std::int32_t cells[27];
     const int nc = grid_.stencil(c0, cells, xb[i]);
     const auto ii = static_cast<std::int32_t>(i);
+    const bool ghost = i >= owned;
     for (int c = 0; c < nc; ++c)
       for (std::int32_t q = grid_.start(cells[c]); q < grid_.start(cells[c] + 1); ++q) {
         const std::int32_t j = order[q];
-        if (j == ii) continue;
+        if (j == ii || (ghost && static_cast<std::size_t>(j) >= owned)) continue;
         const Vec3 d = box.separation(x[i], x[j]);
         const double r = radius[i] + radius[j] + skin_;
         if (dot(d, d) < r * r) take(j);

@@ -23,9 +23,10 @@ class List {
  public:
   /// Every pair with |x_j - x_i| < r_i + r_j + skin (minimum image). Rows are built in parallel,
   /// each independently: the result does not depend on the thread count.
-  /// Rows ordered by `id` (empty: by index, for tools and tests).
+  /// Rows ordered by `id` (empty: by index, for tools and tests). Particles from `owned` on are
+  /// ghosts (copies of particles another process owns, State::ghosts): no pair of two is listed.
   void build(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius, double skin, int threads,
-             const std::vector<std::int64_t>& id = {});
+             const std::vector<std::int64_t>& id = {}, std::size_t owned = SIZE_MAX);
   /// Point every pair contact's two slots at it (the rest -1). Throws std::logic_error if a
   /// contact's pair is not in the list (an engine invariant).
   void attach(const Contacts& contacts);

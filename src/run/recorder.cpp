@@ -54,6 +54,10 @@ void Recorder::after_step(State& st) {
   }
 }
 
+bool Recorder::due(const State& st) const {
+  return out_.frame_due(m_, st) || st.time >= next_checkpoint_ - 0.5 * m_.dt;
+}
+
 void Recorder::finish(const State& st, const RunResult& r) {
   // after an unstable step the State is the last good one (the failed step left it as it was)
   checkpoint(st);

@@ -27,6 +27,10 @@ class Recorder {
 
   /// After a step: its ended contacts, then a frame and a checkpoint where due.
   void after_step(State& st);
+  /// Whether after_step would write a frame or a checkpoint at the State's time.
+  bool due(const State& st) const;
+  /// The State's logged begins and ends into contacts.csv (the log drained), nothing else.
+  void write_events(State& st) { out_.write_events(m_, st); }
   /// The end of the run: the checkpoint first (it records the outputs before the open contacts'
   /// rows), the open contacts of a completed run, then summary.json.
   void finish(const State& st, const RunResult& r);

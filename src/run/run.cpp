@@ -8,6 +8,8 @@
 #include "fmt/format.h"
 #include "output/output.hpp"
 #include "run/recorder.hpp"
+#include "run/split_run.hpp"
+#include "run/start.hpp"
 
 namespace fracdem::io {
 
@@ -73,15 +75,7 @@ void insert_warnings(const Scenario& sc, const Compiled& c, std::vector<Problem>
   }
 }
 
-// where the run starts: the compiled State, or a checkpoint's with the outputs it recorded
-struct Start {
-  State state;
-  OutputRecord record;
-  double next_checkpoint = INFINITY;  // s
-  // resumed into a directory holding the outputs the checkpoint recorded, the run continues them;
-  // into one holding none of them, it branches: fresh files there from the checkpoint's time on
-  bool continuing = false;
-};
+}  // namespace
 
 Start starting_state(const RunOptions& opt, Loaded& l, const std::string& directory) {
   const Scenario& sc = l.scenario;
@@ -112,6 +106,8 @@ Start starting_state(const RunOptions& opt, Loaded& l, const std::string& direct
   s.continuing = h == Holds::All;
   return s;
 }
+
+namespace {
 
 using Clock = std::chrono::steady_clock;
 
@@ -220,6 +216,7 @@ Loaded load_and_compile(const std::string& path, const std::function<void(const 
 RunResult run(const RunOptions& opt) {
   Loaded l = load_and_compile(opt.scenario, opt.warning);
   l.compiled.model.threads = std::max(1, opt.threads);
+  if (opt.comm && opt.comm->size() > 1) return run_split(opt, l, *opt.comm);
   const Scenario& sc = l.scenario;
   const Model& m = l.compiled.model;
   RunResult result;

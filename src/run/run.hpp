@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "comm/comm.hpp"
 #include "fracdem/simulation.hpp"
 #include "io/diagnostic.hpp"
 #include "scenario/scenario.hpp"
@@ -31,6 +32,9 @@ struct RunOptions {
   std::function<void(const Progress&)> progress;   // called every few hundred steps
   std::function<void(const Diagnostic&)> warning;  // compile warnings
   const std::atomic<bool>* interrupt = nullptr;    // set asynchronously: checkpoint and stop
+  // the processes to run on (every one calls run with the same options; the root writes the
+  // files and calls progress); null: this one alone
+  const comm::Comm* comm = nullptr;
 };
 
 enum class RunStatus { Completed, Interrupted, Unstable, LeftDomain };
@@ -43,6 +47,7 @@ struct RunResult {
   double particle_steps = 0.0;  // particles in the run, summed over the steps
   double loop_seconds = 0.0;
   double inserted_by = 0.0;  // s: the inserters have placed what they could of the particles due by then
+  int ranks = 1;             // the processes it ran on
 };
 
 struct Loaded {

@@ -61,6 +61,7 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       "  \"steps_this_run\": {},\n"
       "  \"wall_seconds\": {:.6f},\n"
       "  \"particle_steps_per_second\": {:.6g},\n"
+      "  \"ranks\": {},\n"
       "  \"contacts_begun\": {},\n"
       "  \"contacts_ended\": {},\n"
       "  \"contacts_open\": {},\n"
@@ -69,7 +70,7 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       "  \"energy_balance_error_relative\": {}\n"
       "}}\n",
       json_string(sc.name), kVersion, status, json_string(message), st.particles.size(), inserted, st.particles_removed,
-      inserts, m.dim, st.time, st.step, r.steps, r.loop_seconds, psps, st.contacts_begun, st.contacts_ended,
+      inserts, m.dim, st.time, st.step, r.steps, r.loop_seconds, psps, r.ranks, st.contacts_begun, st.contacts_ended,
       st.contacts.size(), kinetic, error, relative);
   replace_file(path, json);
 }

@@ -206,16 +206,23 @@ void after_step(const Model& m, State& st, detail::Cache& c) {
     }
     if (any) remove(m, st, c, removed);
   }
-  if (fenced && m.domain.outside == Outside::Stop)
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (const int k = outside_axis(m, P.x[i]); k >= 0) [[unlikely]] {
-        static constexpr const char* kAxis[] = {"x", "y", "z"};
-        throw LeftDomainError(
-            fmt::format("particle {} left the domain at t = {:.9g} s: {} = {:.9g} m is outside [{:.9g}, {:.9g}] (add a "
-                        "wall, make the axis periodic, or set domain.outside: remove to let particles leave)",
-                        P.id[i], st.time, kAxis[k], P.x[i][k], m.domain.lower[k], m.domain.upper[k]),
-            P.id[i]);
-      }
+  if (fenced && m.domain.outside == Outside::Stop) {
+    // the one named is the smallest id outside: where the particles sit in memory does not show
+    std::int32_t out = -1;
+    for (std::size_t i = 0; i < st.owned(); ++i)
+      if (outside_axis(m, P.x[i]) >= 0 && (out < 0 || P.id[i] < P.id[out])) [[unlikely]]
+        out = static_cast<std::int32_t>(i);
+    if (out >= 0) {
+      const auto i = static_cast<std::size_t>(out);
+      const int k = outside_axis(m, P.x[i]);
+      static constexpr const char* kAxis[] = {"x", "y", "z"};
+      throw LeftDomainError(
+          fmt::format("particle {} left the domain at t = {:.9g} s: {} = {:.9g} m is outside [{:.9g}, {:.9g}] (add a "
+                      "wall, make the axis periodic, or set domain.outside: remove to let particles leave)",
+                      P.id[i], st.time, kAxis[k], P.x[i][k], m.domain.lower[k], m.domain.upper[k]),
+          P.id[i]);
+    }
+  }
   // insertion: the k-th particle of an inserter is due at start + k / rate
   const double tol = 1e-9 * m.dt;
   for (std::size_t r = 0; r < m.inserters.size(); ++r) {
@@ -253,7 +260,8 @@ void after_step(const Model& m, State& st, detail::Cache& c) {
       append(m, st, x, in.velocity, radius, mass, in.material);
     }
   }
-  if (m.sort_every > 0 && st.step % m.sort_every == 0) sort(m, st, c);
+  // (a State with ghosts keeps its order: its owned particles are sorted when the split is redone)
+  if (m.sort_every > 0 && st.step % m.sort_every == 0 && st.ghosts == 0) sort(m, st, c);
 }
 
 }  // namespace fracdem::population

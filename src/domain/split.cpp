@@ -1,0 +1,330 @@
+// A run split between processes (domain/split.hpp).
+#include "domain/split.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <initializer_list>
+#include <limits>
+#include <stdexcept>
+#include <tuple>
+#include <type_traits>
+
+#include "contact/merge.hpp"
+#include "contact/table.hpp"
+#include "core/exact_sum.hpp"
+#include "domain/migrate.hpp"
+#include "fmt/format.h"
+#include "fracdem/simulation.hpp"
+#include "simulation/cache.hpp"
+#include "simulation/population.hpp"
+
+namespace fracdem::domain {
+namespace {
+
+// another process failed its step: this one rolled its own back
+struct Elsewhere {};
+
+enum class Failure : std::uint8_t { None, Elsewhere, Unstable, LeftDomain, Other };
+
+// what one process's step ended with, as bytes
+struct Outcome {
+  Failure kind = Failure::None;
+  std::int64_t particle = -1;  // LeftDomain: the one that left
+  std::string what;
+};
+
+std::string bytes_of(const Outcome& o) {
+  std::string b(1 + sizeof(std::int64_t), '\0');
+  b[0] = static_cast<char>(o.kind);
+  std::memcpy(b.data() + 1, &o.particle, sizeof(std::int64_t));
+  return b + o.what;
+}
+
+Outcome outcome_of(const std::string& b) {
+  Outcome o;
+  o.kind = static_cast<Failure>(b.at(0));
+  std::memcpy(&o.particle, b.data() + 1, sizeof(std::int64_t));
+  o.what = b.substr(1 + sizeof(std::int64_t));
+  return o;
+}
+
+template <class T>
+void append(std::string& out, const T* rows, std::size_t n) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.append(reinterpret_cast<const char*>(rows), n * sizeof(T));
+}
+
+// the squared distance from x to a rank's brick (through the periodic images)
+double distance2(const Bricks& b, int rank, const Vec3& x) {
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = b.from(rank, a), hi = b.to(rank, a);
+    const auto gap = [&](double y) { return std::max({lo - y, y - hi, 0.0}); };
+    double d = gap(x[a]);
+    if (b.periodic[a]) {
+      const double len = b.upper[a] - b.lower[a];
+      d = std::min({d, gap(x[a] + len), gap(x[a] - len)});
+    }
+    d2 += d * d;
+  }
+  return d2;
+}
+
+}  // namespace
+
+std::optional<Problem> split_refusal(const Model& m) {
+  const auto no = [](const std::string& where, const std::string& what) {
+    return Problem{where, what + " in this version: run it on one process (without mpirun)"};
+  };
+  if (m.integrator != IntegratorKind::Verlet)
+    return no("integrator", "a run on several processes takes the verlet integrator");
+  if (m.domain.shear.on()) return no("domain.shear", "Lees-Edwards shear runs on one process");
+  for (std::size_t w = 0; w < m.walls.size(); ++w)
+    if (m.walls[w].servo)
+      return no(fmt::format("walls[{}]", m.walls[w].group),
+                fmt::format("the servo wall '{}' runs on one process", m.walls[w].name));
+  if (!m.inserters.empty()) return no("insert", "insertion runs on one process");
+  if (!m.removers.empty()) return no("remove", "removal planes run on one process");
+  if (m.domain.bounded && m.domain.outside == Outside::Remove)
+    return no("domain.outside", "domain.outside: remove runs on one process");
+  return std::nullopt;
+}
+
+void Split::start(const Model& m, State& st) {
+  // the run's counters and integrals are the root's; each process's grow from zero
+  if (!comm_.root()) {
+    st.contact_work = st.external_work = st.removed_kinetic = st.inserted_kinetic = 0.0;
+    st.contacts_begun = st.contacts_ended = st.particles_removed = 0;
+    st.events.clear();
+  }
+  resplit(m, st, true);
+}
+
+void Split::resplit(const Model& m, State& st, bool first) {
+  if (!st.cache) st.cache.renew();
+  Particles& P = st.particles;
+  const int me = comm_.rank(), n_ranks = comm_.size();
+  // the particles that left this brick go to their new owners with every contact they are in; the
+  // contacts of those that stay are kept aside, to be put back once the new ghosts are here (a
+  // contact a process needs after the split is either one it had or one a newcomer brings)
+  std::vector<std::vector<std::int32_t>> leaving(static_cast<std::size_t>(n_ranks));
+  std::vector<std::int32_t> staying;
+  std::vector<std::uint8_t> flag(P.size(), 1);  // (the ghosts go too)
+  for (std::size_t i = 0; i < st.owned(); ++i) {
+    const int r = bricks_.rank_of(P.x[i]);
+    (r == me ? staying : leaving[r]).push_back(static_cast<std::int32_t>(i));
+    flag[i] = r != me;
+  }
+  const std::string kept = pack_particles(m, st, staying);
+  std::vector<std::string> out(static_cast<std::size_t>(n_ranks)), in;
+  if (!first)  // (the first time every process has them all)
+    for (int r = 0; r < n_ranks; ++r)
+      if (r != me) out[r] = pack_particles(m, st, leaving[r]);
+  st.ghosts = 0;
+  population::take_out(st, *st.cache, flag);  // (unpacking renews the cache: it is looked up each time)
+  if (!first) {
+    in = comm_.exchange(std::move(out));
+    for (int r = 0; r < n_ranks; ++r)
+      if (r != me) unpack_particles(m, st, in[r]);
+  }
+  population::sort(m, st, *st.cache);  // (the pair passes stream through memory; results do not change)
+  at_split_ = P.x;
+  ghosts(m, st);
+  unpack_contacts(m, st, kept);
+  for (int r = 0; r < static_cast<int>(in.size()); ++r)
+    if (r != me) unpack_contacts(m, st, in[r]);
+  due_ = false;
+  ++splits_;
+}
+
+void Split::ghosts(const Model& m, State& st) {
+  const Particles& P = st.particles;
+  const int me = comm_.rank(), n_ranks = comm_.size();
+  double rmax = 0.0;
+  for (const double r : P.radius) rmax = std::max(rmax, r);
+  rmax = comm_.max(rmax);
+  // until the split is made again no particle moves more than the skin from where it is now (half
+  // of it before a step, half in one): a pair that can touch is within 2 rmax + 2 skin now
+  reach_ = (2.0 * rmax + 2.0 * m.skin) * (1.0 + 1e-12);
+  send_.assign(static_cast<std::size_t>(n_ranks), {});
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (int r = 0; r < n_ranks; ++r)
+      if (r != me && distance2(bricks_, r, P.x[i]) <= reach_ * reach_) send_[r].push_back(static_cast<std::int32_t>(i));
+  std::vector<std::string> out(static_cast<std::size_t>(n_ranks));
+  for (int r = 0; r < n_ranks; ++r)
+    if (r != me) out[r] = pack_particles(m, st, send_[r], false);
+  const std::vector<std::string> in = comm_.exchange(std::move(out));
+  from_.assign(static_cast<std::size_t>(n_ranks) + 1, 0);
+  for (int r = 0; r < n_ranks; ++r) {
+    from_[r] = st.particles.size();
+    if (r != me) unpack_particles(m, st, in[r], true);
+  }
+  from_[n_ranks] = st.particles.size();
+}
+
+void Split::send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const {
+  const int me = comm_.rank(), n_ranks = comm_.size();
+  std::vector<std::string> out(static_cast<std::size_t>(n_ranks));
+  std::vector<Vec3> rows;
+  for (int r = 0; r < n_ranks; ++r) {
+    if (r == me) continue;
+    for (const std::vector<Vec3>* a : arrays) {
+      rows.resize(send_[r].size());
+      for (std::size_t q = 0; q < rows.size(); ++q) rows[q] = (*a)[static_cast<std::size_t>(send_[r][q])];
+      append(out[r], rows.data(), rows.size());
+    }
+  }
+  const std::vector<std::string> in = comm_.exchange(std::move(out));
+  for (int r = 0; r < n_ranks; ++r) {
+    if (r == me) continue;
+    const std::size_t n = from_[r + 1] - from_[r];
+    if (in[r].size() != n * sizeof(Vec3) * arrays.size())
+      throw std::logic_error("a split run: a process sent another number of ghosts than it holds");
+    std::size_t at = 0;
+    for (std::vector<Vec3>* a : arrays) {
+      std::memcpy(a->data() + from_[r], in[r].data() + at, n * sizeof(Vec3));
+      at += n * sizeof(Vec3);
+    }
+  }
+}
+
+void Split::halo(const Model& m, State& st) {
+  Particles& P = st.particles;
+  if (P.rotating)
+    send_ghosts({&P.x, &P.v, &P.f, &P.w, &P.torque});
+  else
+    send_ghosts({&P.x, &P.v, &P.f});
+  // the split is made again once some particle has moved half the skin since it was made
+  const neighbor::Box box = neighbor::Box::of(m);
+  const double limit = 0.25 * m.skin * m.skin;
+  bool moved = false;
+  for (std::size_t i = 0; i < st.owned() && !moved; ++i) {
+    const Vec3 d = box.separation(at_split_[i], P.x[i]);
+    moved = !(dot(d, d) <= limit);
+  }
+  due_ = comm_.any(moved);
+}
+
+void Split::step(const Model& m, State& st) {
+  if (due_) resplit(m, st, false);
+  if (!st.cache) st.cache.renew();
+  contact::Workspace& c = st.cache->contact;
+  // the points inside the step where the processes meet: the events' corrected positions, and
+  // before the commit; a process that failed before one says so there, and every other one
+  // rolls its step back
+  int passed = 0;
+  c.ghosts_corrected = [&](std::vector<Vec3>& x1) {
+    passed = 1;
+    if (comm_.any(false)) contact::rollback(st, c), throw Elsewhere{};
+    send_ghosts({&x1});
+  };
+  c.before_commit = [&] {
+    passed = 2;
+    if (comm_.any(false)) contact::rollback(st, c), throw Elsewhere{};
+  };
+  Outcome o;
+  try {
+    fracdem::step(m, st);
+  } catch (const Elsewhere&) {
+    o.kind = Failure::Elsewhere;
+  } catch (const UnstableError& e) {
+    o = {Failure::Unstable, -1, e.what()};
+  } catch (const LeftDomainError& e) {
+    o = {Failure::LeftDomain, e.id, e.what()};
+  } catch (const std::exception& e) {
+    o = {Failure::Other, -1, e.what()};
+  }
+  c.ghosts_corrected = nullptr, c.before_commit = nullptr;
+  const bool failed = o.kind != Failure::None;
+  if (failed && o.kind != Failure::Elsewhere && o.kind != Failure::LeftDomain && passed < 2) comm_.any(true);
+  if (comm_.any(failed)) {
+    // the lowest rank's failure (a particle that left: the smallest id; the step is whole everywhere)
+    const std::vector<std::string> all = comm_.gather(bytes_of(o));
+    Outcome pick;
+    for (const std::string& b : all) {
+      const Outcome q = outcome_of(b);
+      if (q.kind == Failure::None || q.kind == Failure::Elsewhere) continue;
+      const bool left = pick.kind == Failure::LeftDomain && q.kind == Failure::LeftDomain;
+      if (pick.kind == Failure::None || (left && q.particle < pick.particle) ||
+          (pick.kind == Failure::LeftDomain && q.kind != Failure::LeftDomain))
+        pick = q;
+    }
+    const Outcome agreed = outcome_of(comm_.broadcast(bytes_of(pick)));
+    if (agreed.kind == Failure::LeftDomain) throw LeftDomainError(agreed.what, agreed.particle);
+    if (agreed.kind == Failure::Unstable) throw UnstableError(agreed.what);
+    throw std::runtime_error(agreed.what);
+  }
+  keep_events(st);
+  halo(m, st);
+}
+
+void Split::keep_events(State& st) {
+  for (const ContactEvent& e : st.events) log_.push_back({st.step, e});
+  st.events.clear();
+}
+
+State Split::gather(const Model& m, State& st) {
+  // this process's particles with their contacts, then its events: [bytes][particles][count][events]
+  std::vector<std::int32_t> rows(st.owned());
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = static_cast<std::int32_t>(i);
+  const std::string packed = pack_particles(m, st, rows);
+  std::string mine;
+  const std::uint64_t n_packed = packed.size(), n_log = log_.size();
+  append(mine, &n_packed, 1);
+  mine += packed;
+  append(mine, &n_log, 1);
+  append(mine, log_.data(), log_.size());
+  log_.clear();
+  const std::vector<std::string> all = comm_.gather(mine);
+  // (the work integrals and counters each process holds a share of)
+  const auto exact = [&](double x) {
+    core::ExactSum s;
+    s.add(x);
+    return comm_.sum(s).value();
+  };
+  State whole;
+  const double contact_work = exact(st.contact_work), external_work = exact(st.external_work);
+  const double removed_kinetic = exact(st.removed_kinetic), inserted_kinetic = exact(st.inserted_kinetic);
+  const std::int64_t begun = comm_.sum(st.contacts_begun), ended = comm_.sum(st.contacts_ended);
+  const std::int64_t removed = comm_.sum(st.particles_removed);
+  if (!comm_.root()) return whole;
+  whole.step = st.step, whole.time = st.time, whole.next_id = st.next_id;
+  whole.contact_work = contact_work, whole.external_work = external_work;
+  whole.initial_kinetic = st.initial_kinetic;
+  whole.removed_kinetic = removed_kinetic, whole.inserted_kinetic = inserted_kinetic;
+  whole.contacts_begun = begun, whole.contacts_ended = ended, whole.particles_removed = removed;
+  whole.inserted = st.inserted, whole.walls = st.walls;
+  whole.particles.rotating = st.particles.rotating, whole.particles.hard = st.particles.hard;
+  contact::Table(whole.contacts).lay_out(m);
+  whole.contacts.parity = st.contacts.parity;
+  std::vector<Logged> events;
+  for (const std::string& b : all) {
+    std::uint64_t n = 0;
+    std::memcpy(&n, b.data(), 8);
+    unpack_particles(m, whole, b.substr(8, n));
+    std::uint64_t k = 0;
+    std::memcpy(&k, b.data() + 8 + n, 8);
+    const std::size_t at = events.size();
+    events.resize(at + k);
+    std::memcpy(static_cast<void*>(events.data() + at), b.data() + 16 + n, k * sizeof(Logged));
+  }
+  // in the order one process logs them: by step, a step's begins before its ends, each by pair
+  const auto key = [](const Logged& l) {
+    return std::tuple{l.step, l.e.type == ContactEvent::Type::End, l.e.i, l.e.j};
+  };
+  std::sort(events.begin(), events.end(), [&](const Logged& a, const Logged& b) { return key(a) < key(b); });
+  for (const Logged& l : events) whole.events.push_back(l.e);
+  return whole;
+}
+
+std::int64_t Split::particles(const State& st) const { return comm_.sum(static_cast<std::int64_t>(st.owned())); }
+
+std::int64_t Split::touching(const State& st) const {
+  const Contacts& ct = st.contacts;
+  std::int64_t n = 0;
+  for (std::size_t k = 0; k < ct.capacity(); ++k) n += ct.is_live(k) && ct.touching(k) && st.owns(ct.i[k]);
+  return comm_.sum(n);
+}
+
+}  // namespace fracdem::domain

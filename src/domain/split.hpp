@@ -1,0 +1,76 @@
+#pragma once
+// A run split between processes (domain decomposition). Each process owns the particles its brick
+// holds (domain/bricks.hpp) and keeps, after them in its State, ghosts: copies of the particles
+// other processes own within reach of its brick (State::ghosts). A contact with one partner owned
+// here is computed here, one between two owners on both (the pair is oriented by id, the forces
+// on a particle summed by partner id: both copies stay the same bits, and no history needs to be
+// sent back). Every step the owners send their ghosts' copies their positions, velocities and
+// forces (and spins), and inside the step the positions the events corrected; when some particle
+// has moved half the skin since the split was made, it is made again: particles that left their
+// brick move to its owner with every contact they are in, and the ghosts are chosen anew.
+//
+// Every call is collective: each process of the group calls it, in the same order.
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "comm/comm.hpp"
+#include "domain/bricks.hpp"
+#include "fracdem/events.hpp"
+#include "fracdem/model.hpp"
+#include "fracdem/state.hpp"
+
+namespace fracdem::domain {
+
+/// What a split run cannot do: the key and why, or nothing.
+std::optional<Problem> split_refusal(const Model& m);
+
+class Split {
+ public:
+  Split(const comm::Comm& comm, const Bricks& bricks) : comm_(comm), bricks_(bricks) {}
+
+  /// Make st, the whole State (the same on every process), this process's share of it.
+  void start(const Model& m, State& st);
+  /// One step of the whole run. A failure on any process (UnstableError, LeftDomainError, or any
+  /// other) is thrown on every one, with the message of the lowest rank that failed (a particle
+  /// that left the domain: the smallest id), and leaves the States as a failed step leaves one.
+  void step(const Model& m, State& st);
+  /// The whole State, at the root (elsewhere an empty one), with the events since the last call
+  /// in the order one process logs them. Counters and work integrals are the run's.
+  State gather(const Model& m, State& st);
+
+  /// The events st logged (a step that stopped the run keeps them there) into those the next
+  /// gather gives.
+  void keep_events(State& st);
+  /// Particles in the whole run; contacts touching in it now.
+  std::int64_t particles(const State& st) const;
+  std::int64_t touching(const State& st) const;
+  const Bricks& bricks() const { return bricks_; }
+  std::int64_t splits() const { return splits_; }  // how often the split was made
+
+ private:
+  void resplit(const Model& m, State& st, bool first);
+  void ghosts(const Model& m, State& st);
+  // the owners' values of per-particle arrays into the ghosts' copies
+  void send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const;
+  void halo(const Model& m, State& st);
+
+  struct Logged {
+    std::int64_t step;
+    ContactEvent e;
+  };
+
+  const comm::Comm& comm_;
+  Bricks bricks_;
+  std::vector<std::vector<std::int32_t>> send_;  // per rank: the rows sent to it as ghosts
+  std::vector<std::size_t> from_;                // per rank: where its ghosts begin here (and the end)
+  std::vector<Vec3> at_split_;                   // the owned particles' positions when the split was made
+  double reach_ = 0.0;                           // how far from a brick a ghost is taken
+  bool due_ = false;                             // make the split again before the next step
+  std::int64_t splits_ = 0;
+  std::vector<Logged> log_;  // the events since the last gather
+};
+
+}  // namespace fracdem::domain
