@@ -270,13 +270,11 @@ State Split::gather(const Model& m, State& st) {
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = static_cast<std::int32_t>(i);
   const std::string packed = pack_particles(m, st, rows);
   std::string mine;
-  const std::uint64_t n_packed = packed.size(), n_log = log_.size();
+  const std::uint64_t n_packed = packed.size();
   append(mine, &n_packed, 1);
   mine += packed;
-  append(mine, &n_log, 1);
-  append(mine, log_.data(), log_.size());
-  log_.clear();
   const std::vector<std::string> all = comm_.gather(mine);
+  mine.clear();
   // (the work integrals and counters each process holds a share of)
   const auto exact = [&](double x) {
     core::ExactSum s;
@@ -288,6 +286,7 @@ State Split::gather(const Model& m, State& st) {
   const double removed_kinetic = exact(st.removed_kinetic), inserted_kinetic = exact(st.inserted_kinetic);
   const std::int64_t begun = comm_.sum(st.contacts_begun), ended = comm_.sum(st.contacts_ended);
   const std::int64_t removed = comm_.sum(st.particles_removed);
+  std::vector<ContactEvent> events = gather_events();
   if (!comm_.root()) return whole;
   whole.step = st.step, whole.time = st.time, whole.next_id = st.next_id;
   whole.contact_work = contact_work, whole.external_work = external_work;
@@ -298,24 +297,34 @@ State Split::gather(const Model& m, State& st) {
   whole.particles.rotating = st.particles.rotating, whole.particles.hard = st.particles.hard;
   contact::Table(whole.contacts).lay_out(m);
   whole.contacts.parity = st.contacts.parity;
-  std::vector<Logged> events;
   for (const std::string& b : all) {
     std::uint64_t n = 0;
     std::memcpy(&n, b.data(), 8);
     unpack_particles(m, whole, b.substr(8, n));
-    std::uint64_t k = 0;
-    std::memcpy(&k, b.data() + 8 + n, 8);
-    const std::size_t at = events.size();
+  }
+  whole.events = std::move(events);
+  return whole;
+}
+
+std::vector<ContactEvent> Split::gather_events() {
+  std::string mine;
+  append(mine, log_.data(), log_.size());
+  log_.clear();
+  const std::vector<std::string> all = comm_.gather(mine);
+  std::vector<Logged> events;
+  for (const std::string& b : all) {
+    const std::size_t at = events.size(), k = b.size() / sizeof(Logged);
     events.resize(at + k);
-    std::memcpy(static_cast<void*>(events.data() + at), b.data() + 16 + n, k * sizeof(Logged));
+    std::memcpy(static_cast<void*>(events.data() + at), b.data(), k * sizeof(Logged));
   }
   // in the order one process logs them: by step, a step's begins before its ends, each by pair
   const auto key = [](const Logged& l) {
     return std::tuple{l.step, l.e.type == ContactEvent::Type::End, l.e.i, l.e.j};
   };
   std::sort(events.begin(), events.end(), [&](const Logged& a, const Logged& b) { return key(a) < key(b); });
-  for (const Logged& l : events) whole.events.push_back(l.e);
-  return whole;
+  std::vector<ContactEvent> out(events.size());
+  for (std::size_t q = 0; q < events.size(); ++q) out[q] = events[q].e;
+  return out;
 }
 
 std::int64_t Split::particles(const State& st) const { return comm_.sum(static_cast<std::int64_t>(st.owned())); }

@@ -41,6 +41,9 @@ class Split {
   /// in the order one process logs them. Counters and work integrals are the run's.
   State gather(const Model& m, State& st);
 
+  /// The events since the last gather, at the root (elsewhere none), in the order one process
+  /// logs them (what gather gives in the State's events).
+  std::vector<ContactEvent> gather_events();
   /// The events st logged (a step that stopped the run keeps them there) into those the next
   /// gather gives.
   void keep_events(State& st);

@@ -18,6 +18,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr std::int64_t kEventsEvery = 64;  // steps between two writes of contacts.csv
+
 // what the root did, said to every process: nothing, or the error it threw (an InputError's first
 // diagnostic, located, or another's message), thrown again on each
 template <class F>
@@ -99,6 +101,16 @@ RunResult run_split(const RunOptions& opt, Loaded& l, const comm::Comm& comm) {
         State whole = split.gather(m, st);
         try {
           on_root(comm, [&] { rec->after_step(whole); });
+        } catch (const std::runtime_error& e) {
+          throw failure(e);
+        }
+      }
+      if (!(word & 1) && result.steps % kEventsEvery == 0) {
+        // the ended contacts so far into contacts.csv (the processes keep no long log)
+        State events;
+        events.events = split.gather_events();
+        try {
+          on_root(comm, [&] { rec->write_events(events); });
         } catch (const std::runtime_error& e) {
           throw failure(e);
         }
