@@ -117,12 +117,15 @@ foreach(case resume_every resume_branch resume_backwards sigterm left_domain loc
                    --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
   set_tests_properties(robust.${case} PROPERTIES TIMEOUT 600)
 endforeach()
+# A run split between processes: the same bytes on 1 to 4 (tests/cli/test_split.py).
 if(FRACDEM_HAVE_MPI AND MPIEXEC_EXECUTABLE)
-  add_test(NAME mpi.several_processes
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_robust.py several_processes
-                   --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
-  set_tests_properties(mpi.several_processes PROPERTIES ENVIRONMENT "${FRACDEM_MPI_ENV};FRACDEM_MPIEXEC=${MPIEXEC_EXECUTABLE}"
-                                                           PROCESSORS 3 LABELS mpi TIMEOUT 300)
+  foreach(case same_bytes resume failures)
+    add_test(NAME mpi.split_${case}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_split.py ${case}
+                     --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})
+    set_tests_properties(mpi.split_${case} PROPERTIES ENVIRONMENT "${FRACDEM_MPI_ENV};FRACDEM_MPIEXEC=${MPIEXEC_EXECUTABLE}"
+                                                          PROCESSORS 4 LABELS mpi TIMEOUT 900)
+  endforeach()
 endif()
 
 # Memory order never shows in the outputs (tests/cli/test_order.py).

@@ -9,8 +9,7 @@ resume_backwards (time.end before the checkpoint: exit 2, nothing touched), sigt
 summary, 143), left_domain (a particle leaving a bounded domain stops the run, or leaves it),
 lock (a second run into a directory in use is refused), stale_frames (a shorter rerun leaves no
 frame of the longer one), full_disk (a write that fails leaves whole records and no temporary),
-arguments (bad command lines), big_scenario (a scenario over the size limit), several_processes
-(mpirun -np N refused while a scenario runs on one process).
+arguments (bad command lines), big_scenario (a scenario over the size limit).
 """
 import csv
 import json
@@ -357,28 +356,6 @@ def case_big_scenario():
     if took > 5.0:
         fail(f"took {took:.1f} s to refuse")
     print(f"a {os.path.getsize(path) / 1e6:.0f} MB scenario refused in {took:.2f} s, pointing to a CSV file")
-
-
-def case_several_processes():
-    """Launched by mpirun on several processes, a run that would be N copies of itself writing the
-    same files is refused at once: one message (from one process), exit 2, nothing written; on one
-    process under mpirun it runs."""
-    mpiexec = os.environ["FRACDEM_MPIEXEC"]
-    tmp = tempfile.mkdtemp()
-    good = box(tmp, "s.yaml", 0.001)
-    for n in (2, 3):
-        r = subprocess.run([mpiexec, "-np", str(n), ARGS.fracdem, "run", good, "-o", os.path.join(tmp, "out")],
-                           capture_output=True, text=True, timeout=120, cwd=tmp)
-        ours = [line for line in r.stderr.splitlines() if line.startswith("fracdem: ")]
-        if r.returncode != 2 or len(ours) != 1 or f"launched on {n} processes" not in ours[0]:
-            fail(f"mpirun -np {n}: exit {r.returncode}: {r.stderr!r}")
-        if os.path.exists(os.path.join(tmp, "out")):
-            fail(f"mpirun -np {n}: the refused run created its output directory")
-    r = subprocess.run([mpiexec, "-np", "1", ARGS.fracdem, "run", good, "-o", os.path.join(tmp, "one"), "--quiet"],
-                       capture_output=True, text=True, timeout=120, cwd=tmp)
-    if r.returncode != 0 or not os.path.exists(os.path.join(tmp, "one", "summary.json")):
-        fail(f"mpirun -np 1: exit {r.returncode}: {r.stderr!r}")
-    print("mpirun -np 2 and 3 refused with one message and nothing written; -np 1 runs")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,190 @@
+#!/usr/bin/python3
+"""A run split between processes writes the same bytes as one on one process (docs/scaling.md), run
+by ctest one case at a time under the environment FRACDEM_MPIEXEC names mpirun in:
+
+    test_split.py CASE --fracdem BUILD/bin/fracdem --root SOURCE_DIR
+
+Cases:
+  same_bytes   the cohesive fractional box (contacts across the cuts for its 15000 steps), the
+               frictional 2-D box, the peers' gas (frictionless and fractional) and a frictional
+               bed, each on 1, 2, 3 and 4 processes: every file the same bytes (summary.json: its
+               timings and `ranks` aside); particles travel far enough that the split is made
+               again many times (each moved more than the skin)
+  resume       a run on 3 processes stopped halfway, resumed on 2: the same bytes as one
+               uninterrupted run on 1
+  failures     a contact that becomes unstable in one process's brick, and a particle leaving
+               the domain: every process stops, one message, exit 3, the same files as on one
+               process; what a split run cannot do yet (insertion) refused at once, exit 2, one
+               message, nothing written
+"""
+import csv
+import filecmp
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from harness import ARGS, fail, main, run  # noqa: E402
+
+TIMING = ("wall_seconds", "particle_steps_per_second", "ranks", "steps_this_run")
+
+
+def mpirun(n, args, cwd):
+    cmd = [ARGS.fracdem] + args if n == 1 else [os.environ["FRACDEM_MPIEXEC"], "-np", str(n), ARGS.fracdem] + args
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=600, cwd=cwd)
+
+
+def files_under(folder):
+    out = []
+    for here, _, names in os.walk(folder):
+        out += [os.path.relpath(os.path.join(here, n), folder) for n in names]
+    return sorted(f for f in out if f != ".fracdem.lock")
+
+
+def same_outputs(a, b, what):
+    """Every file of a and b the same bytes (summary.json: every key but the timings and what this
+    process did). Returns how many."""
+    fa, fb = files_under(a), files_under(b)
+    if fa != fb:
+        fail(f"{what}: different files: {sorted(set(fa) ^ set(fb))}")
+    for f in fa:
+        if f == "summary.json":
+            sa, sb = (json.load(open(os.path.join(d, f))) for d in (a, b))
+            for key in set(sa) | set(sb):
+                if key not in TIMING and sa.get(key) != sb.get(key):
+                    fail(f"{what}: summary.json's {key}: {sa.get(key)} against {sb.get(key)}")
+        elif not filecmp.cmp(os.path.join(a, f), os.path.join(b, f), shallow=False):
+            fail(f"{what}: {f} differs")
+    return len(fa)
+
+
+def peers(folder, name, args):
+    """A scenario of bench/peers/scenario.py, writing CSV and VTK frames."""
+    text = subprocess.run(["/usr/bin/python3", os.path.join(ARGS.root, "bench", "peers", "scenario.py")] + args,
+                          capture_output=True, text=True, check=True).stdout
+    steps = int(args[2])
+    text = text.replace("formats: []", "formats: [csv, vtk]").replace(
+        f"output: {{every: {steps * 2e-6!r}", f"output: {{every: {steps * 2e-6 / 8!r}")
+    path = os.path.join(folder, name)
+    open(path, "w").write(text)
+    return path
+
+
+def travelled(folder):
+    """The largest distance a particle moved between the first and the last frame (trajectory.csv)."""
+    first, last = {}, {}
+    with open(os.path.join(folder, "trajectory.csv"), newline="") as f:
+        r = csv.reader(f)
+        next(r)
+        t0 = None
+        for row in r:
+            t, pid, x = float(row[0]), row[1], [float(v) for v in row[2:5]]
+            t0 = t if t0 is None else t0
+            (first if t == t0 else last)[pid] = x
+    return max(sum((a - b) ** 2 for a, b in zip(first[p], last[p])) ** 0.5 for p in last)
+
+
+def case_same_bytes():
+    tmp = tempfile.mkdtemp()
+    scen = os.path.join(ARGS.root, "tests", "scenarios")
+    cases = [(os.path.join(scen, "cohesive2d.yaml"), 0.0), (os.path.join(scen, "friction2d.yaml"), 0.0),
+             (peers(tmp, "gas.yaml", ["gas", "8", "8000"]), 0.00028),
+             (peers(tmp, "fractional.yaml", ["gas", "7", "8000", "--alpha", "0.6"]), 0.00028),
+             (peers(tmp, "bed.yaml", ["bed", "6", "8000", "--friction", "0.5"]), 0.00028)]
+    compared = 0
+    for path, skin in cases:
+        name = os.path.basename(path)
+        outs = {}
+        for n in (1, 2, 3, 4):
+            out = os.path.join(tmp, f"{name}.{n}")
+            r = mpirun(n, ["run", path, "-o", out, "--quiet"], os.path.dirname(path))
+            if r.returncode != 0:
+                fail(f"{name} on {n}: exit {r.returncode}: {r.stderr}")
+            outs[n] = out
+            if n > 1:
+                compared += same_outputs(outs[1], out, f"{name} on 1 and {n} processes")
+        if skin > 0 and not travelled(outs[1]) > skin:
+            fail(f"{name}: the particles moved {travelled(outs[1])} m at most, less than the skin: no new split")
+        if json.load(open(os.path.join(outs[4], "summary.json"))).get("ranks") != 4:
+            fail(f"{name}: summary.json does not say 4 ranks")
+    print(f"{len(cases)} scenarios on 1 to 4 processes: {compared} files the same bytes")
+
+
+def case_resume():
+    tmp = tempfile.mkdtemp()
+    src = open(os.path.join(ARGS.root, "tests", "scenarios", "cohesive2d.yaml")).read()
+    full, half = os.path.join(tmp, "full.yaml"), os.path.join(tmp, "half.yaml")
+    open(full, "w").write(src)
+    open(half, "w").write(src.replace("end: 0.03", "end: 0.02"))
+    one, split = os.path.join(tmp, "one"), os.path.join(tmp, "split")
+    for n, args in ((1, ["run", full, "-o", one]), (3, ["run", half, "-o", split]),
+                    (2, ["run", full, "-o", split, "--resume", os.path.join(split, "checkpoint.fdc")])):
+        r = mpirun(n, args + ["--quiet"], tmp)
+        if r.returncode != 0:
+            fail(f"{args} on {n}: exit {r.returncode}: {r.stderr}")
+    k = same_outputs(one, split, "run on 1, against 3 then resumed on 2")
+    print(f"stopped on 3 processes at t = 0.02 s, resumed on 2: {k} files the same bytes as one run on 1")
+
+
+CRASH = """name: crash
+dimension: 2
+time: {end: 0.02, step: 1.0e-5}
+contact: {law: spring-dashpot, stiffness: 0.5, damping: 0.0}
+particles:
+  - {position: [0.000, 0.0], velocity: [0.0, 0.0], radius: 0.001, mass: 1.0e-5}
+  - {position: [0.0030, 0.0], velocity: [0.0, 0.0], radius: 0.001, mass: 1.0e-5}
+  - {position: [0.0100, 0.0], velocity: [0.0, 0.0], radius: 0.001, mass: 1.0e-5}
+  - {position: [0.0130, 0.0], velocity: [0.0, 0.0], radius: 0.001, mass: 1.0e-5}
+  - {position: [0.0200, 0.0], velocity: [0.0, 0.0], radius: 0.001, mass: 1.0e-5}
+  - {position: [0.0221, 0.0], velocity: [-0.5, 0.0], radius: 0.001, mass: 1.0e-5}
+output: {every: 1.0e-3, formats: [csv], checkpoint_every: 5.0e-4}
+"""
+
+LEAVE = """name: leave
+dimension: 2
+time: {end: 0.01, step: 2.0e-6}
+domain: {lower: [0.0, 0.0], upper: [0.04, 0.04]}
+contact: {law: spring-dashpot, stiffness: 6669.0, damping: 0.001}
+generate:
+  - lattice: {kind: cubic, spacing: 0.0032, counts: [10, 10], origin: [0.004, 0.004]}
+    particle: {radius: 0.0014, mass: 1.35e-5}
+    velocity: {uniform: [-2.0, 2.0], seed: 11}
+output: {every: 1.0e-3, formats: [csv]}
+"""
+
+
+def ours(stderr):
+    return [line for line in stderr.splitlines() if line.startswith("fracdem: ") and "warning" not in line]
+
+
+def case_failures():
+    tmp = tempfile.mkdtemp()
+    # the contact 4-5 is in the last brick only (3 bricks along x): the others roll their step back
+    for name, text, expect in (("crash", CRASH, "contact 4-5 overlaps"), ("leave", LEAVE, "left the domain")):
+        path = os.path.join(tmp, name + ".yaml")
+        open(path, "w").write(text)
+        outs = []
+        for n in (1, 3):
+            out = os.path.join(tmp, f"{name}{n}")
+            r = mpirun(n, ["run", path, "-o", out, "--quiet"], tmp)
+            said = ours(r.stderr)
+            if r.returncode != 3 or len(said) != 2 or expect not in said[0]:
+                fail(f"{name} on {n}: exit {r.returncode}, not 3 with one message saying '{expect}': {r.stderr!r}")
+            outs.append((out, said[0]))
+        if outs[0][1] != outs[1][1]:
+            fail(f"{name}: the message on 3 processes differs: {outs[1][1]!r} against {outs[0][1]!r}")
+        same_outputs(outs[0][0], outs[1][0], f"{name} on 1 and 3 processes")
+    pour = os.path.join(ARGS.root, "tests", "scenarios", "pour.yaml")
+    out = os.path.join(tmp, "pour")
+    r = mpirun(2, ["run", pour, "-o", out], tmp)
+    said = ours(r.stderr)
+    if r.returncode != 2 or len(said) != 1 or "insertion runs on one process" not in said[0] or os.path.exists(out):
+        fail(f"insertion on 2 processes: exit {r.returncode}: {r.stderr!r}")
+    print("an unstable contact in one brick and a particle leaving: stopped everywhere, one message, the same files; "
+          "insertion refused")
+
+
+if __name__ == "__main__":
+    main(globals())
