@@ -102,29 +102,42 @@ std::vector<std::string> Comm::gather(const std::string& mine) const {
 std::vector<std::string> Comm::exchange(std::vector<std::string> to) const {
   if (to.size() != static_cast<std::size_t>(size_)) throw std::invalid_argument("exchange: one message per process");
   if (size_ == 1) return to;
+  std::vector<std::size_t> sizes(to.size(), 0);
 #ifdef FRACDEM_HAVE_MPI
   const auto n = static_cast<std::size_t>(size_);
   std::vector<std::int64_t> out_sizes(n), in_sizes(n);
   for (std::size_t r = 0; r < n; ++r) out_sizes[r] = static_cast<std::int64_t>(to[r].size());
   MPI_Alltoall(out_sizes.data(), 1, MPI_INT64_T, in_sizes.data(), 1, MPI_INT64_T, of(handle_));
+  for (std::size_t r = 0; r < n; ++r) sizes[r] = static_cast<std::size_t>(in_sizes[r]);
+#endif
+  return exchange(std::move(to), sizes);
+}
+
+std::vector<std::string> Comm::exchange(std::vector<std::string> to, const std::vector<std::size_t>& sizes) const {
+  if (to.size() != static_cast<std::size_t>(size_) || sizes.size() != to.size())
+    throw std::invalid_argument("exchange: one message per process");
+  if (size_ == 1) return to;
+#ifdef FRACDEM_HAVE_MPI
+  const auto n = static_cast<std::size_t>(size_);
   std::vector<std::string> in(n);
   std::vector<MPI_Request> requests;
   requests.reserve(2 * n);
   for (std::size_t r = 0; r < n; ++r) {
     if (static_cast<int>(r) == rank_) continue;
-    in[r].resize(static_cast<std::size_t>(in_sizes[r]));
-    if (in_sizes[r] > 0)
-      MPI_Irecv(in[r].data(), count_of(in_sizes[r]), MPI_BYTE, static_cast<int>(r), 1, of(handle_),
-                &requests.emplace_back());
+    in[r].resize(sizes[r]);
+    if (sizes[r] > 0)
+      MPI_Irecv(in[r].data(), count_of(static_cast<std::int64_t>(sizes[r])), MPI_BYTE, static_cast<int>(r), 1,
+                of(handle_), &requests.emplace_back());
   }
   for (std::size_t r = 0; r < n; ++r)
-    if (static_cast<int>(r) != rank_ && out_sizes[r] > 0)
-      MPI_Isend(to[r].data(), count_of(out_sizes[r]), MPI_BYTE, static_cast<int>(r), 1, of(handle_),
-                &requests.emplace_back());
+    if (static_cast<int>(r) != rank_ && !to[r].empty())
+      MPI_Isend(to[r].data(), count_of(static_cast<std::int64_t>(to[r].size())), MPI_BYTE, static_cast<int>(r), 1,
+                of(handle_), &requests.emplace_back());
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
   in[static_cast<std::size_t>(rank_)] = std::move(to[static_cast<std::size_t>(rank_)]);
   return in;
 #else
+  (void)sizes;
   return to;
 #endif
 }

@@ -48,7 +48,9 @@ std::optional<Bricks> bricks_for(const Model& m, const std::vector<Vec3>& x, int
   // hair wide, so that every cut has a place)
   for (int a = 0; a < 3; ++a) {
     b.periodic[a] = m.domain.bounded && m.domain.periodic[a];
-    if (m.domain.bounded) {
+    // (a bounded axis that is not periodic is cut across the particles too: a bed fills the
+    // bottom of its box, and even cuts of the box would leave the bricks above it empty)
+    if (m.domain.bounded && (b.periodic[a] || x.empty())) {
       b.lower[a] = m.domain.lower[a], b.upper[a] = m.domain.upper[a];
       continue;
     }

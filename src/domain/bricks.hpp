@@ -1,9 +1,8 @@
 #pragma once
 // The processes' subdomains: a grid of counts[0] x counts[1] x counts[2] bricks cut across the
-// region the particles occupy, each owned by one process (ranks in x-fastest order). On an axis the
-// domain bounds, the cuts divide its box evenly; on an unbounded axis they divide the particles'
-// extent at the time of the cut, and the outermost bricks reach to infinity, so every position has
-// one owner.
+// region the particles occupy, each owned by one process (ranks in x-fastest order). On a periodic
+// axis the cuts divide the domain's box evenly; on any other they divide the particles' extent at
+// the time of the cut, and the outermost bricks reach to infinity, so every position has one owner.
 #include <array>
 #include <optional>
 #include <string>

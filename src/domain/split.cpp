@@ -175,7 +175,10 @@ void Split::send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const 
       append(out[r], rows.data(), rows.size());
     }
   }
-  const std::vector<std::string> in = comm_.exchange(std::move(out));
+  std::vector<std::size_t> sizes(static_cast<std::size_t>(n_ranks), 0);
+  for (int r = 0; r < n_ranks; ++r)
+    if (r != me) sizes[r] = (from_[r + 1] - from_[r]) * sizeof(Vec3) * arrays.size();
+  const std::vector<std::string> in = comm_.exchange(std::move(out), sizes);
   for (int r = 0; r < n_ranks; ++r) {
     if (r == me) continue;
     const std::size_t n = from_[r + 1] - from_[r];
@@ -318,10 +321,17 @@ std::vector<ContactEvent> Split::gather_events() {
     std::memcpy(static_cast<void*>(events.data() + at), b.data(), k * sizeof(Logged));
   }
   // in the order one process logs them: by step, a step's begins before its ends, each by pair
+  // (each process's log is in that order: the logs are merged)
   const auto key = [](const Logged& l) {
     return std::tuple{l.step, l.e.type == ContactEvent::Type::End, l.e.i, l.e.j};
   };
-  std::sort(events.begin(), events.end(), [&](const Logged& a, const Logged& b) { return key(a) < key(b); });
+  const auto before = [&](const Logged& a, const Logged& b) { return key(a) < key(b); };
+  std::size_t merged = 0;
+  for (const std::string& b : all) {
+    const auto mid = events.begin() + static_cast<std::ptrdiff_t>(merged);
+    merged += b.size() / sizeof(Logged);
+    std::inplace_merge(events.begin(), mid, events.begin() + static_cast<std::ptrdiff_t>(merged), before);
+  }
   std::vector<ContactEvent> out(events.size());
   for (std::size_t q = 0; q < events.size(); ++q) out[q] = events[q].e;
   return out;

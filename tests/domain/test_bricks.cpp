@@ -85,6 +85,20 @@ TEST(Bricks, EveryPositionHasOneOwnerWithinItsBrick) {
   }
 }
 
+TEST(Bricks, ABoundedAxisNotPeriodicIsCutAcrossThePositions) {
+  // a bed at the bottom of a tall box: the cut is through the bed, not through the box's middle
+  const Model m = box_model(3, {1.0, 1.0, 4.0}, {true, true, false});
+  const std::vector<Vec3> x{{-0.9, 0.6, 2.0}, {-0.1, 1.4, 2.5}, {-0.5, 1.0, 2.2}};
+  std::string why;
+  const Bricks b = *bricks_for(m, x, 2, std::nullopt, why);
+  EXPECT_EQ(b.counts[2], 1);  // (the bed is thinner in z than across: cut across)
+  const Bricks tall = *bricks_for(m, x, 2, std::array<int, 3>{1, 1, 2}, why);
+  EXPECT_EQ(tall.rank_of({-0.5, 1.0, 2.2}), 0);  // (the cut at 2.25)
+  EXPECT_EQ(tall.rank_of({-0.5, 1.0, 2.3}), 1);
+  EXPECT_EQ(tall.from(0, 2), -INFINITY);
+  EXPECT_EQ(tall.to(1, 2), INFINITY);
+}
+
 TEST(Bricks, AnUnboundedAxisIsCutAcrossThePositions) {
   Model m;
   m.dim = 3;
