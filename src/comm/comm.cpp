@@ -110,16 +110,20 @@ std::vector<std::string> Comm::exchange(std::vector<std::string> to) const {
   MPI_Alltoall(out_sizes.data(), 1, MPI_INT64_T, in_sizes.data(), 1, MPI_INT64_T, of(handle_));
   for (std::size_t r = 0; r < n; ++r) sizes[r] = static_cast<std::size_t>(in_sizes[r]);
 #endif
-  return exchange(std::move(to), sizes);
+  std::vector<std::string> in;
+  exchange(to, in, sizes);
+  in[static_cast<std::size_t>(rank_)] = std::move(to[static_cast<std::size_t>(rank_)]);
+  return in;
 }
 
-std::vector<std::string> Comm::exchange(std::vector<std::string> to, const std::vector<std::size_t>& sizes) const {
+void Comm::exchange(const std::vector<std::string>& to, std::vector<std::string>& in,
+                    const std::vector<std::size_t>& sizes) const {
   if (to.size() != static_cast<std::size_t>(size_) || sizes.size() != to.size())
     throw std::invalid_argument("exchange: one message per process");
-  if (size_ == 1) return to;
+  in.resize(to.size());
+  if (size_ == 1) return;
 #ifdef FRACDEM_HAVE_MPI
   const auto n = static_cast<std::size_t>(size_);
-  std::vector<std::string> in(n);
   std::vector<MPI_Request> requests;
   requests.reserve(2 * n);
   for (std::size_t r = 0; r < n; ++r) {
@@ -134,11 +138,8 @@ std::vector<std::string> Comm::exchange(std::vector<std::string> to, const std::
       MPI_Isend(to[r].data(), count_of(static_cast<std::int64_t>(to[r].size())), MPI_BYTE, static_cast<int>(r), 1,
                 of(handle_), &requests.emplace_back());
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-  in[static_cast<std::size_t>(rank_)] = std::move(to[static_cast<std::size_t>(rank_)]);
-  return in;
 #else
   (void)sizes;
-  return to;
 #endif
 }
 

@@ -32,8 +32,9 @@ class Comm {
   /// one, by sender's rank (its own to[rank()] comes back as it was).
   std::vector<std::string> exchange(std::vector<std::string> to) const;
   /// The same where each process knows how many bytes each other sends it (sizes[r], from rank
-  /// r): no round to tell them.
-  std::vector<std::string> exchange(std::vector<std::string> to, const std::vector<std::size_t>& sizes) const;
+  /// r): no round to tell them; into `in` (its strings' storage reused), to[rank()] not copied.
+  void exchange(const std::vector<std::string>& to, std::vector<std::string>& in,
+                const std::vector<std::size_t>& sizes) const;
   /// The root's bytes, on every process.
   std::string broadcast(const std::string& from_root) const;
   void barrier() const;

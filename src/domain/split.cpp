@@ -2,6 +2,7 @@
 #include "domain/split.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <initializer_list>
@@ -21,6 +22,15 @@
 
 namespace fracdem::domain {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// adds the time from its making to its end to `into`
+struct Clocked {
+  double& into;
+  Clock::time_point from = Clock::now();
+  ~Clocked() { into += std::chrono::duration<double>(Clock::now() - from).count(); }
+};
 
 // another process failed its step: this one rolled its own back
 struct Elsewhere {};
@@ -102,6 +112,7 @@ void Split::start(const Model& m, State& st) {
 }
 
 void Split::resplit(const Model& m, State& st, bool first) {
+  const Clocked clock{traffic_.split_seconds};
   if (!st.cache) st.cache.renew();
   Particles& P = st.particles;
   const int me = comm_.rank(), n_ranks = comm_.size();
@@ -124,6 +135,7 @@ void Split::resplit(const Model& m, State& st, bool first) {
   st.ghosts = 0;
   population::take_out(st, *st.cache, flag);  // (unpacking renews the cache: it is looked up each time)
   if (!first) {
+    for (const std::string& b : out) traffic_.split_bytes += static_cast<std::int64_t>(b.size());
     in = comm_.exchange(std::move(out));
     for (int r = 0; r < n_ranks; ++r)
       if (r != me) unpack_particles(m, st, in[r]);
@@ -135,7 +147,7 @@ void Split::resplit(const Model& m, State& st, bool first) {
   for (int r = 0; r < static_cast<int>(in.size()); ++r)
     if (r != me) unpack_contacts(m, st, in[r]);
   due_ = false;
-  ++splits_;
+  ++traffic_.splits;
 }
 
 void Split::ghosts(const Model& m, State& st) {
@@ -154,6 +166,7 @@ void Split::ghosts(const Model& m, State& st) {
   std::vector<std::string> out(static_cast<std::size_t>(n_ranks));
   for (int r = 0; r < n_ranks; ++r)
     if (r != me) out[r] = pack_particles(m, st, send_[r], false);
+  for (const std::string& b : out) traffic_.split_bytes += static_cast<std::int64_t>(b.size());
   const std::vector<std::string> in = comm_.exchange(std::move(out));
   from_.assign(static_cast<std::size_t>(n_ranks) + 1, 0);
   for (int r = 0; r < n_ranks; ++r) {
@@ -165,46 +178,86 @@ void Split::ghosts(const Model& m, State& st) {
 
 void Split::send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const {
   const int me = comm_.rank(), n_ranks = comm_.size();
-  std::vector<std::string> out(static_cast<std::size_t>(n_ranks));
-  std::vector<Vec3> rows;
+  out_.resize(static_cast<std::size_t>(n_ranks));
+  sizes_.assign(static_cast<std::size_t>(n_ranks), 0);
   for (int r = 0; r < n_ranks; ++r) {
+    std::string& b = out_[r];
+    b.clear();
     if (r == me) continue;
-    for (const std::vector<Vec3>* a : arrays) {
-      rows.resize(send_[r].size());
-      for (std::size_t q = 0; q < rows.size(); ++q) rows[q] = (*a)[static_cast<std::size_t>(send_[r][q])];
-      append(out[r], rows.data(), rows.size());
-    }
+    const std::vector<std::int32_t>& rows = send_[r];
+    b.resize(rows.size() * sizeof(Vec3) * arrays.size());
+    char* at = b.data();
+    for (const std::vector<Vec3>* a : arrays)
+      for (const std::int32_t i : rows) {
+        std::memcpy(at, &(*a)[static_cast<std::size_t>(i)], sizeof(Vec3));
+        at += sizeof(Vec3);
+      }
+    sizes_[r] = (from_[r + 1] - from_[r]) * sizeof(Vec3) * arrays.size();
+    traffic_.step_bytes += static_cast<std::int64_t>(b.size());
   }
-  std::vector<std::size_t> sizes(static_cast<std::size_t>(n_ranks), 0);
-  for (int r = 0; r < n_ranks; ++r)
-    if (r != me) sizes[r] = (from_[r + 1] - from_[r]) * sizeof(Vec3) * arrays.size();
-  const std::vector<std::string> in = comm_.exchange(std::move(out), sizes);
+  comm_.exchange(out_, in_, sizes_);
   for (int r = 0; r < n_ranks; ++r) {
     if (r == me) continue;
     const std::size_t n = from_[r + 1] - from_[r];
-    if (in[r].size() != n * sizeof(Vec3) * arrays.size())
-      throw std::logic_error("a split run: a process sent another number of ghosts than it holds");
     std::size_t at = 0;
     for (std::vector<Vec3>* a : arrays) {
-      std::memcpy(a->data() + from_[r], in[r].data() + at, n * sizeof(Vec3));
+      std::memcpy(a->data() + from_[r], in_[r].data() + at, n * sizeof(Vec3));
       at += n * sizeof(Vec3);
     }
   }
 }
 
+void Split::corrected(const State& st, const contact::Workspace& c, std::vector<Vec3>& x1) const {
+  // only the positions an event moved differ from what the ghosts' copies computed themselves
+  const int me = comm_.rank(), n_ranks = comm_.size();
+  pushed_.assign(st.owned(), 0);
+  for (const detail::Event& e : c.pass.events) {
+    if (e.kind == detail::Event::Tension) continue;  // (a release changes velocities only)
+    for (const std::int32_t p : {st.contacts.i[e.k], st.contacts.j[e.k]})
+      if (p >= 0 && st.owns(p)) pushed_[static_cast<std::size_t>(p)] = 1;
+  }
+  struct Moved {
+    std::uint32_t q;  // its place among the ghosts sent to that process
+    Vec3 x;
+  };
+  out_.resize(static_cast<std::size_t>(n_ranks));
+  for (int r = 0; r < n_ranks; ++r) {
+    std::string& b = out_[r];
+    b.clear();
+    if (r == me) continue;
+    for (std::size_t q = 0; q < send_[r].size(); ++q)
+      if (const auto i = static_cast<std::size_t>(send_[r][q]); pushed_[i]) {
+        const Moved mv{static_cast<std::uint32_t>(q), x1[i]};
+        append(b, &mv, 1);
+      }
+    traffic_.step_bytes += static_cast<std::int64_t>(b.size());
+  }
+  const std::vector<std::string> in = comm_.exchange(out_);
+  for (int r = 0; r < n_ranks; ++r) {
+    if (r == me) continue;
+    for (std::size_t at = 0; at + sizeof(Moved) <= in[r].size(); at += sizeof(Moved)) {
+      Moved mv;
+      std::memcpy(&mv, in[r].data() + at, sizeof(Moved));
+      x1[from_[r] + mv.q] = mv.x;
+    }
+  }
+}
+
 void Split::halo(const Model& m, State& st) {
+  const Clocked clock{traffic_.step_seconds};
   Particles& P = st.particles;
   if (P.rotating)
     send_ghosts({&P.x, &P.v, &P.f, &P.w, &P.torque});
   else
     send_ghosts({&P.x, &P.v, &P.f});
-  // the split is made again once some particle has moved half the skin since it was made
-  const neighbor::Box box = neighbor::Box::of(m);
+  // the split is made again once some particle has moved half the skin since it was made (or was
+  // wrapped through a periodic side: the difference is taken without the wrap)
   const double limit = 0.25 * m.skin * m.skin;
   bool moved = false;
-  for (std::size_t i = 0; i < st.owned() && !moved; ++i) {
-    const Vec3 d = box.separation(at_split_[i], P.x[i]);
-    moved = !(dot(d, d) <= limit);
+  const Vec3 *x = P.x.data(), *x0 = at_split_.data();
+  for (std::size_t i = 0, n = st.owned(); i < n; ++i) {
+    const Vec3 d = x[i] - x0[i];
+    moved = moved || !(dot(d, d) <= limit);
   }
   due_ = comm_.any(moved);
 }
@@ -219,11 +272,13 @@ void Split::step(const Model& m, State& st) {
   int passed = 0;
   c.ghosts_corrected = [&](std::vector<Vec3>& x1) {
     passed = 1;
+    const Clocked clock{traffic_.step_seconds};
     if (comm_.any(false)) contact::rollback(st, c), throw Elsewhere{};
-    send_ghosts({&x1});
+    corrected(st, c, x1);
   };
   c.before_commit = [&] {
     passed = 2;
+    const Clocked clock{traffic_.step_seconds};
     if (comm_.any(false)) contact::rollback(st, c), throw Elsewhere{};
   };
   Outcome o;
@@ -241,7 +296,12 @@ void Split::step(const Model& m, State& st) {
   c.ghosts_corrected = nullptr, c.before_commit = nullptr;
   const bool failed = o.kind != Failure::None;
   if (failed && o.kind != Failure::Elsewhere && o.kind != Failure::LeftDomain && passed < 2) comm_.any(true);
-  if (comm_.any(failed)) {
+  bool any_failed = false;
+  {
+    const Clocked clock{traffic_.step_seconds};
+    any_failed = comm_.any(failed);
+  }
+  if (any_failed) {
     // the lowest rank's failure (a particle that left: the smallest id; the step is whole everywhere)
     const std::vector<std::string> all = comm_.gather(bytes_of(o));
     Outcome pick;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "comm/comm.hpp"
+#include "contact/workspace.hpp"
 #include "domain/bricks.hpp"
 #include "fracdem/events.hpp"
 #include "fracdem/model.hpp"
@@ -51,7 +52,20 @@ class Split {
   std::int64_t particles(const State& st) const;
   std::int64_t touching(const State& st) const;
   const Bricks& bricks() const { return bricks_; }
-  std::int64_t splits() const { return splits_; }  // how often the split was made
+  /// What this process's share of the communication cost it so far.
+  struct Traffic {
+    std::int64_t splits = 0;       // how often the split was made
+    double step_seconds = 0.0;     // in the steps' exchanges and agreements (waiting for the others included)
+    double split_seconds = 0.0;    // making the split (moving particles, choosing and sending ghosts)
+    std::int64_t step_bytes = 0;   // sent in the steps' exchanges
+    std::int64_t split_bytes = 0;  // sent making the split
+    std::int64_t ghosts = 0;       // held now
+  };
+  Traffic traffic(const State& st) const {
+    Traffic t = traffic_;
+    t.ghosts = static_cast<std::int64_t>(st.ghosts);
+    return t;
+  }
 
  private:
   void resplit(const Model& m, State& st, bool first);
@@ -59,6 +73,8 @@ class Split {
   // the owners' values of per-particle arrays into the ghosts' copies
   void send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const;
   void halo(const Model& m, State& st);
+  // inside the step: the ghosts' positions at its end as their owners' events corrected them
+  void corrected(const State& st, const contact::Workspace& c, std::vector<Vec3>& x1) const;
 
   struct Logged {
     std::int64_t step;
@@ -72,7 +88,10 @@ class Split {
   std::vector<Vec3> at_split_;                   // the owned particles' positions when the split was made
   double reach_ = 0.0;                           // how far from a brick a ghost is taken
   bool due_ = false;                             // make the split again before the next step
-  std::int64_t splits_ = 0;
+  mutable Traffic traffic_;
+  mutable std::vector<std::string> out_, in_;  // the step's messages (their storage kept)
+  mutable std::vector<std::size_t> sizes_;
+  mutable std::vector<std::uint8_t> pushed_;
   std::vector<Logged> log_;  // the events since the last gather
 };
 

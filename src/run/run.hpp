@@ -48,6 +48,11 @@ struct RunResult {
   double loop_seconds = 0.0;
   double inserted_by = 0.0;  // s: the inserters have placed what they could of the particles due by then
   int ranks = 1;             // the processes it ran on
+  // on several: how often the split was made; the root's seconds in the steps' exchanges and
+  // agreements (waiting for the others included) and in making the split; bytes all sent
+  std::int64_t splits = 0;
+  double step_communication_seconds = 0.0, split_seconds = 0.0;
+  double communication_bytes = 0.0;
 };
 
 struct Loaded {

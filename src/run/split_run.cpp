@@ -133,6 +133,10 @@ RunResult run_split(const RunOptions& opt, Loaded& l, const comm::Comm& comm) {
     result.message = e.what();
   }
   result.loop_seconds = std::chrono::duration<double>(Clock::now() - t_begin).count();
+  const domain::Split::Traffic traffic = split.traffic(st);
+  result.splits = traffic.splits;
+  result.step_communication_seconds = traffic.step_seconds, result.split_seconds = traffic.split_seconds;
+  result.communication_bytes = static_cast<double>(comm.sum(traffic.step_bytes + traffic.split_bytes));
   result.inserted_by = result.status == RunStatus::LeftDomain ? st.time - m.dt : st.time;
   // the events of the steps gone, then the State with those a step that stopped the run logged
   State whole = split.gather(m, st);

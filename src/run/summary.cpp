@@ -62,6 +62,10 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       "  \"wall_seconds\": {:.6f},\n"
       "  \"particle_steps_per_second\": {:.6g},\n"
       "  \"ranks\": {},\n"
+      "  \"splits\": {},\n"
+      "  \"communication_seconds\": {:.6f},\n"
+      "  \"split_seconds\": {:.6f},\n"
+      "  \"communication_bytes\": {:.6g},\n"
       "  \"contacts_begun\": {},\n"
       "  \"contacts_ended\": {},\n"
       "  \"contacts_open\": {},\n"
@@ -70,8 +74,9 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       "  \"energy_balance_error_relative\": {}\n"
       "}}\n",
       json_string(sc.name), kVersion, status, json_string(message), st.particles.size(), inserted, st.particles_removed,
-      inserts, m.dim, st.time, st.step, r.steps, r.loop_seconds, psps, r.ranks, st.contacts_begun, st.contacts_ended,
-      st.contacts.size(), kinetic, error, relative);
+      inserts, m.dim, st.time, st.step, r.steps, r.loop_seconds, psps, r.ranks, r.splits, r.step_communication_seconds,
+      r.split_seconds, r.communication_bytes, st.contacts_begun, st.contacts_ended, st.contacts.size(), kinetic, error,
+      relative);
   replace_file(path, json);
 }
 

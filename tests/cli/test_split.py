@@ -28,7 +28,8 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from harness import ARGS, fail, main, run  # noqa: E402
 
-TIMING = ("wall_seconds", "particle_steps_per_second", "ranks", "steps_this_run")
+TIMING = ("wall_seconds", "particle_steps_per_second", "ranks", "steps_this_run", "splits", "communication_seconds",
+          "split_seconds", "communication_bytes")
 
 
 def mpirun(n, args, cwd):
