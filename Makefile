@@ -58,6 +58,7 @@ bench: build
 	@$(BUILD_DIR)/bin/bench-fractional --benchmark_min_time=0.2
 	@$(BUILD_DIR)/bin/bench-engine
 	@bench/peers/run.sh
+	@bench/peers/ranks.sh
 
 format:
 	@find include src apps tests bench examples -name '*.[ch]pp' | xargs clang-format -i

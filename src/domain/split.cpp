@@ -156,9 +156,11 @@ void Split::ghosts(const Model& m, State& st) {
   double rmax = 0.0;
   for (const double r : P.radius) rmax = std::max(rmax, r);
   rmax = comm_.max(rmax);
-  // until the split is made again no particle moves more than the skin from where it is now (half
-  // of it before a step, half in one): a pair that can touch is within 2 rmax + 2 skin now
-  reach_ = (2.0 * rmax + 2.0 * m.skin) * (1.0 + 1e-12);
+  // until the split is made again no particle ends a step more than half the skin from where it
+  // is now (halo): a pair that can touch then is within 2 rmax + skin now (the path inside a step
+  // is judged by its ends, as the neighbour list judges it; 1% of the skin spare for the events'
+  // corrections)
+  reach_ = 2.0 * rmax + 1.01 * m.skin;
   send_.assign(static_cast<std::size_t>(n_ranks), {});
   for (std::size_t i = 0; i < P.size(); ++i)
     for (int r = 0; r < n_ranks; ++r)
@@ -250,13 +252,15 @@ void Split::halo(const Model& m, State& st) {
     send_ghosts({&P.x, &P.v, &P.f, &P.w, &P.torque});
   else
     send_ghosts({&P.x, &P.v, &P.f});
-  // the split is made again once some particle has moved half the skin since it was made (or was
-  // wrapped through a periodic side: the difference is taken without the wrap)
-  const double limit = 0.25 * m.skin * m.skin;
+  // the split is made again before the next step if some particle would end it more than half the
+  // skin from where it was at the split (Verlet's drift, x + dt (v + dt/2 f/m); a particle wrapped
+  // through a periodic side counts as moved: the difference is taken without the wrap)
+  const double limit = 0.25 * m.skin * m.skin, dt = m.dt;
   bool moved = false;
-  const Vec3 *x = P.x.data(), *x0 = at_split_.data();
+  const Vec3 *x = P.x.data(), *v = P.v.data(), *f = P.f.data(), *x0 = at_split_.data();
+  const double* inv_mass = P.inv_mass.data();
   for (std::size_t i = 0, n = st.owned(); i < n; ++i) {
-    const Vec3 d = x[i] - x0[i];
+    const Vec3 d = x[i] + (v[i] + f[i] * (0.5 * dt * inv_mass[i])) * dt - x0[i];
     moved = moved || !(dot(d, d) <= limit);
   }
   due_ = comm_.any(moved);

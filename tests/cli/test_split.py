@@ -6,10 +6,11 @@ by ctest one case at a time under the environment FRACDEM_MPIEXEC names mpirun i
 
 Cases:
   same_bytes   the cohesive fractional box (contacts across the cuts for its 15000 steps), the
-               frictional 2-D box, the peers' gas (frictionless and fractional) and a frictional
-               bed, each on 1, 2, 3 and 4 processes: every file the same bytes (summary.json: its
-               timings and `ranks` aside); particles travel far enough that the split is made
-               again many times (each moved more than the skin)
+               frictional 2-D box, the rotating drum (moving walls, friction, rolling resistance),
+               the peers' gas (frictionless and fractional) and a frictional bed, each on 1, 2, 3
+               and 4 processes: every file the same bytes (summary.json: its timings and what the
+               processes did aside); in the last three particles travel farther than the skin, so
+               that the split is made again many times; and 2 processes of 2 threads each
   resume       a run on 3 processes stopped halfway, resumed on 2: the same bytes as one
                uninterrupted run on 1
   failures     a contact that becomes unstable in one process's brick, and a particle leaving
@@ -90,7 +91,10 @@ def travelled(folder):
 def case_same_bytes():
     tmp = tempfile.mkdtemp()
     scen = os.path.join(ARGS.root, "tests", "scenarios")
-    cases = [(os.path.join(scen, "cohesive2d.yaml"), 0.0), (os.path.join(scen, "friction2d.yaml"), 0.0),
+    drum = os.path.join(tmp, "drum.yaml")  # rotating cylinder and discs, friction and rolling resistance
+    open(drum, "w").write(open(os.path.join(ARGS.root, "examples", "walls", "drum.yaml")).read()
+                          .replace("end: 3.0", "end: 0.06").replace("every: 0.02", "every: 0.01"))
+    cases = [(os.path.join(scen, "cohesive2d.yaml"), 0.0), (os.path.join(scen, "friction2d.yaml"), 0.0), (drum, 0.0),
              (peers(tmp, "gas.yaml", ["gas", "8", "8000"]), 0.00028),
              (peers(tmp, "fractional.yaml", ["gas", "7", "8000", "--alpha", "0.6"]), 0.00028),
              (peers(tmp, "bed.yaml", ["bed", "6", "8000", "--friction", "0.5"]), 0.00028)]
@@ -110,6 +114,13 @@ def case_same_bytes():
             fail(f"{name}: the particles moved {travelled(outs[1])} m at most, less than the skin: no new split")
         if json.load(open(os.path.join(outs[4], "summary.json"))).get("ranks") != 4:
             fail(f"{name}: summary.json does not say 4 ranks")
+    # processes and threads together
+    path = cases[0][0]
+    out = os.path.join(tmp, "threads")
+    r = mpirun(2, ["run", path, "-o", out, "--quiet", "--threads", "2"], os.path.dirname(path))
+    if r.returncode != 0:
+        fail(f"2 processes of 2 threads: exit {r.returncode}: {r.stderr}")
+    compared += same_outputs(os.path.join(tmp, "cohesive2d.yaml.1"), out, "2 processes of 2 threads")
     print(f"{len(cases)} scenarios on 1 to 4 processes: {compared} files the same bytes")
 
 
