@@ -30,6 +30,12 @@ struct Workspace {
   // and once nothing of the step can fail any more, before it commits: the processes agree that
   // each one's step succeeded (a process that failed makes the others roll theirs back)
   std::function<void()> before_commit;
+  // and the positions its split was made at (null: none): the closing kick says whether some owned
+  // particle would end the next step more than split_reach from its own (Verlet's drift from the
+  // step's end; a particle wrapped through a periodic side counts)
+  const std::vector<Vec3>* split_from = nullptr;
+  double split_reach = 0.0;
+  bool split_moved = false;
 };
 
 /// The boxes of a step from t0 to t1.

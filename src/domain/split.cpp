@@ -245,7 +245,7 @@ void Split::corrected(const State& st, const contact::Workspace& c, std::vector<
   }
 }
 
-void Split::halo(const Model& m, State& st) {
+void Split::halo(State& st) {
   const Clocked clock{traffic_.step_seconds};
   Particles& P = st.particles;
   if (P.rotating)
@@ -253,16 +253,8 @@ void Split::halo(const Model& m, State& st) {
   else
     send_ghosts({&P.x, &P.v, &P.f});
   // the split is made again before the next step if some particle would end it more than half the
-  // skin from where it was at the split (Verlet's drift, x + dt (v + dt/2 f/m); a particle wrapped
-  // through a periodic side counts as moved: the difference is taken without the wrap)
-  const double limit = 0.25 * m.skin * m.skin, dt = m.dt;
-  bool moved = false;
-  const Vec3 *x = P.x.data(), *v = P.v.data(), *f = P.f.data(), *x0 = at_split_.data();
-  const double* inv_mass = P.inv_mass.data();
-  for (std::size_t i = 0, n = st.owned(); i < n; ++i) {
-    const Vec3 d = x[i] + (v[i] + f[i] * (0.5 * dt * inv_mass[i])) * dt - x0[i];
-    moved = moved || !(dot(d, d) <= limit);
-  }
+  // skin from where it was at the split (the closing kick judged it)
+  const bool moved = st.cache->contact.split_moved;
   due_ = comm_.any(moved);
 }
 
@@ -280,6 +272,7 @@ void Split::step(const Model& m, State& st) {
     if (comm_.any(false)) contact::rollback(st, c), throw Elsewhere{};
     corrected(st, c, x1);
   };
+  c.split_from = &at_split_, c.split_reach = 0.5 * m.skin;
   c.before_commit = [&] {
     passed = 2;
     const Clocked clock{traffic_.step_seconds};
@@ -297,7 +290,7 @@ void Split::step(const Model& m, State& st) {
   } catch (const std::exception& e) {
     o = {Failure::Other, -1, e.what()};
   }
-  c.ghosts_corrected = nullptr, c.before_commit = nullptr;
+  c.ghosts_corrected = nullptr, c.before_commit = nullptr, c.split_from = nullptr;
   const bool failed = o.kind != Failure::None;
   if (failed && o.kind != Failure::Elsewhere && o.kind != Failure::LeftDomain && passed < 2) comm_.any(true);
   bool any_failed = false;
@@ -323,7 +316,7 @@ void Split::step(const Model& m, State& st) {
     throw std::runtime_error(agreed.what);
   }
   keep_events(st);
-  halo(m, st);
+  halo(st);
 }
 
 void Split::keep_events(State& st) {

@@ -111,9 +111,13 @@ void closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratc
   double* external_work = sc.row_external.data();  // (the moving walls' and events' already)
   const double *inv_mass = ps.inv_mass.data(), *mass = ps.mass.data();
   const neighbor::Box& box = c.box;
+  const Vec3* split_from = c.split_from ? c.split_from->data() : nullptr;
+  const std::size_t owned = st.owned();
+  const double split2 = c.split_reach * c.split_reach;
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
-    bool finite = true;
-    for (std::size_t i = b * contact::kRowsPerBlock, last = std::min(n, (b + 1) * contact::kRowsPerBlock); i < last;
+    bool finite = true, split_moved = false;
+    // (a ghost's end is its owner's: the owner sends it after the step)
+    for (std::size_t i = b * contact::kRowsPerBlock, last = std::min(owned, (b + 1) * contact::kRowsPerBlock); i < last;
          ++i) {
       const Vec3 fe = external ? ext1.at(i, mass[i]) : Vec3{};
       Vec3 f = fe + own[i];
@@ -136,9 +140,16 @@ void closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratc
       finite = finite && std::isfinite(x1[i].x + x1[i].y + x1[i].z + v.x + v.y + v.z);
       if (const double e = neighbor::wrap_particle(box, x1[i], v1[i], mass[i]); e != 0.0) [[unlikely]]
         external_work[i] += e;  // (the shear's work: what the boost gave it)
+      if (split_from && i < owned) {
+        const Vec3 d = x1[i] + (v1[i] + f * (0.5 * dt * inv_mass[i])) * dt - split_from[i];
+        split_moved = split_moved || !(dot(d, d) <= split2);
+      }
     }
     s.kicks[b].nonfinite = !finite;
+    s.kicks[b].split_moved = split_moved;
   });
+  c.split_moved = false;
+  for (std::size_t b = 0; b < nb; ++b) c.split_moved = c.split_moved || s.kicks[b].split_moved;
   for (std::size_t b = 0; b < nb; ++b) {
     if (s.kicks[b].nonfinite) {
       std::int32_t i = static_cast<std::int32_t>(b * contact::kRowsPerBlock);
