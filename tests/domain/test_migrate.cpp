@@ -74,6 +74,45 @@ TEST(Migrate, MovedParticlesGoOnAsIfTheyHadStayed) {
   }
 }
 
+// the State split in two as a process holds its share: the particles of one half, then the other
+// half's as ghosts (no contacts between two ghosts, no ghost's walls), then the contacts its own
+// half had put back: every contact with an owned partner is there, as it was, and no other
+TEST(Migrate, GhostsKeepTheContactsOfTheParticlesOwnedOnly) {
+  const std::string tests = FRACDEM_TEST_DATA;
+  Compiled c = compile(spec_of(tests + "/scenarios/walls3d.yaml"));
+  ASSERT_TRUE(c.ok());
+  State whole = c.state;
+  for (int n = 0; n < 15000; ++n) step(c.model, whole);
+  const Particles& P = whole.particles;
+  std::vector<std::int32_t> mine, theirs;
+  for (std::size_t i = 0; i < P.size(); ++i) (P.id[i] % 2 ? theirs : mine).push_back(static_cast<std::int32_t>(i));
+  State share = whole;
+  std::vector<std::uint8_t> flag(P.size(), 1);
+  drop_particles(share, flag);
+  ASSERT_EQ(unpack_particles(c.model, share, pack_particles(c.model, whole, mine)), mine.size());
+  ASSERT_EQ(unpack_particles(c.model, share, pack_particles(c.model, whole, theirs, false), true), theirs.size());
+  EXPECT_EQ(share.ghosts, theirs.size());
+  const std::size_t first = share.contacts.size();
+  // the contacts between an owned particle and a ghost come back from the owned side's bytes
+  const std::size_t back = unpack_contacts(c.model, share, pack_particles(c.model, whole, mine));
+  EXPECT_GT(back, 0u);
+  EXPECT_EQ(share.contacts.size(), first + back);
+  // every contact of `whole` with an even partner is there once, and only those
+  std::size_t expected = 0;
+  const Contacts& W = whole.contacts;
+  for (std::size_t k = 0; k < W.capacity(); ++k)
+    if (W.is_live(k)) expected += P.id[W.i[k]] % 2 == 0 || (W.j[k] >= 0 && P.id[W.j[k]] % 2 == 0);
+  EXPECT_EQ(share.contacts.size(), expected);
+  const Contacts& S = share.contacts;
+  for (std::size_t k = 0; k < S.capacity(); ++k)
+    if (S.is_live(k)) {
+      EXPECT_TRUE(share.owns(S.i[k]) || (S.j[k] >= 0 && share.owns(S.j[k]))) << "contact " << k;
+    }
+  // a second time: nothing more (each is held once)
+  EXPECT_EQ(unpack_contacts(c.model, share, pack_particles(c.model, whole, mine)), 0u);
+  EXPECT_EQ(unpack_contacts(c.model, share, pack_particles(c.model, whole, theirs)), 0u);
+}
+
 // a particle resting on a floor with the fractional law for 10^5 steps, and one on top of it: their
 // contacts' histories (compressed) move with them
 TEST(Migrate, AContactHistoryOfATenthOfAMillionStepsMoves) {
