@@ -62,7 +62,7 @@ Outcome outcome_of(const std::string& b) {
 template <class T>
 void append(std::string& out, const T* rows, std::size_t n) {
   static_assert(std::is_trivially_copyable_v<T>);
-  out.append(reinterpret_cast<const char*>(rows), n * sizeof(T));
+  if (n > 0) out.append(reinterpret_cast<const char*>(rows), n * sizeof(T));
 }
 
 // the squared distance from x to a rank's brick (through the periodic images)
@@ -203,7 +203,7 @@ void Split::send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const 
     const std::size_t n = from_[r + 1] - from_[r];
     std::size_t at = 0;
     for (std::vector<Vec3>* a : arrays) {
-      std::memcpy(a->data() + from_[r], in_[r].data() + at, n * sizeof(Vec3));
+      if (n > 0) std::memcpy(a->data() + from_[r], in_[r].data() + at, n * sizeof(Vec3));
       at += n * sizeof(Vec3);
     }
   }
@@ -375,7 +375,7 @@ std::vector<ContactEvent> Split::gather_events() {
   for (const std::string& b : all) {
     const std::size_t at = events.size(), k = b.size() / sizeof(Logged);
     events.resize(at + k);
-    std::memcpy(static_cast<void*>(events.data() + at), b.data(), k * sizeof(Logged));
+    if (k > 0) std::memcpy(static_cast<void*>(events.data() + at), b.data(), k * sizeof(Logged));
   }
   // in the order one process logs them: by step, a step's begins before its ends, each by pair
   // (each process's log is in that order: the logs are merged)
