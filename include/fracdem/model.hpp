@@ -164,6 +164,9 @@ struct Spec {
   std::optional<double> skin;      // m; default 0.1 of the largest diameter
   std::int64_t sort_every = 1000;  // steps between re-sorts of the particles in memory; 0: never
   double start_time = 0.0;         // s
+  // a run on several processes: the bricks along x, y, z (their product the number of processes);
+  // none: the grid with the least brick surface
+  std::optional<std::array<int, 3>> decomposition;
 };
 
 /// The Rayleigh time of a sphere of radius r (m), density rho (kg/m^3), Young's modulus E (Pa)
@@ -299,6 +302,7 @@ struct Model {
   // changes the order of sums, not the physics (neither is in the fingerprint)
   int threads = 1;
   std::int64_t sort_every = 1000;
+  std::optional<std::array<int, 3>> decomposition;  // Spec::decomposition (checked against the dimension)
 
   /// The interaction between materials a and b, and between material a and wall w.
   std::int32_t law_between(std::int32_t a, std::int32_t b) const {

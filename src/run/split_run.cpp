@@ -63,8 +63,9 @@ RunResult run_split(const RunOptions& opt, Loaded& l, const comm::Comm& comm) {
   State& st = start.state;
   std::vector<ParticleSpec>().swap(l.scenario.spec.particles);
   std::string why;
-  const auto bricks = domain::bricks_for(m, st.particles.x, comm.size(), std::nullopt, why);
-  if (!bricks) throw input_error(sc.locate("time"), why);
+  const auto bricks = domain::bricks_for(m, st.particles.x, comm.size(), m.decomposition, why);
+  if (!bricks)
+    throw input_error(sc.locate("decomposition"), why + ": give counts whose product is the number of processes");
   std::optional<Recorder> rec;
   on_root(comm, [&] {
     rec.emplace(sc, m, result.directory, start.continuing ? &start.record : nullptr, st, opt.resume,

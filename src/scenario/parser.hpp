@@ -19,9 +19,9 @@ namespace fracdem::io::detail {
 
 using Keys = std::vector<std::string>;
 
-const Keys kTopKeys{"name",    "dimension",    "time",   "integrator",      "gravity",   "domain",
-                    "contact", "interactions", "walls",  "materials",       "particles", "generate",
-                    "insert",  "remove",       "output", "event_tolerance", "neighbor",  "body_forces"};
+const Keys kTopKeys{"name",         "dimension",       "time",      "integrator",  "gravity",      "domain", "contact",
+                    "interactions", "walls",           "materials", "particles",   "generate",     "insert", "remove",
+                    "output",       "event_tolerance", "neighbor",  "body_forces", "decomposition"};
 const Keys kLawKeys{"law",
                     "alpha",
                     "contact_time",

@@ -121,6 +121,22 @@ void Parser::read_neighbor(const YAML::Node& root) {
       if (nb["sort_every"]) s.sort_every = integer(nb["sort_every"], "neighbor.sort_every").value_or(1000);
     }
   }
+  // the bricks of a run on several processes: one count per dimension
+  if (const YAML::Node d = root["decomposition"]) {
+    note("decomposition", d);
+    if (!d.IsSequence() || static_cast<int>(d.size()) != dim) {
+      error(d, fmt::format("decomposition must be a list of {} whole numbers (the bricks along each axis)", dim),
+            "decomposition");
+      return;
+    }
+    std::array<int, 3> counts{1, 1, 1};
+    for (int a = 0; a < dim; ++a) {
+      const auto c = integer(d[a], fmt::format("decomposition[{}]", a));
+      if (!c) return;
+      counts[a] = static_cast<int>(std::clamp<std::int64_t>(*c, -1, 1 << 20));
+    }
+    s.decomposition = counts;
+  }
 }
 
 void Parser::read_domain(const YAML::Node& root) {

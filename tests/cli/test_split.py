@@ -10,7 +10,8 @@ Cases:
                the peers' gas (frictionless and fractional) and a frictional bed, each on 1, 2, 3
                and 4 processes: every file the same bytes (summary.json: its timings and what the
                processes did aside); in the last three particles travel farther than the skin, so
-               that the split is made again many times; and 2 processes of 2 threads each
+               that the split is made again many times; the bricks given by `decomposition` (and
+               refused where they do not multiply to the processes); 2 processes of 2 threads each
   resume       a run on 3 processes stopped halfway, resumed on 2: the same bytes as one
                uninterrupted run on 1
   failures     a contact that becomes unstable in one process's brick, and a particle leaving
@@ -114,6 +115,20 @@ def case_same_bytes():
             fail(f"{name}: the particles moved {travelled(outs[1])} m at most, less than the skin: no new split")
         if json.load(open(os.path.join(outs[4], "summary.json"))).get("ranks") != 4:
             fail(f"{name}: summary.json does not say 4 ranks")
+    # the bricks given: 4 along x (the least surface cuts 2 x 2), the same bytes; counts that do not
+    # multiply to the processes refused, the key named
+    text = open(cases[0][0]).read() + "decomposition: [4, 1]\n"
+    given = os.path.join(tmp, "given.yaml")
+    open(given, "w").write(text)
+    out = os.path.join(tmp, "given")
+    r = mpirun(4, ["run", given, "-o", out, "--quiet"], tmp)
+    if r.returncode != 0:
+        fail(f"decomposition [4, 1] on 4: exit {r.returncode}: {r.stderr}")
+    compared += same_outputs(os.path.join(tmp, "cohesive2d.yaml.1"), out, "decomposition [4, 1] on 4 processes")
+    r = mpirun(3, ["run", given, "-o", os.path.join(tmp, "bad")], tmp)
+    said = ours(r.stderr)
+    if r.returncode != 2 or len(said) != 1 or "decomposition" not in said[0] or "for 3 processes" not in said[0]:
+        fail(f"decomposition [4, 1] on 3: exit {r.returncode}: {r.stderr!r}")
     # processes and threads together
     path = cases[0][0]
     out = os.path.join(tmp, "threads")
