@@ -107,6 +107,16 @@ Start starting_state(const RunOptions& opt, Loaded& l, const std::string& direct
   return s;
 }
 
+Start start_run(const RunOptions& opt, Loaded& l, RunResult& result) {
+  result.directory = opt.output_directory.value_or(l.scenario.output.directory);
+  if (result.directory.empty())
+    throw input_error({"-o", 0, 0}, "the output directory is empty: give a directory (out/run1, say)");
+  Start start = starting_state(opt, l, result.directory);
+  // the scenario's particle list has done its work (the State holds the particles now)
+  std::vector<ParticleSpec>().swap(l.scenario.spec.particles);
+  return start;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -220,13 +230,8 @@ RunResult run(const RunOptions& opt) {
   const Scenario& sc = l.scenario;
   const Model& m = l.compiled.model;
   RunResult result;
-  result.directory = opt.output_directory.value_or(sc.output.directory);
-  if (result.directory.empty())
-    throw input_error({"-o", 0, 0}, "the output directory is empty: give a directory (out/run1, say)");
-  Start start = starting_state(opt, l, result.directory);
+  Start start = start_run(opt, l, result);
   State& st = start.state;
-  // the scenario's particle list has done its work (the State holds the particles now)
-  std::vector<ParticleSpec>().swap(l.scenario.spec.particles);
   Recorder rec(sc, m, result.directory, start.continuing ? &start.record : nullptr, st, opt.resume,
                start.next_checkpoint);
   Progress pr{st.time, m.start_time, sc.end_time, 0.0, 0, st.particles.size(), 0};

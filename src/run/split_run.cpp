@@ -56,12 +56,8 @@ RunResult run_split(const RunOptions& opt, Loaded& l, const comm::Comm& comm) {
   if (const auto why = domain::split_refusal(m)) throw input_error(sc.locate(why->where), why->what);
   RunResult result;
   result.ranks = comm.size();
-  result.directory = opt.output_directory.value_or(sc.output.directory);
-  if (result.directory.empty())
-    throw input_error({"-o", 0, 0}, "the output directory is empty: give a directory (out/run1, say)");
-  Start start = starting_state(opt, l, result.directory);
+  Start start = start_run(opt, l, result);
   State& st = start.state;
-  std::vector<ParticleSpec>().swap(l.scenario.spec.particles);
   std::string why;
   const auto bricks = domain::bricks_for(m, st.particles.x, comm.size(), m.decomposition, why);
   if (!bricks)

@@ -22,4 +22,8 @@ struct Start {
 /// and the output directory. Throws InputError.
 Start starting_state(const RunOptions& opt, Loaded& l, const std::string& directory);
 
+/// The output directory into result.directory (checked), then starting_state there; the scenario's
+/// particle list is freed (the State holds the particles now).
+Start start_run(const RunOptions& opt, Loaded& l, RunResult& result);
+
 }  // namespace fracdem::io
