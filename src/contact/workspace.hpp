@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "contact/scratch.hpp"
+#include "core/exact_sum.hpp"
 #include "fracdem/contacts.hpp"
 #include "neighbor/box.hpp"
 #include "neighbor/list.hpp"
@@ -36,6 +37,9 @@ struct Workspace {
   const std::vector<Vec3>* split_from = nullptr;
   double split_reach = 0.0;
   bool split_moved = false;
+  // and the walls' loads for the servo walls: each process's exact sums (per wall: force, torque)
+  // made the sums over all of them
+  std::function<void(std::vector<core::ExactSum>&)> reduce_walls;
 };
 
 /// The boxes of a step from t0 to t1.

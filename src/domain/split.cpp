@@ -90,10 +90,6 @@ std::optional<Problem> split_refusal(const Model& m) {
   if (m.integrator != IntegratorKind::Verlet)
     return no("integrator", "a run on several processes takes the verlet integrator");
   if (m.domain.shear.on()) return no("domain.shear", "Lees-Edwards shear runs on one process");
-  for (std::size_t w = 0; w < m.walls.size(); ++w)
-    if (m.walls[w].servo)
-      return no(fmt::format("walls[{}]", m.walls[w].group),
-                fmt::format("the servo wall '{}' runs on one process", m.walls[w].name));
   if (!m.inserters.empty()) return no("insert", "insertion runs on one process");
   if (!m.removers.empty()) return no("remove", "removal planes run on one process");
   if (m.domain.bounded && m.domain.outside == Outside::Remove)
@@ -273,6 +269,10 @@ void Split::step(const Model& m, State& st) {
     corrected(st, c, x1);
   };
   c.split_from = &at_split_, c.split_reach = 0.5 * m.skin;
+  c.reduce_walls = [&](std::vector<core::ExactSum>& sums) {
+    const Clocked clock{traffic_.step_seconds};
+    for (core::ExactSum& x : sums) x = comm_.sum(x);
+  };
   c.before_commit = [&] {
     passed = 2;
     const Clocked clock{traffic_.step_seconds};
@@ -290,7 +290,7 @@ void Split::step(const Model& m, State& st) {
   } catch (const std::exception& e) {
     o = {Failure::Other, -1, e.what()};
   }
-  c.ghosts_corrected = nullptr, c.before_commit = nullptr, c.split_from = nullptr;
+  c.ghosts_corrected = nullptr, c.before_commit = nullptr, c.split_from = nullptr, c.reduce_walls = nullptr;
   const bool failed = o.kind != Failure::None;
   if (failed && o.kind != Failure::Elsewhere && o.kind != Failure::LeftDomain && passed < 2) comm_.any(true);
   bool any_failed = false;

@@ -1,16 +1,22 @@
 // What the particles exert on the walls, and the servo walls' motion from it (docs/model.md, "Walls").
 #include <algorithm>
+#include <functional>
 #include <vector>
 
 #include "contact/friction.hpp"
 #include "contact/state_geometry.hpp"
 #include "core/exact_sum.hpp"
 #include "fracdem/simulation.hpp"
+#include "simulation/cache.hpp"
 #include "simulation/walls.hpp"
 
 namespace fracdem {
 
-std::vector<WallLoad> wall_loads(const Model& m, const State& st) {
+namespace {
+
+// each wall's load, its sums handed to `reduce` (the processes of a split run add theirs) first
+std::vector<WallLoad> loads(const Model& m, const State& st,
+                            const std::function<void(std::vector<core::ExactSum>&)>* reduce) {
   const Contacts& ct = st.contacts;
   const Particles& P = st.particles;
   std::vector<WallLoad> out(m.walls.size());
@@ -36,28 +42,32 @@ std::vector<WallLoad> wall_loads(const Model& m, const State& st) {
     parts.push_back({w, f, cross(wc.point - out[w].point, f)});
   }
   std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.wall < b.wall; });
-  for (std::size_t first = 0; first < parts.size();) {
-    const std::int32_t w = parts[first].wall;
-    core::ExactSum sum[6];  // force, torque
-    std::size_t q = first;
-    for (; q < parts.size() && parts[q].wall == w; ++q)
-      for (int a = 0; a < 3; ++a) sum[a] += parts[q].f[a], sum[3 + a] += parts[q].torque[a];
-    out[w].force = {sum[0].value(), sum[1].value(), sum[2].value()};
-    out[w].torque = {sum[3].value(), sum[4].value(), sum[5].value()};
-    first = q;
+  std::vector<core::ExactSum> sum(6 * m.walls.size());  // per wall: force, torque
+  for (const Part& q : parts)
+    for (int a = 0; a < 3; ++a) sum[6 * q.wall + a] += q.f[a], sum[6 * q.wall + 3 + a] += q.torque[a];
+  if (reduce) (*reduce)(sum);
+  for (std::size_t w = 0; w < m.walls.size(); ++w) {
+    out[w].force = {sum[6 * w].value(), sum[6 * w + 1].value(), sum[6 * w + 2].value()};
+    out[w].torque = {sum[6 * w + 3].value(), sum[6 * w + 4].value(), sum[6 * w + 5].value()};
   }
   return out;
 }
+
+}  // namespace
+
+std::vector<WallLoad> wall_loads(const Model& m, const State& st) { return loads(m, st, nullptr); }
 
 namespace walls {
 
 void servo_velocities(const Model& m, State& st) {
   if (std::none_of(m.walls.begin(), m.walls.end(), [](const Wall& w) { return w.servo; })) return;
-  const std::vector<WallLoad> loads = wall_loads(m, st);
+  // (a split run: the loads of every process's particles)
+  const auto* reduce = st.cache && st.cache->contact.reduce_walls ? &st.cache->contact.reduce_walls : nullptr;
+  const std::vector<WallLoad> load = loads(m, st, reduce);
   for (std::size_t w = 0; w < m.walls.size(); ++w) {
     const Wall& wl = m.walls[w];
     if (!wl.servo) continue;
-    const double pressing = -dot(loads[w].force, wl.normal);  // the particles push it back along -normal
+    const double pressing = -dot(load[w].force, wl.normal);  // the particles push it back along -normal
     const double speed = std::clamp(wl.gain * (wl.target - pressing), -wl.max_speed, wl.max_speed);
     st.walls[w].velocity = wl.normal * speed;
   }

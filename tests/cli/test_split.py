@@ -7,6 +7,7 @@ by ctest one case at a time under the environment FRACDEM_MPIEXEC names mpirun i
 Cases:
   same_bytes   the cohesive fractional box (contacts across the cuts for its 15000 steps), the
                frictional 2-D box, the rotating drum (moving walls, friction, rolling resistance),
+               the closed box with a servo lid (the walls' loads summed over the processes),
                the peers' gas (frictionless and fractional) and a frictional bed, each on 1, 2, 3
                and 4 processes: every file the same bytes (summary.json: its timings and what the
                processes did aside); in the last three particles travel farther than the skin, so
@@ -96,6 +97,7 @@ def case_same_bytes():
     open(drum, "w").write(open(os.path.join(ARGS.root, "examples", "walls", "drum.yaml")).read()
                           .replace("end: 3.0", "end: 0.06").replace("every: 0.02", "every: 0.01"))
     cases = [(os.path.join(scen, "cohesive2d.yaml"), 0.0), (os.path.join(scen, "friction2d.yaml"), 0.0), (drum, 0.0),
+             (os.path.join(scen, "walls3d.yaml"), 0.0),  # discs, a plate, a cone, a servo lid
              (peers(tmp, "gas.yaml", ["gas", "8", "8000"]), 0.00028),
              (peers(tmp, "fractional.yaml", ["gas", "7", "8000", "--alpha", "0.6"]), 0.00028),
              (peers(tmp, "bed.yaml", ["bed", "6", "8000", "--friction", "0.5"]), 0.00028)]
