@@ -15,6 +15,27 @@
 
 namespace fracdem::contact {
 
+/// What a run split between processes (State::ghosts, domain/split.hpp) hooks into a step; empty
+/// on one process.
+struct SplitHooks {
+  // sets the ghosts' positions at the step's end, once the events have corrected them, to their
+  // owners' (the events of theirs this process does not see moved them too), before the event
+  // contacts' end states are computed
+  std::function<void(std::vector<Vec3>& x1)> corrected;
+  // once nothing of the step can fail any more, before it commits: the processes agree that each
+  // one's step succeeded (a process that failed makes the others roll theirs back)
+  std::function<void()> before_commit;
+  // the walls' loads for the servo walls: each process's exact sums (per wall: force, torque) made
+  // the sums over all of them
+  std::function<void(std::vector<core::ExactSum>&)> reduce_walls;
+  // the positions the split was made at (null: none): the closing kick says (moved) whether some
+  // owned particle would end the next step more than `reach` from its own (Verlet's drift from the
+  // step's end; a particle wrapped through a periodic side counts)
+  const std::vector<Vec3>* from = nullptr;
+  double reach = 0.0;
+  bool moved = false;
+};
+
 struct Workspace {
   bool ready = false;         // box, list and wall slots describe the State
   bool renumber_due = false;  // the list was rebuilt inside a step: renumber before the next
@@ -24,22 +45,7 @@ struct Workspace {
   std::vector<std::int32_t> wall_contact;  // particle i, wall w: [i * nw + w], the contact or -1
   Scratch pass;                            // the passes' own
   StepEnd end;                             // the step's end, until commit
-  // a run split between processes (State::ghosts): sets the ghosts' positions at the step's end,
-  // once the events have corrected them, to their owners' (the events of theirs this process does
-  // not see moved them too), before the event contacts' end states are computed there
-  std::function<void(std::vector<Vec3>& x1)> ghosts_corrected;
-  // and once nothing of the step can fail any more, before it commits: the processes agree that
-  // each one's step succeeded (a process that failed makes the others roll theirs back)
-  std::function<void()> before_commit;
-  // and the positions its split was made at (null: none): the closing kick says whether some owned
-  // particle would end the next step more than split_reach from its own (Verlet's drift from the
-  // step's end; a particle wrapped through a periodic side counts)
-  const std::vector<Vec3>* split_from = nullptr;
-  double split_reach = 0.0;
-  bool split_moved = false;
-  // and the walls' loads for the servo walls: each process's exact sums (per wall: force, torque)
-  // made the sums over all of them
-  std::function<void(std::vector<core::ExactSum>&)> reduce_walls;
+  SplitHooks split;                        // a run split between processes (empty on one)
 };
 
 /// The boxes of a step from t0 to t1.

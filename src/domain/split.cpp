@@ -241,7 +241,7 @@ void Split::corrected(const State& st, const contact::Workspace& c, std::vector<
   }
 }
 
-void Split::halo(State& st) {
+void Split::halo(State& st, bool moved) {
   const Clocked clock{traffic_.step_seconds};
   Particles& P = st.particles;
   if (P.rotating)
@@ -249,8 +249,7 @@ void Split::halo(State& st) {
   else
     send_ghosts({&P.x, &P.v, &P.f});
   // the split is made again before the next step if some particle would end it more than half the
-  // skin from where it was at the split (the closing kick judged it)
-  const bool moved = st.cache->contact.split_moved;
+  // skin from where it was at the split (`moved`: the closing kick judged it)
   due_ = comm_.any(moved);
 }
 
@@ -262,18 +261,18 @@ void Split::step(const Model& m, State& st) {
   // before the commit; a process that failed before one says so there, and every other one
   // rolls its step back
   int passed = 0;
-  c.ghosts_corrected = [&](std::vector<Vec3>& x1) {
+  c.split.corrected = [&](std::vector<Vec3>& x1) {
     passed = 1;
     const Clocked clock{traffic_.step_seconds};
     if (comm_.any(false)) contact::rollback(st, c), throw Elsewhere{};
     corrected(st, c, x1);
   };
-  c.split_from = &at_split_, c.split_reach = 0.5 * m.skin;
-  c.reduce_walls = [&](std::vector<core::ExactSum>& sums) {
+  c.split.from = &at_split_, c.split.reach = 0.5 * m.skin;
+  c.split.reduce_walls = [&](std::vector<core::ExactSum>& sums) {
     const Clocked clock{traffic_.step_seconds};
     for (core::ExactSum& x : sums) x = comm_.sum(x);
   };
-  c.before_commit = [&] {
+  c.split.before_commit = [&] {
     passed = 2;
     const Clocked clock{traffic_.step_seconds};
     if (comm_.any(false)) contact::rollback(st, c), throw Elsewhere{};
@@ -290,7 +289,8 @@ void Split::step(const Model& m, State& st) {
   } catch (const std::exception& e) {
     o = {Failure::Other, -1, e.what()};
   }
-  c.ghosts_corrected = nullptr, c.before_commit = nullptr, c.split_from = nullptr, c.reduce_walls = nullptr;
+  const bool moved = c.split.moved;
+  c.split = {};
   const bool failed = o.kind != Failure::None;
   if (failed && o.kind != Failure::Elsewhere && o.kind != Failure::LeftDomain && passed < 2) comm_.any(true);
   bool any_failed = false;
@@ -316,7 +316,7 @@ void Split::step(const Model& m, State& st) {
     throw std::runtime_error(agreed.what);
   }
   keep_events(st);
-  halo(st);
+  halo(st, moved);
 }
 
 void Split::keep_events(State& st) {

@@ -72,7 +72,7 @@ class Split {
   void ghosts(const Model& m, State& st);
   // the owners' values of per-particle arrays into the ghosts' copies
   void send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const;
-  void halo(State& st);
+  void halo(State& st, bool moved);
   // inside the step: the ghosts' positions at its end as their owners' events corrected them
   void corrected(const State& st, const contact::Workspace& c, std::vector<Vec3>& x1) const;
 

@@ -79,7 +79,7 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
     if (e.kind == detail::Event::Tension) continue;  // a no-tension release changes velocities only
     contact::push(st, end.x1, e.k, e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt));
   }
-  if (c.ghosts_corrected) c.ghosts_corrected(end.x1);
+  if (c.split.corrected) c.split.corrected(end.x1);
   contact::refresh<L, Rot>(m, st, c, end.x1, vr, t0, true, &end.v1);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
@@ -111,9 +111,9 @@ void closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratc
   double* external_work = sc.row_external.data();  // (the moving walls' and events' already)
   const double *inv_mass = ps.inv_mass.data(), *mass = ps.mass.data();
   const neighbor::Box& box = c.box;
-  const Vec3* split_from = c.split_from ? c.split_from->data() : nullptr;
+  const Vec3* split_from = c.split.from ? c.split.from->data() : nullptr;
   const std::size_t owned = st.owned();
-  const double split2 = c.split_reach * c.split_reach;
+  const double split2 = c.split.reach * c.split.reach;
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     bool finite = true, split_moved = false;
     // (a ghost's end is its owner's: the owner sends it after the step)
@@ -148,8 +148,8 @@ void closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratc
     s.kicks[b].nonfinite = !finite;
     s.kicks[b].split_moved = split_moved;
   });
-  c.split_moved = false;
-  for (std::size_t b = 0; b < nb; ++b) c.split_moved = c.split_moved || s.kicks[b].split_moved;
+  c.split.moved = false;
+  for (std::size_t b = 0; b < nb; ++b) c.split.moved = c.split.moved || s.kicks[b].split_moved;
   for (std::size_t b = 0; b < nb; ++b) {
     if (s.kicks[b].nonfinite) {
       std::int32_t i = static_cast<std::int32_t>(b * contact::kRowsPerBlock);
@@ -203,7 +203,7 @@ void step(const Model& m, State& st, contact::Workspace& c, VerletScratch& s) {
   closing_kick<Rot>(m, st, c, s, t_next);
 
   // nothing can fail any more
-  if (c.before_commit) c.before_commit();
+  if (c.split.before_commit) c.split.before_commit();
   end.f1.swap(c.pass.own);  // commit takes the forces from end.f1 and gives it the old ones: own's storage next step
   contact::commit(m, st, c);
   c.pass.own.swap(end.f1);

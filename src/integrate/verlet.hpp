@@ -12,10 +12,10 @@ namespace fracdem::integrate {
 /// What one block of rows found in Verlet's own passes over particles (kick and drift, the
 /// closing kick), merged in block order.
 struct KickBlock {
-  bool moved = false;      // some particle moved more than skin / 2 since the list was built
-  double reach = 0.0;      // the largest displacement of a particle over the step, m
-  bool nonfinite = false;  // some particle ends the step with a non-finite x, v or w
-  bool split_moved = false;  // (a split run: Workspace::split_moved)
+  bool moved = false;        // some particle moved more than skin / 2 since the list was built
+  double reach = 0.0;        // the largest displacement of a particle over the step, m
+  bool nonfinite = false;    // some particle ends the step with a non-finite x, v or w
+  bool split_moved = false;  // (a split run: SplitHooks::moved)
 };
 
 struct VerletScratch {

@@ -62,7 +62,8 @@ namespace walls {
 void servo_velocities(const Model& m, State& st) {
   if (std::none_of(m.walls.begin(), m.walls.end(), [](const Wall& w) { return w.servo; })) return;
   // (a split run: the loads of every process's particles)
-  const auto* reduce = st.cache && st.cache->contact.reduce_walls ? &st.cache->contact.reduce_walls : nullptr;
+  const auto* reduce =
+      st.cache && st.cache->contact.split.reduce_walls ? &st.cache->contact.split.reduce_walls : nullptr;
   const std::vector<WallLoad> load = loads(m, st, reduce);
   for (std::size_t w = 0; w < m.walls.size(); ++w) {
     const Wall& wl = m.walls[w];
