@@ -42,6 +42,28 @@ core::ExactSum Comm::sum(const core::ExactSum& mine) const {
 #endif
 }
 
+void Comm::sum(std::vector<core::ExactSum>& mine) const {
+  if (size_ == 1 || mine.empty()) return;
+#ifdef FRACDEM_HAVE_MPI
+  constexpr std::size_t kW = core::ExactSum::kWords;
+  const std::size_t n = mine.size();
+  std::vector<std::int64_t> words(n * kW);
+  std::vector<double> specials(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    const core::ExactSum::Words w = mine[q].carried_words();
+    std::copy(w.begin(), w.end(), words.begin() + static_cast<std::ptrdiff_t>(q * kW));
+    specials[q] = mine[q].special();
+  }
+  MPI_Allreduce(MPI_IN_PLACE, words.data(), static_cast<int>(words.size()), MPI_INT64_T, MPI_SUM, of(handle_));
+  MPI_Allreduce(MPI_IN_PLACE, specials.data(), static_cast<int>(n), MPI_DOUBLE, MPI_SUM, of(handle_));
+  for (std::size_t q = 0; q < n; ++q) {
+    core::ExactSum::Words w;
+    std::copy_n(words.begin() + static_cast<std::ptrdiff_t>(q * kW), kW, w.begin());
+    mine[q] = core::ExactSum::of_words(w, specials[q]);
+  }
+#endif
+}
+
 std::int64_t Comm::sum(std::int64_t mine) const {
 #ifdef FRACDEM_HAVE_MPI
   if (size_ > 1) {
@@ -65,6 +87,15 @@ double Comm::max(double mine) const {
 }
 
 bool Comm::any(bool mine) const { return sum(std::int64_t{mine ? 1 : 0}) > 0; }
+
+void Comm::any(std::vector<std::uint8_t>& flags) const {
+#ifdef FRACDEM_HAVE_MPI
+  if (size_ > 1)
+    MPI_Allreduce(MPI_IN_PLACE, flags.data(), static_cast<int>(flags.size()), MPI_UINT8_T, MPI_BOR, of(handle_));
+#else
+  (void)flags;
+#endif
+}
 
 #ifdef FRACDEM_HAVE_MPI
 namespace {

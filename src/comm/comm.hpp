@@ -22,10 +22,14 @@ class Comm {
   /// The sum over processes of each one's exact sum, on every process: exact (the accumulators'
   /// words add as integers), so the same bits however the terms were shared out.
   core::ExactSum sum(const core::ExactSum& mine) const;
+  /// The same for several sums at once (in one round), in place.
+  void sum(std::vector<core::ExactSum>& mine) const;
   std::int64_t sum(std::int64_t mine) const;
   double max(double mine) const;
   /// Whether any process says true (an error on one stops all).
   bool any(bool mine) const;
+  /// Each flag made nonzero where any process's is (every process gives as many).
+  void any(std::vector<std::uint8_t>& flags) const;
   /// Each process's bytes, at the root in rank order (elsewhere: empty).
   std::vector<std::string> gather(const std::string& mine) const;
   /// Each process's bytes for each other (to[r]: for rank r), exchanged: what each sent to this

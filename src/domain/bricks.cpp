@@ -50,12 +50,14 @@ std::optional<Bricks> bricks_for(const Model& m, const std::vector<Vec3>& x, int
     b.periodic[a] = m.domain.bounded && m.domain.periodic[a];
     // (a bounded axis that is not periodic is cut across the particles too: a bed fills the
     // bottom of its box, and even cuts of the box would leave the bricks above it empty)
-    if (m.domain.bounded && (b.periodic[a] || x.empty())) {
+    if (m.domain.bounded && (b.periodic[a] || (x.empty() && m.inserters.empty()))) {
       b.lower[a] = m.domain.lower[a], b.upper[a] = m.domain.upper[a];
       continue;
     }
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const Vec3& p : x) lo = std::min(lo, p[a]), hi = std::max(hi, p[a]);
+    for (const Inserter& in : m.inserters)  // (where particles will come)
+      if (a < m.dim) lo = std::min(lo, in.lower[a]), hi = std::max(hi, in.upper[a]);
     if (!(lo <= hi)) lo = hi = 0.0;
     const double pad = std::max(1e-9, 1e-9 * (std::abs(lo) + std::abs(hi)));
     b.lower[a] = lo - pad, b.upper[a] = hi + pad;

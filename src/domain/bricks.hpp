@@ -2,7 +2,8 @@
 // The processes' subdomains: a grid of counts[0] x counts[1] x counts[2] bricks cut across the
 // region the particles occupy, each owned by one process (ranks in x-fastest order). On a periodic
 // axis the cuts divide the domain's box evenly; on any other they divide the particles' extent at
-// the time of the cut, and the outermost bricks reach to infinity, so every position has one owner.
+// the time of the cut (with the insertion regions), and the outermost bricks reach to infinity, so every position has
+// one owner.
 #include <array>
 #include <optional>
 #include <string>
@@ -29,9 +30,9 @@ struct Bricks {
   double to(int rank, int a) const;
 };
 
-/// The grid for n processes over the model's domain (or, on an unbounded axis, the extent of the
-/// positions x): the factorisation of n into counts along the model's dimensions whose bricks have
-/// the least surface (what a process exchanges with its neighbours grows with it), or the counts
+/// The grid for n processes over the model's domain's periodic axes and, on any other axis, the
+/// extent of the positions x and the insertion regions: the factorisation of n into counts along the model's dimensions
+/// whose bricks have the least surface (what a process exchanges with its neighbours grows with it), or the counts
 /// given. Returns an empty optional, with `why` set, when the given counts do not multiply to n or
 /// cut an axis the model does not have.
 std::optional<Bricks> bricks_for(const Model& m, const std::vector<Vec3>& x, int n,

@@ -19,6 +19,7 @@
 #include "fracdem/simulation.hpp"
 #include "simulation/cache.hpp"
 #include "simulation/population.hpp"
+#include "simulation/step.hpp"
 
 namespace fracdem::domain {
 namespace {
@@ -81,6 +82,34 @@ double distance2(const Bricks& b, int rank, const Vec3& x) {
   return d2;
 }
 
+// every process's outcome of its step: if one failed, the failure each throws (the lowest rank's;
+// a particle that left: the smallest id). `passed`: the meeting points inside the step it reached.
+void agree(const comm::Comm& comm, const Outcome& o, int passed, double& seconds) {
+  const bool failed = o.kind != Failure::None;
+  if (failed && o.kind != Failure::Elsewhere && o.kind != Failure::LeftDomain && passed < 2) comm.any(true);
+  bool any_failed = false;
+  {
+    const Clocked clock{seconds};
+    any_failed = comm.any(failed);
+  }
+  if (!any_failed) return;
+  // the lowest rank's failure (a particle that left: the smallest id; the step is whole everywhere)
+  const std::vector<std::string> all = comm.gather(bytes_of(o));
+  Outcome pick;
+  for (const std::string& b : all) {
+    const Outcome q = outcome_of(b);
+    if (q.kind == Failure::None || q.kind == Failure::Elsewhere) continue;
+    const bool left = pick.kind == Failure::LeftDomain && q.kind == Failure::LeftDomain;
+    if (pick.kind == Failure::None || (left && q.particle < pick.particle) ||
+        (pick.kind == Failure::LeftDomain && q.kind != Failure::LeftDomain))
+      pick = q;
+  }
+  const Outcome agreed = outcome_of(comm.broadcast(bytes_of(pick)));
+  if (agreed.kind == Failure::LeftDomain) throw LeftDomainError(agreed.what, agreed.particle);
+  if (agreed.kind == Failure::Unstable) throw UnstableError(agreed.what);
+  throw std::runtime_error(agreed.what);
+}
+
 }  // namespace
 
 std::optional<Problem> split_refusal(const Model& m) {
@@ -90,10 +119,6 @@ std::optional<Problem> split_refusal(const Model& m) {
   if (m.integrator != IntegratorKind::Verlet)
     return no("integrator", "a run on several processes takes the verlet integrator");
   if (m.domain.shear.on()) return no("domain.shear", "Lees-Edwards shear runs on one process");
-  if (!m.inserters.empty()) return no("insert", "insertion runs on one process");
-  if (!m.removers.empty()) return no("remove", "removal planes run on one process");
-  if (m.domain.bounded && m.domain.outside == Outside::Remove)
-    return no("domain.outside", "domain.outside: remove runs on one process");
   return std::nullopt;
 }
 
@@ -270,7 +295,7 @@ void Split::step(const Model& m, State& st) {
   c.split.from = &at_split_, c.split.reach = 0.5 * m.skin;
   c.split.reduce_walls = [&](std::vector<core::ExactSum>& sums) {
     const Clocked clock{traffic_.step_seconds};
-    for (core::ExactSum& x : sums) x = comm_.sum(x);
+    comm_.sum(sums);
   };
   c.split.before_commit = [&] {
     passed = 2;
@@ -278,8 +303,14 @@ void Split::step(const Model& m, State& st) {
     if (comm_.any(false)) contact::rollback(st, c), throw Elsewhere{};
   };
   Outcome o;
+  const std::size_t held = st.particles.size();
+  const std::int64_t next_id = st.next_id;
   try {
-    fracdem::step(m, st);
+    detail::advance(m, st);
+    // the particle set's changes: removal (its ends logged after the step's), then insertion
+    own_events_ = st.events.size();
+    population::remove_due(m, st, *st.cache);
+    population::check_outside(m, st);
   } catch (const Elsewhere&) {
     o.kind = Failure::Elsewhere;
   } catch (const UnstableError& e) {
@@ -291,37 +322,46 @@ void Split::step(const Model& m, State& st) {
   }
   const bool moved = c.split.moved;
   c.split = {};
-  const bool failed = o.kind != Failure::None;
-  if (failed && o.kind != Failure::Elsewhere && o.kind != Failure::LeftDomain && passed < 2) comm_.any(true);
-  bool any_failed = false;
-  {
-    const Clocked clock{traffic_.step_seconds};
-    any_failed = comm_.any(failed);
-  }
-  if (any_failed) {
-    // the lowest rank's failure (a particle that left: the smallest id; the step is whole everywhere)
-    const std::vector<std::string> all = comm_.gather(bytes_of(o));
-    Outcome pick;
-    for (const std::string& b : all) {
-      const Outcome q = outcome_of(b);
-      if (q.kind == Failure::None || q.kind == Failure::Elsewhere) continue;
-      const bool left = pick.kind == Failure::LeftDomain && q.kind == Failure::LeftDomain;
-      if (pick.kind == Failure::None || (left && q.particle < pick.particle) ||
-          (pick.kind == Failure::LeftDomain && q.kind != Failure::LeftDomain))
-        pick = q;
-    }
-    const Outcome agreed = outcome_of(comm_.broadcast(bytes_of(pick)));
-    if (agreed.kind == Failure::LeftDomain) throw LeftDomainError(agreed.what, agreed.particle);
-    if (agreed.kind == Failure::Unstable) throw UnstableError(agreed.what);
-    throw std::runtime_error(agreed.what);
-  }
+  const bool reshapes = !m.inserters.empty() || !m.removers.empty() || m.domain.outside == Outside::Remove;
+  if (reshapes) settle(st);
+  agree(comm_, o, passed, traffic_.step_seconds);
   keep_events(st);
-  halo(st, moved);
+  if (!reshapes) return halo(st, moved);
+  population::SplitHooks& hooks = st.cache->population.split;
+  hooks.any = [&](std::vector<std::uint8_t>& hit) {
+    const Clocked clock{traffic_.step_seconds};
+    traffic_.step_bytes += static_cast<std::int64_t>(hit.size());
+    comm_.any(hit);
+  };
+  hooks.keeps = [&](const Vec3& x) { return bricks_.rank_of(x) == comm_.rank(); };
+  population::insert_due(m, st, *st.cache);
+  hooks = {};
+  settle(st);
+  // a particle came or went: its ghosts, and the rows the ghosts are sent from, are chosen anew
+  if (st.next_id != next_id || comm_.any(st.particles.size() != held))
+    resplit(m, st, false);
+  else
+    halo(st, moved);
+}
+
+void Split::settle(State& st) const {
+  // (the run's integrals are the root's: the others' shares of a change are summed into it)
+  const Clocked clock{traffic_.step_seconds};
+  population::Carried& carried = st.cache->population.carried;
+  std::vector<core::ExactSum> sums{carried.removed_kinetic, carried.contact_work, carried.external_work,
+                                   carried.inserted_kinetic};
+  comm_.sum(sums);
+  carried = {sums[0], sums[1], sums[2], sums[3]};
+  if (comm_.root())
+    population::settle(st, carried);
+  else
+    carried = {};
 }
 
 void Split::keep_events(State& st) {
-  for (const ContactEvent& e : st.events) log_.push_back({st.step, e});
+  for (std::size_t q = 0; q < st.events.size(); ++q) log_.push_back({st.step, q < own_events_ ? 0 : 1, st.events[q]});
   st.events.clear();
+  own_events_ = std::numeric_limits<std::size_t>::max();
 }
 
 State Split::gather(const Model& m, State& st) {
@@ -377,10 +417,11 @@ std::vector<ContactEvent> Split::gather_events() {
     events.resize(at + k);
     if (k > 0) std::memcpy(static_cast<void*>(events.data() + at), b.data(), k * sizeof(Logged));
   }
-  // in the order one process logs them: by step, a step's begins before its ends, each by pair
-  // (each process's log is in that order: the logs are merged)
+  // in the order one process logs them: by step, a step's begins before its ends, each by pair,
+  // then the ends of the particles removed after it (each process's log is in that order: the logs
+  // are merged)
   const auto key = [](const Logged& l) {
-    return std::tuple{l.step, l.e.type == ContactEvent::Type::End, l.e.i, l.e.j};
+    return std::tuple{l.step, l.phase, l.e.type == ContactEvent::Type::End, l.e.i, l.e.j};
   };
   const auto before = [&](const Logged& a, const Logged& b) { return key(a) < key(b); };
   std::size_t merged = 0;

@@ -73,11 +73,14 @@ class Split {
   // the owners' values of per-particle arrays into the ghosts' copies
   void send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const;
   void halo(State& st, bool moved);
+  // what the step's changes to the particle set carried in and out, into the run's integrals
+  void settle(State& st) const;
   // inside the step: the ghosts' positions at its end as their owners' events corrected them
   void corrected(const State& st, const contact::Workspace& c, std::vector<Vec3>& x1) const;
 
   struct Logged {
     std::int64_t step;
+    std::int32_t phase;  // 0: the step's own; 1: the ends of particles removed after it
     ContactEvent e;
   };
 
@@ -93,6 +96,8 @@ class Split {
   mutable std::vector<std::size_t> sizes_;
   mutable std::vector<std::uint8_t> pushed_;
   std::vector<Logged> log_;  // the events since the last gather
+  // how many of the events st holds the step logged (those after them: removals'); all if none
+  std::size_t own_events_ = static_cast<std::size_t>(-1);
 };
 
 }  // namespace fracdem::domain

@@ -177,7 +177,8 @@ void report_end(const RunOptions& opt, Progress& pr, const State& st, const RunR
   opt.progress(pr);
 }
 
-// inserters that could not place all that was due (summary.json has the figures too)
+}  // namespace
+
 void shortfall_warnings(const RunOptions& opt, const Scenario& sc, const Model& m, const State& st,
                         const RunResult& result) {
   for (std::size_t k = 0; k < m.inserters.size() && opt.warning; ++k)
@@ -187,8 +188,6 @@ void shortfall_warnings(const RunOptions& opt, const Scenario& sc, const Model& 
                                "place for the rest (a larger region, a lower rate, or more attempts)",
                                k, st.inserted[k], due, result.inserted_by)});
 }
-
-}  // namespace
 
 Loaded load_and_compile(const std::string& path, const std::function<void(const Diagnostic&)>& warning) {
   // one pass: the reader's problems, then those the Spec's checks find in the fields the reader

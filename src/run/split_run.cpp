@@ -146,6 +146,7 @@ RunResult run_split(const RunOptions& opt, Loaded& l, const comm::Comm& comm) {
     throw failure(e);
   }
   if (progress) report(true);
+  shortfall_warnings(opt, sc, m, st, result);
   return result;
 }
 

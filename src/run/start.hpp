@@ -26,4 +26,9 @@ Start starting_state(const RunOptions& opt, Loaded& l, const std::string& direct
 /// particle list is freed (the State holds the particles now).
 Start start_run(const RunOptions& opt, Loaded& l, RunResult& result);
 
+/// A warning for each inserter that could not place all the particles due by the end of the run
+/// (summary.json has the figures too).
+void shortfall_warnings(const RunOptions& opt, const Scenario& sc, const Model& m, const State& st,
+                        const RunResult& result);
+
 }  // namespace fracdem::io

@@ -9,6 +9,7 @@
 #include "fracdem/state.hpp"
 #include "neighbor/box.hpp"
 #include "neighbor/grid.hpp"
+#include "simulation/population_scratch.hpp"
 
 namespace fracdem::detail {
 struct Cache;  // simulation/cache.hpp
@@ -21,10 +22,20 @@ namespace fracdem::population {
 double uniform(std::uint64_t seed, std::uint64_t key, std::uint64_t u);
 
 /// After a successful step: remove particles behind the model's remove planes, insert those the
-/// inserters have due, and re-sort every Model::sort_every steps.
+/// inserters have due, and re-sort every Model::sort_every steps. Its parts, in this order:
 void after_step(const Model& m, State& st, detail::Cache& c);
+/// Remove the particles behind a remove plane, or outside the domain where they may leave (what
+/// they carry out: into the scratch's Carried, as insert_due's newcomers' in).
+void remove_due(const Model& m, State& st, detail::Cache& c);
+/// Throw LeftDomainError naming the smallest id among the owned particles outside a fenced domain
+/// (domain.outside: stop).
+void check_outside(const Model& m, const State& st);
+/// Insert the particles the inserters have due (in a split run: the same draws on every process,
+/// each keeping those in its bricks, before its ghosts).
+void insert_due(const Model& m, State& st, detail::Cache& c);
 
-/// Remove the particles with flag[i] != 0; their contacts end at the State's time.
+/// Remove the particles with flag[i] != 0; their contacts end at the State's time. What they carry
+/// out goes into the scratch's Carried (settled by the next after_step, or by settle).
 void remove(const Model& m, State& st, detail::Cache& c, const std::vector<std::uint8_t>& flag);
 
 /// Re-sort the particles along a Morton curve through the cells of the interaction range.
@@ -47,10 +58,16 @@ struct Placement {
   const neighbor::Grid* grid;
   std::vector<std::pair<Vec3, double>> extra;
   bool overlaps(const Vec3& x, double r) const;
+  bool on_particle(const Vec3& x, double r) const;        // a particle of the State
+  bool on_placed_or_wall(const Vec3& x, double r) const;  // one of `extra`, or a wall
 };
 
-/// Add one particle to the State (the State's time; its force the external force then).
+/// Add one particle to the State (the State's time; its force the external force then); its
+/// kinetic energy into `carried`.
 std::int32_t append(const Model& m, State& st, const Vec3& x, const Vec3& v, double r, double mass,
-                    std::int32_t material);
+                    std::int32_t material, Carried& carried);
+
+/// Add what the changes carried to the State's integrals, and clear it.
+void settle(State& st, Carried& carried);
 
 }  // namespace fracdem::population

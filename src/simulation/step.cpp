@@ -6,15 +6,14 @@
 #include "simulation/cache.hpp"
 #include "simulation/population.hpp"
 #include "simulation/shear.hpp"
+#include "simulation/step.hpp"
 #include "simulation/walls.hpp"
 
 namespace fracdem {
 
-void step(const Model& model, State& state) {
+void detail::advance(const Model& model, State& state) {
   if (!state.cache) state.cache.renew();
   detail::Cache& c = *state.cache;
-  if (!c.contact.ready) c.shear.ready = false;  // (the State was changed between steps)
-  const double start = model.domain.shear.on() ? shear::power(model, state, c.shear) : 0.0;
   walls::servo_velocities(model, state);
   switch (model.integrator) {
     case IntegratorKind::Verlet:
@@ -28,6 +27,14 @@ void step(const Model& model, State& state) {
       break;
   }
   walls::servo_advance(model, state, model.dt);
+}
+
+void step(const Model& model, State& state) {
+  if (!state.cache) state.cache.renew();
+  detail::Cache& c = *state.cache;
+  if (!c.contact.ready) c.shear.ready = false;  // (the State was changed between steps)
+  const double start = model.domain.shear.on() ? shear::power(model, state, c.shear) : 0.0;
+  detail::advance(model, state);
   population::after_step(model, state, c);
   if (model.domain.shear.on()) shear::account(model, state, c.shear, start);
 }

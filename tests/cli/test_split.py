@@ -8,17 +8,20 @@ Cases:
   same_bytes   the cohesive fractional box (contacts across the cuts for its 15000 steps), the
                frictional 2-D box, the rotating drum (moving walls, friction, rolling resistance),
                the closed box with a servo lid (the walls' loads summed over the processes),
+               a frictional pour (insertion, removal behind a plane), the hopper (a mesh wall,
+               insertion and removal, an unbounded domain), particles leaving a box and removed
+               (domain.outside: remove),
                the peers' gas (frictionless and fractional) and a frictional bed, each on 1, 2, 3
                and 4 processes: every file the same bytes (summary.json: its timings and what the
                processes did aside); in the last three particles travel farther than the skin, so
                that the split is made again many times; the bricks given by `decomposition` (and
                refused where they do not multiply to the processes); 2 processes of 2 threads each
   resume       a run on 3 processes stopped halfway, resumed on 2: the same bytes as one
-               uninterrupted run on 1
+               uninterrupted run on 1 (the cohesive box, and the frictional pour while it pours)
   failures     a contact that becomes unstable in one process's brick, and a particle leaving
                the domain: every process stops, one message, exit 3, the same files as on one
-               process; what a split run cannot do yet (insertion) refused at once, exit 2, one
-               message, nothing written
+               process; what a split run cannot do yet (Lees-Edwards shear) refused at once, exit 2,
+               one message, nothing written
 """
 import csv
 import filecmp
@@ -90,6 +93,39 @@ def travelled(folder):
     return max(sum((a - b) ** 2 for a, b in zip(first[p], last[p])) ** 0.5 for p in last)
 
 
+def frictional_pour(folder):
+    """Insertion and removal: tests/scenarios/pour.yaml with friction and rolling resistance, 400
+    particles due (the region fills: some wait), 239 placed, most of them leaving through the
+    remove plane; periodic across the channel."""
+    text = open(os.path.join(ARGS.root, "tests", "scenarios", "pour.yaml")).read()
+    for a, b in (("restitution: 0.5}", "restitution: 0.5, friction: 0.5, rolling_friction: 0.05}"),
+                 ("rate: 10000.0", "rate: 20000.0"), ("count: 150", "count: 400"), ("end: 0.03", "end: 0.04")):
+        assert a in text
+        text = text.replace(a, b)
+    path = os.path.join(folder, "frictional_pour.yaml")
+    open(path, "w").write(text)
+    return path
+
+
+def hopper(folder):
+    """examples/walls/hopper.yaml for 0.12 s: a mesh wall, insertion above it, removal below it,
+    an unbounded domain (the bricks cut across the particles and the insertion region)."""
+    text = open(os.path.join(ARGS.root, "examples", "walls", "hopper.yaml")).read()
+    text = text.replace("end: 1.5", "end: 0.12").replace("every: 0.01", "every: 0.02")
+    text = text.replace("file: hopper.stl", "file: " + os.path.join(ARGS.root, "examples", "walls", "hopper.stl"))
+    path = os.path.join(folder, "hopper.yaml")
+    open(path, "w").write(text)
+    return path
+
+
+def leaving(folder):
+    """A bounded box without walls whose particles leave it and are removed (domain.outside: remove)."""
+    path = os.path.join(folder, "leaving.yaml")
+    open(path, "w").write(LEAVE.replace("upper: [0.04, 0.04]}", "upper: [0.04, 0.04], outside: remove}")
+                          .replace("end: 0.01", "end: 0.02"))
+    return path
+
+
 def case_same_bytes():
     tmp = tempfile.mkdtemp()
     scen = os.path.join(ARGS.root, "tests", "scenarios")
@@ -98,6 +134,7 @@ def case_same_bytes():
                           .replace("end: 3.0", "end: 0.06").replace("every: 0.02", "every: 0.01"))
     cases = [(os.path.join(scen, "cohesive2d.yaml"), 0.0), (os.path.join(scen, "friction2d.yaml"), 0.0), (drum, 0.0),
              (os.path.join(scen, "walls3d.yaml"), 0.0),  # discs, a plate, a cone, a servo lid
+             (frictional_pour(tmp), 0.0), (hopper(tmp), 0.0), (leaving(tmp), 0.0),
              (peers(tmp, "gas.yaml", ["gas", "8", "8000"]), 0.00028),
              (peers(tmp, "fractional.yaml", ["gas", "7", "8000", "--alpha", "0.6"]), 0.00028),
              (peers(tmp, "bed.yaml", ["bed", "6", "8000", "--friction", "0.5"]), 0.00028)]
@@ -143,18 +180,22 @@ def case_same_bytes():
 
 def case_resume():
     tmp = tempfile.mkdtemp()
-    src = open(os.path.join(ARGS.root, "tests", "scenarios", "cohesive2d.yaml")).read()
-    full, half = os.path.join(tmp, "full.yaml"), os.path.join(tmp, "half.yaml")
-    open(full, "w").write(src)
-    open(half, "w").write(src.replace("end: 0.03", "end: 0.02"))
-    one, split = os.path.join(tmp, "one"), os.path.join(tmp, "split")
-    for n, args in ((1, ["run", full, "-o", one]), (3, ["run", half, "-o", split]),
-                    (2, ["run", full, "-o", split, "--resume", os.path.join(split, "checkpoint.fdc")])):
-        r = mpirun(n, args + ["--quiet"], tmp)
-        if r.returncode != 0:
-            fail(f"{args} on {n}: exit {r.returncode}: {r.stderr}")
-    k = same_outputs(one, split, "run on 1, against 3 then resumed on 2")
-    print(f"stopped on 3 processes at t = 0.02 s, resumed on 2: {k} files the same bytes as one run on 1")
+    for path, end, half in ((os.path.join(ARGS.root, "tests", "scenarios", "cohesive2d.yaml"), "end: 0.03", "end: 0.02"),
+                            (frictional_pour(tmp), "end: 0.04", "end: 0.013")):
+        name = os.path.basename(path)
+        src = open(path).read()
+        assert end in src
+        full, part = os.path.join(tmp, "full_" + name), os.path.join(tmp, "half_" + name)
+        open(full, "w").write(src)
+        open(part, "w").write(src.replace(end, half))
+        one, split = os.path.join(tmp, name + ".one"), os.path.join(tmp, name + ".split")
+        for n, args in ((1, ["run", full, "-o", one]), (3, ["run", part, "-o", split]),
+                        (2, ["run", full, "-o", split, "--resume", os.path.join(split, "checkpoint.fdc")])):
+            r = mpirun(n, args + ["--quiet"], tmp)
+            if r.returncode != 0:
+                fail(f"{args} on {n}: exit {r.returncode}: {r.stderr}")
+        k = same_outputs(one, split, f"{name} run on 1, against 3 then resumed on 2")
+        print(f"{name} stopped on 3 processes at {half}, resumed on 2: {k} files the same bytes as one run on 1")
 
 
 CRASH = """name: crash
@@ -205,14 +246,15 @@ def case_failures():
         if outs[0][1] != outs[1][1]:
             fail(f"{name}: the message on 3 processes differs: {outs[1][1]!r} against {outs[0][1]!r}")
         same_outputs(outs[0][0], outs[1][0], f"{name} on 1 and 3 processes")
-    pour = os.path.join(ARGS.root, "tests", "scenarios", "pour.yaml")
-    out = os.path.join(tmp, "pour")
-    r = mpirun(2, ["run", pour, "-o", out], tmp)
+    shear = os.path.join(ARGS.root, "examples", "shear", "cell.yaml")
+    out = os.path.join(tmp, "shear")
+    r = mpirun(2, ["run", shear, "-o", out], tmp)
     said = ours(r.stderr)
-    if r.returncode != 2 or len(said) != 1 or "insertion runs on one process" not in said[0] or os.path.exists(out):
-        fail(f"insertion on 2 processes: exit {r.returncode}: {r.stderr!r}")
+    if r.returncode != 2 or len(said) != 1 or "Lees-Edwards shear runs on one process" not in said[0] or \
+            os.path.exists(out):
+        fail(f"Lees-Edwards shear on 2 processes: exit {r.returncode}: {r.stderr!r}")
     print("an unstable contact in one brick and a particle leaving: stopped everywhere, one message, the same files; "
-          "insertion refused")
+          "Lees-Edwards shear refused")
 
 
 if __name__ == "__main__":

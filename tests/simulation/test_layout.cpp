@@ -89,6 +89,7 @@ TEST(Layout, RemovingManyAtOnceIsTheSameWhereverTheyAre) {
     std::vector<std::uint8_t> flag(s.particles.size());
     for (std::size_t i = 0; i < flag.size(); ++i) flag[i] = s.particles.id[i] % 3 == 0;
     population::remove(c.model, s, *s.cache, flag);
+    population::settle(s, s.cache->population.carried);
     for (int n = 0; n < 200; ++n) step(c.model, s);
     const std::string bytes = io::encode_checkpoint(c.model, {s, {}, 0.0});
     if (seed == 0) {
