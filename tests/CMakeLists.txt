@@ -119,7 +119,7 @@ foreach(case resume_every resume_branch resume_backwards sigterm left_domain loc
 endforeach()
 # A run split between processes: the same bytes on 1 to 4 (tests/cli/test_split.py).
 if(FRACDEM_HAVE_MPI AND MPIEXEC_EXECUTABLE)
-  foreach(case same_bytes resume failures)
+  foreach(case same_bytes resume failures old_history)
     add_test(NAME mpi.split_${case}
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_split.py ${case}
                      --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})

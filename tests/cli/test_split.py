@@ -18,6 +18,9 @@ Cases:
                refused where they do not multiply to the processes); 2 processes of 2 threads each
   resume       a run on 3 processes stopped halfway, resumed on 2: the same bytes as one
                uninterrupted run on 1 (the cohesive box, and the frictional pour while it pours)
+  old_history  a fractional contact held by body forces for 2 10^5 steps while its pair drifts
+               across the cuts: its particles change hands with a history older than 10^5 steps
+               (the same bytes on 1 to 4 processes, the contact never ends)
   failures     a contact that becomes unstable in one process's brick, and a particle leaving
                the domain: every process stops, one message, exit 3, the same files as on one
                process; what a split run cannot do yet (Lees-Edwards shear) refused at once, exit 2,
@@ -196,6 +199,52 @@ def case_resume():
                 fail(f"{args} on {n}: exit {r.returncode}: {r.stderr}")
         k = same_outputs(one, split, f"{name} run on 1, against 3 then resumed on 2")
         print(f"{name} stopped on 3 processes at {half}, resumed on 2: {k} files the same bytes as one run on 1")
+
+
+OLD = """name: old-history
+dimension: 2
+time: {end: 0.2, step: 1.0e-6}
+contact: {law: fractional, alpha: 0.5, contact_time: 1.0e-4, restitution: 0.9, history: fast}
+domain: {lower: [0.0, 0.0], upper: [0.04, 0.01], periodic: [true, true]}
+particles:
+  - {position: [0.005, 0.005], velocity: [0.1, 0.0], radius: 0.001, mass: 1.0e-5}
+  - {position: [0.007, 0.005], velocity: [0.1, 0.0], radius: 0.001, mass: 1.0e-5}
+body_forces:
+  - {constant: [2.0e-4, 0.0], particles: [0]}
+  - {constant: [-2.0e-4, 0.0], particles: [1]}
+output: {every: 0.01, formats: [csv], checkpoint_every: 0.05}
+"""
+
+
+def case_old_history():
+    tmp = tempfile.mkdtemp()
+    path = os.path.join(tmp, "old.yaml")
+    open(path, "w").write(OLD)
+    outs = {}
+    for n in (1, 2, 3, 4):
+        outs[n] = os.path.join(tmp, f"old{n}")
+        r = mpirun(n, ["run", path, "-o", outs[n], "--quiet"], tmp)
+        if r.returncode != 0:
+            fail(f"on {n}: exit {r.returncode}: {r.stderr}")
+        if n > 1:
+            same_outputs(outs[1], outs[n], f"the old contact on 1 and {n} processes")
+    # one contact, from the first step to the end (the body forces press the pair together: it creeps)
+    rows = list(csv.DictReader(open(os.path.join(outs[1], "contacts.csv"))))
+    if len(rows) != 1 or rows[0]["begin"] != "0" or rows[0]["end"] != "":
+        fail(f"contacts.csv: {rows}, not one contact from t = 0 open at the end")
+    # on 2 processes the cut is at x = 0.02: both particles cross it after step 10^5 (t = 0.1 s)
+    crossed = {}
+    with open(os.path.join(outs[1], "trajectory.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            if float(row["x"]) >= 0.02 and row["id"] not in crossed:
+                crossed[row["id"]] = float(row["t"])
+    if sorted(crossed) != ["0", "1"] or min(crossed.values()) <= 0.1:
+        fail(f"the pair crossed x = 0.02 at {crossed}: not both, after t = 0.1 s")
+    splits = json.load(open(os.path.join(outs[2], "summary.json")))["splits"]
+    if splits < 2:
+        fail(f"on 2 processes the split was made {splits} times: no particle changed hands")
+    print(f"a contact {min(crossed.values()) / 1e-6:.0f} steps old or more moved between processes ({splits} splits "
+          f"on 2): the same bytes on 1 to 4")
 
 
 CRASH = """name: crash
