@@ -22,6 +22,10 @@ struct SplitHooks {
   // owners' (the events of theirs this process does not see moved them too), before the event
   // contacts' end states are computed
   std::function<void(std::vector<Vec3>& x1)> corrected;
+  // RK4: sets the ghosts' accelerations (and spin accelerations, where given) at a stage to their
+  // owners' (their contacts with particles this process does not hold pushed them too), so that
+  // the next stage starts every copy from the same values
+  std::function<void(std::vector<Vec3>& a, std::vector<Vec3>* aw)> stage;
   // once nothing of the step can fail any more, before it commits: the processes agree that each
   // one's step succeeded (a process that failed makes the others roll theirs back)
   std::function<void()> before_commit;

@@ -116,8 +116,8 @@ std::optional<Problem> split_refusal(const Model& m) {
   const auto no = [](const std::string& where, const std::string& what) {
     return Problem{where, what + " in this version: run it on one process (without mpirun)"};
   };
-  if (m.integrator != IntegratorKind::Verlet)
-    return no("integrator", "a run on several processes takes the verlet integrator");
+  if (m.integrator == IntegratorKind::EventDriven)
+    return no("integrator", "the event-driven integrator runs on one process (a run on several takes verlet or rk4)");
   if (m.domain.shear.on()) return no("domain.shear", "Lees-Edwards shear runs on one process");
   return std::nullopt;
 }
@@ -291,6 +291,13 @@ void Split::step(const Model& m, State& st) {
     const Clocked clock{traffic_.step_seconds};
     if (comm_.any(false)) contact::rollback(st, c), throw Elsewhere{};
     corrected(st, c, x1);
+  };
+  c.split.stage = [&](std::vector<Vec3>& a, std::vector<Vec3>* aw) {
+    const Clocked clock{traffic_.step_seconds};
+    if (aw)
+      send_ghosts({&a, aw});
+    else
+      send_ghosts({&a});
   };
   c.split.from = &at_split_, c.split.reach = 0.5 * m.skin;
   c.split.reduce_walls = [&](std::vector<core::ExactSum>& sums) {

@@ -81,6 +81,7 @@ void stage(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r, int 
     r.A[i] *= ps.inv_mass[i];
     if constexpr (Rot) r.AW[i] *= ps.inv_inertia[i];
   });
+  if (c.split.stage) c.split.stage(r.A, Rot ? &r.AW : nullptr);
 }
 
 // what RK4 gave contact k's partners: dt^2/6 (F1 + F2 + F3) in position, dt/6 (F1 + 2F2 + 2F3 + F4)
@@ -180,6 +181,7 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, Rk4Scratch
     if (e.kind != detail::Event::Tension) contact::push(st, end.x1, e.k, e.moment - om);  // a release: velocities only
     contact::push(st, end.v1, e.k, e.impulse - oi);
   }
+  if (c.split.corrected) c.split.corrected(end.x1);
   contact::refresh<L, Rot>(m, st, c, end.x1, end.v1, t0, false);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
@@ -216,6 +218,20 @@ void stage_work(const Model& m, State& st, contact::Workspace& c, const Rk4Scrat
     const std::int32_t i = st.contacts.i[e.k];
     sc.row_work[i] += e.work, sc.row_external[i] += e.wall_work;
   }
+}
+
+// a split run: whether some owned particle would end the next step more than c.split.reach from
+// where it was at the split (its drift at the step's end, as Verlet's; a wrap counts)
+bool split_moved(const State& st, const contact::Workspace& c, double dt) {
+  const Particles& ps = st.particles;
+  const contact::StepEnd& end = c.end;
+  const std::vector<Vec3>& from = *c.split.from;
+  const double reach2 = c.split.reach * c.split.reach;
+  for (std::size_t i = 0; i < st.owned(); ++i) {
+    const Vec3 d = end.x1[i] + (end.v1[i] + end.f1[i] * (0.5 * dt * ps.inv_mass[i])) * dt - from[i];
+    if (!(dot(d, d) <= reach2)) return true;
+  }
+  return false;
 }
 
 template <class L, bool Rot>
@@ -268,6 +284,8 @@ void step(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
   } else {
     core::parallel_for(n, m.threads, [&](std::size_t i) { end.x1[i] = c.box.wrap(end.x1[i]); });
   }
+  if (c.split.from) c.split.moved = split_moved(st, c, dt);
+  if (c.split.before_commit) c.split.before_commit();
   contact::commit(m, st, c);
 }
 

@@ -10,7 +10,7 @@ Cases:
                the closed box with a servo lid (the walls' loads summed over the processes),
                a frictional pour (insertion, removal behind a plane), the hopper (a mesh wall,
                insertion and removal, an unbounded domain), particles leaving a box and removed
-               (domain.outside: remove),
+               (domain.outside: remove), the cohesive and the frictional box with RK4,
                the peers' gas (frictionless and fractional) and a frictional bed, each on 1, 2, 3
                and 4 processes: every file the same bytes (summary.json: its timings and what the
                processes did aside); in the last three particles travel farther than the skin, so
@@ -129,6 +129,15 @@ def leaving(folder):
     return path
 
 
+def with_rk4(folder, name):
+    """A scenario of tests/scenarios stepped with RK4 (the paper's integrator)."""
+    text = open(os.path.join(ARGS.root, "tests", "scenarios", name)).read()
+    assert "integrator" not in text and "\ntime:" in text
+    path = os.path.join(folder, "rk4_" + name)
+    open(path, "w").write(text.replace("\ntime:", "\nintegrator: rk4\ntime:"))
+    return path
+
+
 def case_same_bytes():
     tmp = tempfile.mkdtemp()
     scen = os.path.join(ARGS.root, "tests", "scenarios")
@@ -138,6 +147,7 @@ def case_same_bytes():
     cases = [(os.path.join(scen, "cohesive2d.yaml"), 0.0), (os.path.join(scen, "friction2d.yaml"), 0.0), (drum, 0.0),
              (os.path.join(scen, "walls3d.yaml"), 0.0),  # discs, a plate, a cone, a servo lid
              (frictional_pour(tmp), 0.0), (hopper(tmp), 0.0), (leaving(tmp), 0.0),
+             (with_rk4(tmp, "cohesive2d.yaml"), 0.0), (with_rk4(tmp, "friction2d.yaml"), 0.0),
              (peers(tmp, "gas.yaml", ["gas", "8", "8000"]), 0.00028),
              (peers(tmp, "fractional.yaml", ["gas", "7", "8000", "--alpha", "0.6"]), 0.00028),
              (peers(tmp, "bed.yaml", ["bed", "6", "8000", "--friction", "0.5"]), 0.00028)]
