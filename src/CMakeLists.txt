@@ -22,6 +22,7 @@ add_library(fracdem STATIC
   model/check_placement.cpp
   model/check_wall.cpp
   model/check_shear.cpp
+  model/check_split.cpp
   model/check_material.cpp
   neighbor/grid.cpp
   neighbor/list.cpp
@@ -61,6 +62,7 @@ add_library(fracdem STATIC
   checkpoint/contact_codec.cpp
   checkpoint/checkpoint.cpp
   domain/migrate.cpp
+  domain/balance.cpp
   domain/bricks.cpp
   domain/split.cpp
   run/summary.cpp

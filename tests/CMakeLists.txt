@@ -94,6 +94,7 @@ fracdem_test(test_io
   checkpoint/test_checkpoint_sizes.cpp
   domain/test_migrate.cpp
   domain/test_bricks.cpp
+  domain/test_balance.cpp
   run/test_run.cpp
   fractional/test_calibrate.cpp
 )
@@ -119,7 +120,7 @@ foreach(case resume_every resume_branch resume_backwards sigterm left_domain loc
 endforeach()
 # A run split between processes: the same bytes on 1 to 4 (tests/cli/test_split.py).
 if(FRACDEM_HAVE_MPI AND MPIEXEC_EXECUTABLE)
-  foreach(case same_bytes resume failures old_history)
+  foreach(case same_bytes resume failures old_history rebalance)
     add_test(NAME mpi.split_${case}
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_split.py ${case}
                      --fracdem $<TARGET_FILE:fracdem_cli> --root ${PROJECT_SOURCE_DIR})

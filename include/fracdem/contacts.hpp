@@ -97,6 +97,7 @@ class Contacts {
   double* old_of(std::size_t k) { return old_.data() + memory_slot(k) * old_stride_; }
   const double* old_of(std::size_t k) const { return old_.data() + memory_slot(k) * old_stride_; }
   std::size_t old_stride() const { return old_stride_; }
+  std::size_t young_stride() const { return young_stride_; }
 
  private:
   friend class contact::Table;

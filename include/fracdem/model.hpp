@@ -167,6 +167,9 @@ struct Spec {
   // a run on several processes: the bricks along x, y, z (their product the number of processes);
   // none: the grid with the least brick surface
   std::optional<std::array<int, 3>> decomposition;
+  // re-cut the bricks (recursive coordinate bisection) when the most loaded process carries more
+  // than this times the mean load; none: never
+  std::optional<double> rebalance;
 };
 
 /// The Rayleigh time of a sphere of radius r (m), density rho (kg/m^3), Young's modulus E (Pa)
@@ -303,6 +306,7 @@ struct Model {
   int threads = 1;
   std::int64_t sort_every = 1000;
   std::optional<std::array<int, 3>> decomposition;  // Spec::decomposition (checked against the dimension)
+  double rebalance = 0.0;                           // Spec::rebalance; 0: never
 
   /// The interaction between materials a and b, and between material a and wall w.
   std::int32_t law_between(std::int32_t a, std::int32_t b) const {

@@ -75,6 +75,24 @@ std::int64_t Comm::sum(std::int64_t mine) const {
   return mine;
 }
 
+void Comm::sum(std::vector<std::int64_t>& mine) const {
+#ifdef FRACDEM_HAVE_MPI
+  if (size_ > 1 && !mine.empty())
+    MPI_Allreduce(MPI_IN_PLACE, mine.data(), static_cast<int>(mine.size()), MPI_INT64_T, MPI_SUM, of(handle_));
+#else
+  (void)mine;
+#endif
+}
+
+void Comm::max(std::vector<double>& mine) const {
+#ifdef FRACDEM_HAVE_MPI
+  if (size_ > 1 && !mine.empty())
+    MPI_Allreduce(MPI_IN_PLACE, mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, MPI_MAX, of(handle_));
+#else
+  (void)mine;
+#endif
+}
+
 double Comm::max(double mine) const {
 #ifdef FRACDEM_HAVE_MPI
   if (size_ > 1) {

@@ -25,7 +25,9 @@ class Comm {
   /// The same for several sums at once (in one round), in place.
   void sum(std::vector<core::ExactSum>& mine) const;
   std::int64_t sum(std::int64_t mine) const;
+  void sum(std::vector<std::int64_t>& mine) const;  // each element's, in place
   double max(double mine) const;
+  void max(std::vector<double>& mine) const;  // each element's, in place
   /// Whether any process says true (an error on one stops all).
   bool any(bool mine) const;
   /// Each flag made nonzero where any process's is (every process gives as many).

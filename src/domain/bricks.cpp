@@ -14,7 +14,23 @@ std::array<int, 3> Bricks::coords(int rank) const {
   return {rank % counts[0], (rank / counts[0]) % counts[1], rank / (counts[0] * counts[1])};
 }
 
+Vec3 Bricks::wrap(const Vec3& x) const {
+  Vec3 y = x;
+  for (int a = 0; a < 3; ++a)
+    if (periodic[a]) {
+      const double len = upper[a] - lower[a];
+      y[a] -= std::floor((y[a] - lower[a]) / len) * len;
+    }
+  return y;
+}
+
 int Bricks::rank_of(const Vec3& x) const {
+  if (!tree.empty()) {
+    const Vec3 y = wrap(x);
+    int node = 0;
+    while (tree[node].axis >= 0) node = y[tree[node].axis] < tree[node].at ? tree[node].below : tree[node].above;
+    return tree[node].below;
+  }
   std::array<int, 3> c{};
   for (int a = 0; a < 3; ++a) {
     if (counts[a] == 1) continue;
@@ -30,12 +46,14 @@ int Bricks::rank_of(const Vec3& x) const {
 
 // (a periodic axis's bricks tile its box; elsewhere the outermost reach to infinity)
 double Bricks::from(int rank, int a) const {
+  if (!tree.empty()) return lo[rank][a];
   const int c = coords(rank)[a];
   if (c == 0 && !periodic[a]) return -std::numeric_limits<double>::infinity();
   return lower[a] + (upper[a] - lower[a]) * c / counts[a];
 }
 
 double Bricks::to(int rank, int a) const {
+  if (!tree.empty()) return hi[rank][a];
   const int c = coords(rank)[a];
   if (c == counts[a] - 1 && !periodic[a]) return std::numeric_limits<double>::infinity();
   return lower[a] + (upper[a] - lower[a]) * (c + 1) / counts[a];

@@ -17,11 +17,24 @@ struct Bricks {
   std::array<int, 3> counts{1, 1, 1};
   Vec3 lower, upper;  // the region cut
   std::array<bool, 3> periodic{false, false, false};
+  // Bricks cut by recursive bisection (domain/balance.hpp) instead of the grid, where `tree` is not
+  // empty: tree[0] the root; a node below x[axis] < at goes to `below`, else `above`; a leaf
+  // (axis < 0) is rank `below`'s brick, whose bounds are lo[rank], hi[rank] (infinite at an outer
+  // side of an axis that is not periodic)
+  struct Node {
+    int axis = -1;
+    double at = 0.0;
+    int below = 0, above = 0;
+  };
+  std::vector<Node> tree;
+  std::vector<Vec3> lo, hi;
 
-  int size() const { return counts[0] * counts[1] * counts[2]; }
-  /// The brick's coordinates of a rank, and back.
+  int size() const { return tree.empty() ? counts[0] * counts[1] * counts[2] : static_cast<int>(lo.size()); }
+  /// The brick's coordinates of a rank in the grid, and back.
   std::array<int, 3> coords(int rank) const;
   int rank_at(const std::array<int, 3>& c) const { return c[0] + counts[0] * (c[1] + counts[1] * c[2]); }
+  /// x with each periodic axis wrapped into [lower, upper).
+  Vec3 wrap(const Vec3& x) const;
   /// The rank owning position x (a periodic axis wrapped first; a position on a cut goes to the
   /// brick above it).
   int rank_of(const Vec3& x) const;

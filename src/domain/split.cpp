@@ -14,6 +14,7 @@
 #include "contact/merge.hpp"
 #include "contact/table.hpp"
 #include "core/exact_sum.hpp"
+#include "domain/balance.hpp"
 #include "domain/migrate.hpp"
 #include "fmt/format.h"
 #include "fracdem/simulation.hpp"
@@ -169,6 +170,24 @@ void Split::resplit(const Model& m, State& st, bool first) {
     if (r != me) unpack_contacts(m, st, in[r]);
   due_ = false;
   ++traffic_.splits;
+  balance(m, st);
+}
+
+void Split::balance(const Model& m, State& st) {
+  const std::vector<std::int64_t> load = loads(m, st);
+  const double now = imbalance(comm_, load);
+  traffic_.imbalance += now, ++traffic_.measured;
+  if (rebalancing_) {
+    balanced_ = now;
+    return;
+  }
+  // (not again until the load drifted 5% beyond what the last cut achieved: some loads cannot be even)
+  if (!(m.rebalance > 0.0 && now > std::max(m.rebalance, 1.05 * balanced_))) return;
+  bricks_ = bisect(comm_, m, st, load, bricks_);
+  ++traffic_.rebalances;
+  rebalancing_ = true;
+  resplit(m, st, false);
+  rebalancing_ = false;
 }
 
 void Split::ghosts(const Model& m, State& st) {

@@ -60,6 +60,9 @@ class Split {
     std::int64_t step_bytes = 0;   // sent in the steps' exchanges
     std::int64_t split_bytes = 0;  // sent making the split
     std::int64_t ghosts = 0;       // held now
+    double imbalance = 0.0;        // the load's imbalance after each split (domain/balance.hpp), summed
+    std::int64_t measured = 0;     // how many were summed
+    std::int64_t rebalances = 0;   // how often the bricks were re-cut
   };
   Traffic traffic(const State& st) const {
     Traffic t = traffic_;
@@ -69,6 +72,8 @@ class Split {
 
  private:
   void resplit(const Model& m, State& st, bool first);
+  // the split's load measured; the bricks re-cut and the split made again where it drifted
+  void balance(const Model& m, State& st);
   void ghosts(const Model& m, State& st);
   // the owners' values of per-particle arrays into the ghosts' copies
   void send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const;
@@ -91,6 +96,8 @@ class Split {
   std::vector<Vec3> at_split_;                   // the owned particles' positions when the split was made
   double reach_ = 0.0;                           // how far from a brick a ghost is taken
   bool due_ = false;                             // make the split again before the next step
+  bool rebalancing_ = false;                     // in the split that follows a re-cut
+  double balanced_ = 1.0;                        // the imbalance after the last re-cut
   mutable Traffic traffic_;
   mutable std::vector<std::string> out_, in_;  // the step's messages (their storage kept)
   mutable std::vector<std::size_t> sizes_;

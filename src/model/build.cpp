@@ -118,16 +118,7 @@ bool Builder::settings() {
   m.neighbor = spec.neighbor;
   m.start_time = spec.start_time;
   m.sort_every = spec.sort_every;
-  if (const auto& d = spec.decomposition) {
-    for (int a = 0; a < 3; ++a)
-      if ((*d)[a] < 1 || (a >= spec.dimension && (*d)[a] != 1)) {
-        ck.bad("decomposition", fmt::format("decomposition gives {} bricks along {}: each count must be a whole "
-                                            "number from 1 (and 1 along an axis the model does not have)",
-                                            (*d)[a], "xyz"[a]));
-        break;
-      }
-    m.decomposition = spec.decomposition;
-  }
+  check_split(ck, spec, m);
   if (spec.sort_every < 0)
     ck.bad("neighbor.sort_every",
            fmt::format("sort_every must be zero (never) or a positive number of steps, got {}", spec.sort_every));

@@ -39,6 +39,8 @@ void servo_areas(Checker& ck, Model& m);
 
 /// domain.shear into m.domain.shear (the domain and the step set first).
 void check_shear(Checker& ck, Model& m, const ShearSpec& s);
+/// decomposition and rebalance, into m.
+void check_split(Checker& ck, const Spec& spec, Model& m);
 /// With shear's `profile`: the flow's velocity added to every particle's (positions in the box).
 void shear_profile(const Model& m, const ShearSpec& s, Particles& ps);
 

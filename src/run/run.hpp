@@ -53,6 +53,10 @@ struct RunResult {
   std::int64_t splits = 0;
   double step_communication_seconds = 0.0, split_seconds = 0.0;
   double communication_bytes = 0.0;
+  // the most loaded process's load over the mean, averaged over the splits; how often the bricks
+  // were re-cut (rebalance)
+  double load_imbalance = 1.0;
+  std::int64_t rebalances = 0;
 };
 
 struct Loaded {

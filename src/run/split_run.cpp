@@ -132,6 +132,8 @@ RunResult run_split(const RunOptions& opt, Loaded& l, const comm::Comm& comm) {
   result.loop_seconds = std::chrono::duration<double>(Clock::now() - t_begin).count();
   const domain::Split::Traffic traffic = split.traffic(st);
   result.splits = traffic.splits;
+  result.load_imbalance = traffic.measured > 0 ? traffic.imbalance / static_cast<double>(traffic.measured) : 1.0;
+  result.rebalances = traffic.rebalances;
   result.step_communication_seconds = traffic.step_seconds, result.split_seconds = traffic.split_seconds;
   result.communication_bytes = static_cast<double>(comm.sum(traffic.step_bytes + traffic.split_bytes));
   result.inserted_by = result.status == RunStatus::LeftDomain ? st.time - m.dt : st.time;

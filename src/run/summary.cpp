@@ -66,6 +66,8 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       "  \"communication_seconds\": {:.6f},\n"
       "  \"split_seconds\": {:.6f},\n"
       "  \"communication_bytes\": {:.6g},\n"
+      "  \"load_imbalance\": {:.4f},\n"
+      "  \"rebalances\": {},\n"
       "  \"contacts_begun\": {},\n"
       "  \"contacts_ended\": {},\n"
       "  \"contacts_open\": {},\n"
@@ -75,8 +77,8 @@ void write_summary(const std::string& path, const Scenario& sc, const Model& m, 
       "}}\n",
       json_string(sc.name), kVersion, status, json_string(message), st.particles.size(), inserted, st.particles_removed,
       inserts, m.dim, st.time, st.step, r.steps, r.loop_seconds, psps, r.ranks, r.splits, r.step_communication_seconds,
-      r.split_seconds, r.communication_bytes, st.contacts_begun, st.contacts_ended, st.contacts.size(), kinetic, error,
-      relative);
+      r.split_seconds, r.communication_bytes, r.load_imbalance, r.rebalances, st.contacts_begun, st.contacts_ended,
+      st.contacts.size(), kinetic, error, relative);
   replace_file(path, json);
 }
 

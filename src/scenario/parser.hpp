@@ -21,7 +21,8 @@ using Keys = std::vector<std::string>;
 
 const Keys kTopKeys{"name",         "dimension",       "time",      "integrator",  "gravity",      "domain", "contact",
                     "interactions", "walls",           "materials", "particles",   "generate",     "insert", "remove",
-                    "output",       "event_tolerance", "neighbor",  "body_forces", "decomposition"};
+                    "output",       "event_tolerance", "neighbor",  "body_forces", "decomposition",
+                    "rebalance"};
 const Keys kLawKeys{"law",
                     "alpha",
                     "contact_time",

@@ -137,6 +137,13 @@ void Parser::read_neighbor(const YAML::Node& root) {
     }
     s.decomposition = counts;
   }
+  if (const YAML::Node r = root["rebalance"]) {
+    note("rebalance", r);
+    if (mapping(r, "rebalance", {"imbalance"})) {
+      s.rebalance = number(r, "imbalance", "rebalance.imbalance");
+      if (!s.rebalance && !r["imbalance"]) error(r, "rebalance needs imbalance (e.g. {imbalance: 1.2})", "rebalance");
+    }
+  }
 }
 
 void Parser::read_domain(const YAML::Node& root) {

@@ -21,6 +21,9 @@ Cases:
   old_history  a fractional contact held by body forces for 2 10^5 steps while its pair drifts
                across the cuts: its particles change hands with a history older than 10^5 steps
                (the same bytes on 1 to 4 processes, the contact never ends)
+  rebalance    a moving load: a block of particles drifting through a periodic box, on 2, 3 and 4
+               processes with `rebalance` (the bricks re-cut as it moves): the same bytes as on 1,
+               the load within 25% of even on average where the fixed bricks leave it 50% over
   failures     a contact that becomes unstable in one process's brick, and a particle leaving
                the domain: every process stops, one message, exit 3, the same files as on one
                process; what a split run cannot do yet (Lees-Edwards shear) refused at once, exit 2,
@@ -38,7 +41,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from harness import ARGS, fail, main, run  # noqa: E402
 
 TIMING = ("wall_seconds", "particle_steps_per_second", "ranks", "steps_this_run", "splits", "communication_seconds",
-          "split_seconds", "communication_bytes")
+          "split_seconds", "communication_bytes", "load_imbalance", "rebalances")
 
 
 def mpirun(n, args, cwd):
@@ -255,6 +258,47 @@ def case_old_history():
         fail(f"on 2 processes the split was made {splits} times: no particle changed hands")
     print(f"a contact {min(crossed.values()) / 1e-6:.0f} steps old or more moved between processes ({splits} splits "
           f"on 2): the same bytes on 1 to 4")
+
+
+MOVING = """name: moving-load
+dimension: 2
+time: {end: 0.02, step: 2.0e-6}
+contact: {law: spring-dashpot, contact_time: 1.0e-4, restitution: 0.8}
+domain: {lower: [0.0, 0.0], upper: [0.08, 0.02], periodic: [true, true]}
+generate:
+  - lattice: {kind: hexagonal, spacing: 0.0021, counts: [12, 8], origin: [0.005, 0.001]}
+    particle: {radius: 0.001, mass: 1.0e-5}
+    velocity: {uniform: [3.7, 4.3], seed: 5}
+output: {every: 0.002, formats: [csv]}
+"""
+
+
+def case_rebalance():
+    tmp = tempfile.mkdtemp()
+    fixed, moving = os.path.join(tmp, "fixed.yaml"), os.path.join(tmp, "moving.yaml")
+    open(fixed, "w").write(MOVING)
+    open(moving, "w").write(MOVING + "rebalance: {imbalance: 1.2}\n")
+    one = os.path.join(tmp, "one")
+    r = mpirun(1, ["run", moving, "-o", one, "--quiet"], tmp)
+    if r.returncode != 0:
+        fail(f"on 1: exit {r.returncode}: {r.stderr}")
+    said = []
+    for n in (2, 3, 4):
+        got = {}
+        for name, path in (("fixed", fixed), ("rebalanced", moving)):
+            out = os.path.join(tmp, f"{name}{n}")
+            r = mpirun(n, ["run", path, "-o", out, "--quiet"], tmp)
+            if r.returncode != 0:
+                fail(f"{name} on {n}: exit {r.returncode}: {r.stderr}")
+            same_outputs(one, out, f"{name} on 1 and {n} processes")
+            got[name] = json.load(open(os.path.join(out, "summary.json")))
+        fixed_load, load = got["fixed"]["load_imbalance"], got["rebalanced"]["load_imbalance"]
+        cuts = got["rebalanced"]["rebalances"]
+        if not (load < 1.25 and fixed_load > 1.5 and cuts >= 3 and got["fixed"]["rebalances"] == 0):
+            fail(f"on {n}: the load {load} over the mean rebalanced ({cuts} re-cuts), {fixed_load} fixed: not within "
+                 f"1.25 against above 1.5")
+        said.append(f"{n}: {fixed_load:.2f} fixed, {load:.2f} with {cuts} re-cuts")
+    print("the most loaded process over the mean, on " + "; ".join(said) + "; the same bytes as on 1")
 
 
 CRASH = """name: crash

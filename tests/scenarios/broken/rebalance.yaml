@@ -1,0 +1,6 @@
+dimension: 2
+time: {end: 0.01, step: 1.0e-6}
+contact: {law: spring-dashpot, contact_time: 1.0e-4, restitution: 0.5}
+particles:
+  - {position: [0.0, 0.0], radius: 0.001, mass: 1.0e-5}
+rebalance: {imbalance: 0.9}
