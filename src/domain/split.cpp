@@ -18,8 +18,10 @@
 #include "domain/migrate.hpp"
 #include "fmt/format.h"
 #include "fracdem/simulation.hpp"
+#include "neighbor/box.hpp"
 #include "simulation/cache.hpp"
 #include "simulation/population.hpp"
+#include "simulation/shear.hpp"
 #include "simulation/step.hpp"
 
 namespace fracdem::domain {
@@ -67,20 +69,30 @@ void append(std::string& out, const T* rows, std::size_t n) {
   if (n > 0) out.append(reinterpret_cast<const char*>(rows), n * sizeof(T));
 }
 
-// the squared distance from x to a rank's brick (through the periodic images)
-double distance2(const Bricks& b, int rank, const Vec3& x) {
-  double d2 = 0.0;
-  for (int a = 0; a < 3; ++a) {
-    const double lo = b.from(rank, a), hi = b.to(rank, a);
-    const auto gap = [&](double y) { return std::max({lo - y, y - hi, 0.0}); };
-    double d = gap(x[a]);
-    if (b.periodic[a]) {
-      const double len = b.upper[a] - b.lower[a];
-      d = std::min({d, gap(x[a] + len), gap(x[a] - len)});
+// the squared distance from x to a rank's brick through the periodic images; under Lees-Edwards
+// shear the images through the gradient faces are displaced along flow by the box's offset
+double distance2(const Bricks& b, int rank, const Vec3& x, const neighbor::Box& box) {
+  const auto gap = [&](int a, double y) { return std::max({b.from(rank, a) - y, y - b.to(rank, a), 0.0}); };
+  const auto d2_of = [&](const Vec3& y, int skip) {
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      double d = gap(a, y[a]);
+      if (b.periodic[a] && a != skip) {
+        const double len = b.upper[a] - b.lower[a];
+        d = std::min({d, gap(a, y[a] + len), gap(a, y[a] - len)});
+      }
+      d2 += d * d;
     }
-    d2 += d * d;
+    return d2;
+  };
+  if (!box.sheared()) return d2_of(x, -1);
+  double best = std::numeric_limits<double>::infinity();
+  for (const int n : {-1, 0, 1}) {
+    Vec3 y = x;
+    y[box.gradient] += n * box.len[box.gradient], y[box.flow] += n * box.offset;
+    best = std::min(best, d2_of(y, box.gradient));
   }
-  return d2;
+  return best;
 }
 
 // every process's outcome of its step: if one failed, the failure each throws (the lowest rank's;
@@ -119,7 +131,6 @@ std::optional<Problem> split_refusal(const Model& m) {
   };
   if (m.integrator == IntegratorKind::EventDriven)
     return no("integrator", "the event-driven integrator runs on one process (a run on several takes verlet or rk4)");
-  if (m.domain.shear.on()) return no("domain.shear", "Lees-Edwards shear runs on one process");
   return std::nullopt;
 }
 
@@ -201,10 +212,15 @@ void Split::ghosts(const Model& m, State& st) {
   // is judged by its ends, as the neighbour list judges it; 1% of the skin spare for the events'
   // corrections)
   reach_ = 2.0 * rmax + 1.01 * m.skin;
+  // (Lees-Edwards: the images through the gradient faces where they are now; their slide until
+  // the next split is counted against the skin with the particles' own motion)
+  const neighbor::Box box = neighbor::Box::of(m).at(st.time);
+  split_time_ = st.time;
   send_.assign(static_cast<std::size_t>(n_ranks), {});
   for (std::size_t i = 0; i < P.size(); ++i)
     for (int r = 0; r < n_ranks; ++r)
-      if (r != me && distance2(bricks_, r, P.x[i]) <= reach_ * reach_) send_[r].push_back(static_cast<std::int32_t>(i));
+      if (r != me && distance2(bricks_, r, P.x[i], box) <= reach_ * reach_)
+        send_[r].push_back(static_cast<std::int32_t>(i));
   std::vector<std::string> out(static_cast<std::size_t>(n_ranks));
   for (int r = 0; r < n_ranks; ++r)
     if (r != me) out[r] = pack_particles(m, st, send_[r], false);
@@ -318,7 +334,12 @@ void Split::step(const Model& m, State& st) {
     else
       send_ghosts({&a});
   };
-  c.split.from = &at_split_, c.split.reach = 0.5 * m.skin;
+  // (Lees-Edwards: the images' slide since the split, to the next step's end, spends the skin too)
+  const double slide = std::abs(neighbor::Box::of(m).speed) * (st.time + 2.0 * m.dt - split_time_);
+  c.split.from = &at_split_, c.split.reach = std::max(0.0, 0.5 * m.skin - slide);
+  const bool slid_out = !(slide < 0.5 * m.skin);
+  const bool sheared = m.domain.shear.on();
+  if (sheared && !shear_power_) shear_power_ = shear_power(m, st);
   c.split.reduce_walls = [&](std::vector<core::ExactSum>& sums) {
     const Clocked clock{traffic_.step_seconds};
     comm_.sum(sums);
@@ -346,13 +367,13 @@ void Split::step(const Model& m, State& st) {
   } catch (const std::exception& e) {
     o = {Failure::Other, -1, e.what()};
   }
-  const bool moved = c.split.moved;
+  const bool moved = c.split.moved || slid_out;
   c.split = {};
   const bool reshapes = !m.inserters.empty() || !m.removers.empty() || m.domain.outside == Outside::Remove;
   if (reshapes) settle(st);
   agree(comm_, o, passed, traffic_.step_seconds);
   keep_events(st);
-  if (!reshapes) return halo(st, moved);
+  if (!reshapes) return end_step(m, st, moved);
   population::SplitHooks& hooks = st.cache->population.split;
   hooks.any = [&](std::vector<std::uint8_t>& hit) {
     const Clocked clock{traffic_.step_seconds};
@@ -364,10 +385,26 @@ void Split::step(const Model& m, State& st) {
   hooks = {};
   settle(st);
   // a particle came or went: its ghosts, and the rows the ghosts are sent from, are chosen anew
-  if (st.next_id != next_id || comm_.any(st.particles.size() != held))
+  end_step(m, st, moved, st.next_id != next_id || comm_.any(st.particles.size() != held));
+}
+
+void Split::end_step(const Model& m, State& st, bool moved, bool changed) {
+  if (m.domain.shear.on()) {
+    // the shear's work over the step, the trapezoid of the power through the gradient faces (the
+    // run's integrals are the root's)
+    const double p0 = *shear_power_, p1 = shear_power(m, st);
+    if (comm_.root()) st.external_work += 0.5 * m.dt * (p0 + p1);
+    shear_power_ = p1;
+  }
+  if (changed)
     resplit(m, st, false);
   else
     halo(st, moved);
+}
+
+double Split::shear_power(const Model& m, const State& st) const {
+  const Clocked clock{traffic_.step_seconds};
+  return comm_.sum(shear::power_terms(m, st)).value();
 }
 
 void Split::settle(State& st) const {

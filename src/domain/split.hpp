@@ -80,6 +80,10 @@ class Split {
   void halo(State& st, bool moved);
   // what the step's changes to the particle set carried in and out, into the run's integrals
   void settle(State& st) const;
+  // after the step's changes: the shear's work, then the halo (or, where the set `changed`, the split)
+  void end_step(const Model& m, State& st, bool moved, bool changed = false);
+  // the power through Lees-Edwards' gradient faces, over every process's contacts
+  double shear_power(const Model& m, const State& st) const;
   // inside the step: the ghosts' positions at its end as their owners' events corrected them
   void corrected(const State& st, const contact::Workspace& c, std::vector<Vec3>& x1) const;
 
@@ -98,6 +102,8 @@ class Split {
   bool due_ = false;                             // make the split again before the next step
   bool rebalancing_ = false;                     // in the split that follows a re-cut
   double balanced_ = 1.0;                        // the imbalance after the last re-cut
+  double split_time_ = 0.0;                      // s: when the split was made
+  std::optional<double> shear_power_;            // W: Lees-Edwards' at the State's time
   mutable Traffic traffic_;
   mutable std::vector<std::string> out_, in_;  // the step's messages (their storage kept)
   mutable std::vector<std::size_t> sizes_;

@@ -10,7 +10,8 @@ Cases:
                the closed box with a servo lid (the walls' loads summed over the processes),
                a frictional pour (insertion, removal behind a plane), the hopper (a mesh wall,
                insertion and removal, an unbounded domain), particles leaving a box and removed
-               (domain.outside: remove), the cohesive and the frictional box with RK4,
+               (domain.outside: remove), the cohesive and the frictional box with RK4, the
+               Lees-Edwards shear cell,
                the peers' gas (frictionless and fractional) and a frictional bed, each on 1, 2, 3
                and 4 processes: every file the same bytes (summary.json: its timings and what the
                processes did aside); in the last three particles travel farther than the skin, so
@@ -26,8 +27,8 @@ Cases:
                the load within 25% of even on average where the fixed bricks leave it 50% over
   failures     a contact that becomes unstable in one process's brick, and a particle leaving
                the domain: every process stops, one message, exit 3, the same files as on one
-               process; what a split run cannot do yet (Lees-Edwards shear) refused at once, exit 2,
-               one message, nothing written
+               process; what a split run does not do (the event-driven integrator) refused at once,
+               exit 2, one message, nothing written
 """
 import csv
 import filecmp
@@ -141,6 +142,16 @@ def with_rk4(folder, name):
     return path
 
 
+def shear_cell(folder):
+    """examples/shear/cell.yaml to a strain of 1: Lees-Edwards shear with friction, contacts through
+    the sliding gradient faces (the shear's power summed over the processes)."""
+    text = open(os.path.join(ARGS.root, "examples", "shear", "cell.yaml")).read()
+    assert "end: 0.5," in text and "every: 0.005" in text
+    path = os.path.join(folder, "shear_cell.yaml")
+    open(path, "w").write(text.replace("end: 0.5,", "end: 0.05,").replace("every: 0.005", "every: 0.01"))
+    return path
+
+
 def case_same_bytes():
     tmp = tempfile.mkdtemp()
     scen = os.path.join(ARGS.root, "tests", "scenarios")
@@ -150,7 +161,7 @@ def case_same_bytes():
     cases = [(os.path.join(scen, "cohesive2d.yaml"), 0.0), (os.path.join(scen, "friction2d.yaml"), 0.0), (drum, 0.0),
              (os.path.join(scen, "walls3d.yaml"), 0.0),  # discs, a plate, a cone, a servo lid
              (frictional_pour(tmp), 0.0), (hopper(tmp), 0.0), (leaving(tmp), 0.0),
-             (with_rk4(tmp, "cohesive2d.yaml"), 0.0), (with_rk4(tmp, "friction2d.yaml"), 0.0),
+             (with_rk4(tmp, "cohesive2d.yaml"), 0.0), (with_rk4(tmp, "friction2d.yaml"), 0.0), (shear_cell(tmp), 0.0),
              (peers(tmp, "gas.yaml", ["gas", "8", "8000"]), 0.00028),
              (peers(tmp, "fractional.yaml", ["gas", "7", "8000", "--alpha", "0.6"]), 0.00028),
              (peers(tmp, "bed.yaml", ["bed", "6", "8000", "--friction", "0.5"]), 0.00028)]
@@ -349,15 +360,15 @@ def case_failures():
         if outs[0][1] != outs[1][1]:
             fail(f"{name}: the message on 3 processes differs: {outs[1][1]!r} against {outs[0][1]!r}")
         same_outputs(outs[0][0], outs[1][0], f"{name} on 1 and 3 processes")
-    shear = os.path.join(ARGS.root, "examples", "shear", "cell.yaml")
-    out = os.path.join(tmp, "shear")
-    r = mpirun(2, ["run", shear, "-o", out], tmp)
+    hard = os.path.join(ARGS.root, "examples", "paper", "fig4-event-driven.yaml")
+    out = os.path.join(tmp, "hard")
+    r = mpirun(2, ["run", hard, "-o", out], tmp)
     said = ours(r.stderr)
-    if r.returncode != 2 or len(said) != 1 or "Lees-Edwards shear runs on one process" not in said[0] or \
+    if r.returncode != 2 or len(said) != 1 or "the event-driven integrator runs on one process" not in said[0] or \
             os.path.exists(out):
-        fail(f"Lees-Edwards shear on 2 processes: exit {r.returncode}: {r.stderr!r}")
+        fail(f"the event-driven integrator on 2 processes: exit {r.returncode}: {r.stderr!r}")
     print("an unstable contact in one brick and a particle leaving: stopped everywhere, one message, the same files; "
-          "Lees-Edwards shear refused")
+          "the event-driven integrator refused")
 
 
 if __name__ == "__main__":
