@@ -95,6 +95,33 @@ double distance2(const Bricks& b, int rank, const Vec3& x, const neighbor::Box& 
   return best;
 }
 
+// whether rank r's brick comes within `reach` of rank q's, through the periodic images (and the
+// sliding ones of Lees-Edwards shear): the ranks q's particles can be ghosts of
+bool near(const Bricks& b, int q, int r, double reach, const neighbor::Box& box) {
+  const auto gap = [&](int a, double shift) {
+    return std::max({b.from(r, a) - (b.to(q, a) + shift), (b.from(q, a) + shift) - b.to(r, a), 0.0});
+  };
+  const auto d2_of = [&](const Vec3& shift, int skip) {
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      double d = gap(a, shift[a]);
+      if (b.periodic[a] && a != skip) {
+        const double len = b.upper[a] - b.lower[a];
+        d = std::min({d, gap(a, shift[a] + len), gap(a, shift[a] - len)});
+      }
+      d2 += d * d;
+    }
+    return d2;
+  };
+  if (!box.sheared()) return d2_of(Vec3{}, -1) <= reach * reach;
+  for (const int n : {-1, 0, 1}) {
+    Vec3 shift;
+    shift[box.gradient] = n * box.len[box.gradient], shift[box.flow] = n * box.offset;
+    if (d2_of(shift, box.gradient) <= reach * reach) return true;
+  }
+  return false;
+}
+
 // every process's outcome of its step: if one failed, the failure each throws (the lowest rank's;
 // a particle that left: the smallest id). `passed`: the meeting points inside the step it reached.
 void agree(const comm::Comm& comm, const Outcome& o, int passed, double& seconds) {
@@ -217,10 +244,13 @@ void Split::ghosts(const Model& m, State& st) {
   const neighbor::Box box = neighbor::Box::of(m).at(st.time);
   split_time_ = st.time;
   send_.assign(static_cast<std::size_t>(n_ranks), {});
+  // (only the bricks within reach of this one's can take its particles: every one is in it now)
+  std::vector<int> neighbours;
+  for (int r = 0; r < n_ranks; ++r)
+    if (r != me && near(bricks_, me, r, reach_, box)) neighbours.push_back(r);
   for (std::size_t i = 0; i < P.size(); ++i)
-    for (int r = 0; r < n_ranks; ++r)
-      if (r != me && distance2(bricks_, r, P.x[i], box) <= reach_ * reach_)
-        send_[r].push_back(static_cast<std::int32_t>(i));
+    for (const int r : neighbours)
+      if (distance2(bricks_, r, P.x[i], box) <= reach_ * reach_) send_[r].push_back(static_cast<std::int32_t>(i));
   std::vector<std::string> out(static_cast<std::size_t>(n_ranks));
   for (int r = 0; r < n_ranks; ++r)
     if (r != me) out[r] = pack_particles(m, st, send_[r], false);
