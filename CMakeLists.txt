@@ -41,12 +41,14 @@ if(FRACDEM_SANITIZE)
 endif()
 
 find_package(fmt REQUIRED)
+include(GNUInstallDirs)
 
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/fracdem/version.hpp @ONLY)
 
 add_subdirectory(src)
 add_subdirectory(apps/fracdem)
 add_subdirectory(examples)
+include(cmake/install.cmake)
 
 if(FRACDEM_BUILD_TESTS)
   enable_testing()

@@ -70,12 +70,17 @@ add_library(fracdem STATIC
   run/split_run.cpp
   run/run.cpp
 )
-# the public API is include/fracdem/ alone
-target_include_directories(fracdem PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated
+add_library(fracdem::fracdem ALIAS fracdem)
+# the public API is include/fracdem/ alone; its users need C++20 (vec.hpp's defaulted comparisons)
+target_include_directories(fracdem PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                          $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_features(fracdem PUBLIC cxx_std_20)
+set_target_properties(fracdem PROPERTIES POSITION_INDEPENDENT_CODE ON)  # (a Python module links it)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
-target_link_libraries(fracdem PUBLIC fmt::fmt OpenMP::OpenMP_CXX PRIVATE yaml-cpp fracdem_warnings)
+target_link_libraries(fracdem PUBLIC fmt::fmt OpenMP::OpenMP_CXX PRIVATE yaml-cpp $<BUILD_INTERFACE:fracdem_warnings>)
 # MPI where it is found (FRACDEM_MPI=OFF leaves it out): runs on several processes under mpirun
 if(FRACDEM_MPI)
   find_package(MPI COMPONENTS CXX)

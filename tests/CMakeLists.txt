@@ -211,3 +211,9 @@ add_test(NAME architecture.shape COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
                                          ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture.references COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/test_references.py
                                               ${PROJECT_SOURCE_DIR})
+# fracdem installed into a fresh prefix and used from outside the tree (CMake package, pkg-config)
+if(NOT FRACDEM_SANITIZE AND NOT FRACDEM_FUZZ)
+  add_test(NAME install.package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR}
+                                        ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install.package PROPERTIES TIMEOUT 600)
+endif()

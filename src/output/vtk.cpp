@@ -106,9 +106,8 @@ std::string pvd_collection(const std::vector<std::vector<std::pair<double, std::
 
 std::string pvd_collection(const std::vector<std::pair<double, std::string>>& frames,
                            const std::vector<std::pair<double, std::string>>& second) {
-  std::vector<std::vector<std::pair<double, std::string>>> parts(1, frames);
-  if (!second.empty()) parts.push_back(second);
-  return pvd_collection(parts);
+  using Parts = std::vector<std::vector<std::pair<double, std::string>>>;
+  return second.empty() ? pvd_collection(Parts{frames}) : pvd_collection(Parts{frames, second});
 }
 
 }  // namespace fracdem::io
