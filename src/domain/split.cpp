@@ -124,15 +124,16 @@ bool near(const Bricks& b, int q, int r, double reach, const neighbor::Box& box)
 
 // every process's outcome of its step: if one failed, the failure each throws (the lowest rank's;
 // a particle that left: the smallest id). `passed`: the meeting points inside the step it reached.
-void agree(const comm::Comm& comm, const Outcome& o, int passed, double& seconds) {
+// `flags`: what else the processes say after a step, or-ed over them in the same round; returned
+std::uint8_t agree(const comm::Comm& comm, const Outcome& o, int passed, double& seconds, std::uint8_t flags) {
   const bool failed = o.kind != Failure::None;
   if (failed && o.kind != Failure::Elsewhere && o.kind != Failure::LeftDomain && passed < 2) comm.any(true);
-  bool any_failed = false;
+  std::vector<std::uint8_t> said{static_cast<std::uint8_t>(failed ? 1 : 0), flags};
   {
     const Clocked clock{seconds};
-    any_failed = comm.any(failed);
+    comm.any(said);
   }
-  if (!any_failed) return;
+  if (!said[0]) return said[1];
   // the lowest rank's failure (a particle that left: the smallest id; the step is whole everywhere)
   const std::vector<std::string> all = comm.gather(bytes_of(o));
   Outcome pick;
@@ -331,7 +332,7 @@ void Split::corrected(const State& st, const contact::Workspace& c, std::vector<
   }
 }
 
-void Split::halo(State& st, bool moved) {
+void Split::halo(State& st, bool moved_any) {
   const Clocked clock{traffic_.step_seconds};
   Particles& P = st.particles;
   if (P.rotating)
@@ -339,11 +340,11 @@ void Split::halo(State& st, bool moved) {
   else
     send_ghosts({&P.x, &P.v, &P.f});
   // the split is made again before the next step if some particle would end it more than half the
-  // skin from where it was at the split (`moved`: the closing kick judged it)
-  due_ = comm_.any(moved);
+  // skin from where it was at the split (the closing kick judged it; the processes agreed)
+  due_ = moved_any;
 }
 
-void Split::step(const Model& m, State& st) {
+void Split::step(const Model& m, State& st, const std::function<std::uint8_t()>& word) {
   if (due_) resplit(m, st, false);
   if (!st.cache) st.cache.renew();
   contact::Workspace& c = st.cache->contact;
@@ -397,11 +398,14 @@ void Split::step(const Model& m, State& st) {
   } catch (const std::exception& e) {
     o = {Failure::Other, -1, e.what()};
   }
-  const bool moved = c.split.moved || slid_out;
+  std::uint8_t flags = c.split.moved || slid_out ? 1 : 0;
   c.split = {};
+  if (comm_.root() && word) flags |= static_cast<std::uint8_t>(word() << 1);
   const bool reshapes = !m.inserters.empty() || !m.removers.empty() || m.domain.outside == Outside::Remove;
   if (reshapes) settle(st);
-  agree(comm_, o, passed, traffic_.step_seconds);
+  flags = agree(comm_, o, passed, traffic_.step_seconds, flags);
+  word_ = static_cast<std::uint8_t>(flags >> 1);
+  const bool moved = flags & 1;
   keep_events(st);
   if (!reshapes) return end_step(m, st, moved);
   population::SplitHooks& hooks = st.cache->population.split;
@@ -452,7 +456,9 @@ void Split::settle(State& st) const {
 }
 
 void Split::keep_events(State& st) {
-  for (std::size_t q = 0; q < st.events.size(); ++q) log_.push_back({st.step, q < own_events_ ? 0 : 1, st.events[q]});
+  // (the ends only: contacts.csv is written from them, and a begin is in its end's record)
+  for (std::size_t q = 0; q < st.events.size(); ++q)
+    if (st.events[q].type == ContactEvent::Type::End) log_.push_back({st.step, q < own_events_ ? 0 : 1, st.events[q]});
   st.events.clear();
   own_events_ = std::numeric_limits<std::size_t>::max();
 }
@@ -500,11 +506,13 @@ State Split::gather(const Model& m, State& st) {
 }
 
 std::vector<ContactEvent> Split::gather_events() {
-  std::string mine;
+  std::string& mine = events_out_;  // (storage kept: a log can be megabytes)
+  mine.clear();
   append(mine, log_.data(), log_.size());
   log_.clear();
   const std::vector<std::string> all = comm_.gather(mine);
-  std::vector<Logged> events;
+  std::vector<Logged>& events = events_in_;
+  events.clear();
   for (const std::string& b : all) {
     const std::size_t at = events.size(), k = b.size() / sizeof(Logged);
     events.resize(at + k);

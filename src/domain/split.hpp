@@ -11,6 +11,7 @@
 //
 // Every call is collective: each process of the group calls it, in the same order.
 #include <cstdint>
+#include <functional>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -37,13 +38,17 @@ class Split {
   /// One step of the whole run. A failure on any process (UnstableError, LeftDomainError, or any
   /// other) is thrown on every one, with the message of the lowest rank that failed (a particle
   /// that left the domain: the smallest id), and leaves the States as a failed step leaves one.
-  void step(const Model& m, State& st);
-  /// The whole State, at the root (elsewhere an empty one), with the events since the last call
+  /// `word`, asked at the root once the step is taken, is said to every process in the step's own
+  /// last round (word(): the root's 7 bits).
+  void step(const Model& m, State& st, const std::function<std::uint8_t()>& word = {});
+  std::uint8_t word() const { return word_; }
+  /// The whole State, at the root (elsewhere an empty one), with the contacts' ends since the last call
   /// in the order one process logs them. Counters and work integrals are the run's.
   State gather(const Model& m, State& st);
 
-  /// The events since the last gather, at the root (elsewhere none), in the order one process
-  /// logs them (what gather gives in the State's events).
+  /// The contacts' ends since the last gather (what the outputs write: a begin is in its end's
+  /// record), at the root (elsewhere none), in the order one process logs them (what gather gives
+  /// in the State's events).
   std::vector<ContactEvent> gather_events();
   /// The events st logged (a step that stopped the run keeps them there) into those the next
   /// gather gives.
@@ -77,7 +82,7 @@ class Split {
   void ghosts(const Model& m, State& st);
   // the owners' values of per-particle arrays into the ghosts' copies
   void send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const;
-  void halo(State& st, bool moved);
+  void halo(State& st, bool moved_any);
   // what the step's changes to the particle set carried in and out, into the run's integrals
   void settle(State& st) const;
   // after the step's changes: the shear's work, then the halo (or, where the set `changed`, the split)
@@ -108,7 +113,10 @@ class Split {
   mutable std::vector<std::string> out_, in_;  // the step's messages (their storage kept)
   mutable std::vector<std::size_t> sizes_;
   mutable std::vector<std::uint8_t> pushed_;
-  std::vector<Logged> log_;  // the events since the last gather
+  std::vector<Logged> log_;  // the contacts' ends since the last gather
+  std::uint8_t word_ = 0;    // the root's word of the last step
+  std::string events_out_;   // gather_events' storage
+  std::vector<Logged> events_in_;
   // how many of the events st holds the step logged (those after them: removals'); all if none
   std::size_t own_events_ = static_cast<std::size_t>(-1);
 };

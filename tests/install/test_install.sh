@@ -3,22 +3,23 @@
 # against it twice, with CMake's find_package(fracdem) and with pkg-config, and run; the installed
 # CLI runs a scenario. Run by ctest: test_install.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
-build=$1 src=$2
+build=$1 root=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
 cmake --install "$build" --prefix "$prefix" > "$tmp/install.log" || { cat "$tmp/install.log"; exit 1; }
-for f in bin/fracdem include/fracdem/simulation.hpp include/fracdem/version.hpp; do
+inc=include/fracdem
+for f in bin/fracdem $inc/simulation.hpp $inc/version.hpp; do
   [ -e "$prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
 done
 lib=$(find "$prefix" -name libfracdem.a | head -1)
 [ -n "$lib" ] || { echo "FAIL: libfracdem.a not installed"; exit 1; }
-example=$src/examples/api_example.cpp
+example=$root/examples/api_example.cpp
 expect() {  # what the example prints when it ran
   grep -q "contacts begun" "$1" || { echo "FAIL: $2 printed:"; cat "$1"; exit 1; }
 }
 # CMake
-cmake -S "$src/tests/install" -B "$tmp/cmake" -DCMAKE_PREFIX_PATH="$prefix" -DFRACDEM_EXAMPLE="$example" \
+cmake -S "$root/tests/install" -B "$tmp/cmake" -DCMAKE_PREFIX_PATH="$prefix" -DFRACDEM_EXAMPLE="$example" \
   > "$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log"; exit 1; }
 cmake --build "$tmp/cmake" > "$tmp/build.log" 2>&1 || { cat "$tmp/build.log"; exit 1; }
 "$tmp/cmake/user" > "$tmp/cmake.out"
@@ -31,7 +32,7 @@ g++ "$example" -o "$tmp/pc_user" $flags
 "$tmp/pc_user" > "$tmp/pc.out"
 expect "$tmp/pc.out" "the pkg-config-built program"
 # the installed CLI
-"$prefix/bin/fracdem" run "$src/tests/scenarios/cohesive2d.yaml" -o "$tmp/out" --quiet
+"$prefix/bin/fracdem" run "$root/tests/scenarios/cohesive2d.yaml" -o "$tmp/out" --quiet
 [ -s "$tmp/out/summary.json" ] || { echo "FAIL: the installed fracdem wrote no summary.json"; exit 1; }
 echo "installed into a fresh prefix: a program outside the tree built with find_package(fracdem) and with" \
   "pkg-config ($(PKG_CONFIG_PATH=$pc pkg-config --modversion fracdem)) ran; the installed CLI ran a scenario"
