@@ -124,16 +124,15 @@ bool near(const Bricks& b, int q, int r, double reach, const neighbor::Box& box)
 
 // every process's outcome of its step: if one failed, the failure each throws (the lowest rank's;
 // a particle that left: the smallest id). `passed`: the meeting points inside the step it reached.
-// `flags`: what else the processes say after a step, or-ed over them in the same round; returned
-std::uint8_t agree(const comm::Comm& comm, const Outcome& o, int passed, double& seconds, std::uint8_t flags) {
+void agree(const comm::Comm& comm, const Outcome& o, int passed, double& seconds) {
   const bool failed = o.kind != Failure::None;
   if (failed && o.kind != Failure::Elsewhere && o.kind != Failure::LeftDomain && passed < 2) comm.any(true);
-  std::vector<std::uint8_t> said{static_cast<std::uint8_t>(failed ? 1 : 0), flags};
+  bool any_failed = false;
   {
     const Clocked clock{seconds};
-    comm.any(said);
+    any_failed = comm.any(failed);
   }
-  if (!said[0]) return said[1];
+  if (!any_failed) return;
   // the lowest rank's failure (a particle that left: the smallest id; the step is whole everywhere)
   const std::vector<std::string> all = comm.gather(bytes_of(o));
   Outcome pick;
@@ -332,7 +331,7 @@ void Split::corrected(const State& st, const contact::Workspace& c, std::vector<
   }
 }
 
-void Split::halo(State& st, bool moved_any) {
+void Split::halo(State& st, bool moved) {
   const Clocked clock{traffic_.step_seconds};
   Particles& P = st.particles;
   if (P.rotating)
@@ -340,11 +339,11 @@ void Split::halo(State& st, bool moved_any) {
   else
     send_ghosts({&P.x, &P.v, &P.f});
   // the split is made again before the next step if some particle would end it more than half the
-  // skin from where it was at the split (the closing kick judged it; the processes agreed)
-  due_ = moved_any;
+  // skin from where it was at the split (`moved`: the closing kick judged it)
+  due_ = comm_.any(moved);
 }
 
-void Split::step(const Model& m, State& st, const std::function<std::uint8_t()>& word) {
+void Split::step(const Model& m, State& st) {
   if (due_) resplit(m, st, false);
   if (!st.cache) st.cache.renew();
   contact::Workspace& c = st.cache->contact;
@@ -398,14 +397,11 @@ void Split::step(const Model& m, State& st, const std::function<std::uint8_t()>&
   } catch (const std::exception& e) {
     o = {Failure::Other, -1, e.what()};
   }
-  std::uint8_t flags = c.split.moved || slid_out ? 1 : 0;
+  const bool moved = c.split.moved || slid_out;
   c.split = {};
-  if (comm_.root() && word) flags |= static_cast<std::uint8_t>(word() << 1);
   const bool reshapes = !m.inserters.empty() || !m.removers.empty() || m.domain.outside == Outside::Remove;
   if (reshapes) settle(st);
-  flags = agree(comm_, o, passed, traffic_.step_seconds, flags);
-  word_ = static_cast<std::uint8_t>(flags >> 1);
-  const bool moved = flags & 1;
+  agree(comm_, o, passed, traffic_.step_seconds);
   keep_events(st);
   if (!reshapes) return end_step(m, st, moved);
   population::SplitHooks& hooks = st.cache->population.split;

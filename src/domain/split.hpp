@@ -11,7 +11,6 @@
 //
 // Every call is collective: each process of the group calls it, in the same order.
 #include <cstdint>
-#include <functional>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -38,10 +37,7 @@ class Split {
   /// One step of the whole run. A failure on any process (UnstableError, LeftDomainError, or any
   /// other) is thrown on every one, with the message of the lowest rank that failed (a particle
   /// that left the domain: the smallest id), and leaves the States as a failed step leaves one.
-  /// `word`, asked at the root once the step is taken, is said to every process in the step's own
-  /// last round (word(): the root's 7 bits).
-  void step(const Model& m, State& st, const std::function<std::uint8_t()>& word = {});
-  std::uint8_t word() const { return word_; }
+  void step(const Model& m, State& st);
   /// The whole State, at the root (elsewhere an empty one), with the contacts' ends since the last call
   /// in the order one process logs them. Counters and work integrals are the run's.
   State gather(const Model& m, State& st);
@@ -82,7 +78,7 @@ class Split {
   void ghosts(const Model& m, State& st);
   // the owners' values of per-particle arrays into the ghosts' copies
   void send_ghosts(std::initializer_list<std::vector<Vec3>*> arrays) const;
-  void halo(State& st, bool moved_any);
+  void halo(State& st, bool moved);
   // what the step's changes to the particle set carried in and out, into the run's integrals
   void settle(State& st) const;
   // after the step's changes: the shear's work, then the halo (or, where the set `changed`, the split)

@@ -86,14 +86,14 @@ RunResult run_split(const RunOptions& opt, Loaded& l, const comm::Comm& comm) {
   };
   try {
     while (st.time < sc.end_time - 0.5 * m.dt) {
-      // the root's word, said in the step's last round: a frame or checkpoint is due (1), an
-      // interrupt came (2)
-      split.step(m, st, [&] {
-        return static_cast<std::uint8_t>((rec->due(st) ? 1 : 0) | (opt.interrupt && opt.interrupt->load() ? 2 : 0));
-      });
+      split.step(m, st);
       ++result.steps;
       result.particle_steps += particles;
-      const std::uint8_t word = split.word();
+      // the root's word: a frame or checkpoint is due (1), an interrupt came (2)
+      char word = 0;
+      if (comm.root())
+        word = static_cast<char>((rec->due(st) ? 1 : 0) | (opt.interrupt && opt.interrupt->load() ? 2 : 0));
+      word = comm.broadcast(std::string(1, word))[0];
       if (word & 1) {
         State whole = split.gather(m, st);
         try {
