@@ -69,37 +69,12 @@ void append(std::string& out, const T* rows, std::size_t n) {
   if (n > 0) out.append(reinterpret_cast<const char*>(rows), n * sizeof(T));
 }
 
-// the squared distance from x to a rank's brick through the periodic images; under Lees-Edwards
-// shear the images through the gradient faces are displaced along flow by the box's offset
-double distance2(const Bricks& b, int rank, const Vec3& x, const neighbor::Box& box) {
-  const auto gap = [&](int a, double y) { return std::max({b.from(rank, a) - y, y - b.to(rank, a), 0.0}); };
-  const auto d2_of = [&](const Vec3& y, int skip) {
-    double d2 = 0.0;
-    for (int a = 0; a < 3; ++a) {
-      double d = gap(a, y[a]);
-      if (b.periodic[a] && a != skip) {
-        const double len = b.upper[a] - b.lower[a];
-        d = std::min({d, gap(a, y[a] + len), gap(a, y[a] - len)});
-      }
-      d2 += d * d;
-    }
-    return d2;
-  };
-  if (!box.sheared()) return d2_of(x, -1);
-  double best = std::numeric_limits<double>::infinity();
-  for (const int n : {-1, 0, 1}) {
-    Vec3 y = x;
-    y[box.gradient] += n * box.len[box.gradient], y[box.flow] += n * box.offset;
-    best = std::min(best, d2_of(y, box.gradient));
-  }
-  return best;
-}
-
-// whether rank r's brick comes within `reach` of rank q's, through the periodic images (and the
-// sliding ones of Lees-Edwards shear): the ranks q's particles can be ghosts of
-bool near(const Bricks& b, int q, int r, double reach, const neighbor::Box& box) {
+// the squared distance from the box [lo, hi] (a point: lo = hi) to a rank's brick through the
+// periodic images; under Lees-Edwards shear the images through the gradient faces are displaced
+// along flow by the box's offset
+double distance2(const Bricks& b, int rank, const Vec3& lo, const Vec3& hi, const neighbor::Box& box) {
   const auto gap = [&](int a, double shift) {
-    return std::max({b.from(r, a) - (b.to(q, a) + shift), (b.from(q, a) + shift) - b.to(r, a), 0.0});
+    return std::max({b.from(rank, a) - (hi[a] + shift), (lo[a] + shift) - b.to(rank, a), 0.0});
   };
   const auto d2_of = [&](const Vec3& shift, int skip) {
     double d2 = 0.0;
@@ -113,13 +88,21 @@ bool near(const Bricks& b, int q, int r, double reach, const neighbor::Box& box)
     }
     return d2;
   };
-  if (!box.sheared()) return d2_of(Vec3{}, -1) <= reach * reach;
+  if (!box.sheared()) return d2_of(Vec3{}, -1);
+  double best = std::numeric_limits<double>::infinity();
   for (const int n : {-1, 0, 1}) {
     Vec3 shift;
     shift[box.gradient] = n * box.len[box.gradient], shift[box.flow] = n * box.offset;
-    if (d2_of(shift, box.gradient) <= reach * reach) return true;
+    best = std::min(best, d2_of(shift, box.gradient));
   }
-  return false;
+  return best;
+}
+
+// whether rank r's brick comes within `reach` of rank q's: the ranks q's particles can be ghosts of
+bool near(const Bricks& b, int q, int r, double reach, const neighbor::Box& box) {
+  Vec3 lo, hi;
+  for (int a = 0; a < 3; ++a) lo[a] = b.from(q, a), hi[a] = b.to(q, a);
+  return distance2(b, r, lo, hi, box) <= reach * reach;
 }
 
 // every process's outcome of its step: if one failed, the failure each throws (the lowest rank's;
@@ -250,7 +233,8 @@ void Split::ghosts(const Model& m, State& st) {
     if (r != me && near(bricks_, me, r, reach_, box)) neighbours.push_back(r);
   for (std::size_t i = 0; i < P.size(); ++i)
     for (const int r : neighbours)
-      if (distance2(bricks_, r, P.x[i], box) <= reach_ * reach_) send_[r].push_back(static_cast<std::int32_t>(i));
+      if (distance2(bricks_, r, P.x[i], P.x[i], box) <= reach_ * reach_)
+        send_[r].push_back(static_cast<std::int32_t>(i));
   std::vector<std::string> out(static_cast<std::size_t>(n_ranks));
   for (int r = 0; r < n_ranks; ++r)
     if (r != me) out[r] = pack_particles(m, st, send_[r], false);
