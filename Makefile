@@ -61,7 +61,7 @@ bench: build
 	@bench/peers/ranks.sh
 
 format:
-	@find include src apps tests bench examples -name '*.[ch]pp' | xargs clang-format -i
+	@find include src apps tests bench examples python -name '*.[ch]pp' | xargs clang-format -i
 
 clean:
 	@rm -rf $(BUILD_DIR) build-debug build-asan build-fuzz

@@ -41,6 +41,7 @@ add_library(fracdem STATIC
   simulation/state.cpp
   simulation/step.cpp
   simulation/population.cpp
+  simulation/edit.cpp
   simulation/diagnostics.cpp
   simulation/walls.cpp
   simulation/shear.cpp
@@ -67,6 +68,7 @@ add_library(fracdem STATIC
   domain/split.cpp
   run/summary.cpp
   run/recorder.cpp
+  run/driver.cpp
   run/split_run.cpp
   run/run.cpp
 )

@@ -211,6 +211,15 @@ add_test(NAME architecture.shape COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
                                          ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture.references COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/test_references.py
                                               ${PROJECT_SOURCE_DIR})
+# the Python module's suite (pytest), against the CLI of this build
+if(FRACDEM_HAVE_PYTHON)
+  foreach(suite api views run)
+    add_test(NAME python.${suite}
+             COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FRACDEM_BIN=$<TARGET_FILE:fracdem_cli>;FRACDEM_ROOT=${PROJECT_SOURCE_DIR};FRACDEM_PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  endforeach()
+endif()
 # fracdem installed into a fresh prefix and used from outside the tree (CMake package, pkg-config)
 if(NOT FRACDEM_SANITIZE AND NOT FRACDEM_FUZZ)
   add_test(NAME install.package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR}

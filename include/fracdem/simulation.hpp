@@ -67,6 +67,14 @@ bool insertion_room(const Model& model, const State& state, std::size_t k, int t
 /// Remove particle `id` from the run (its contacts end now). Returns false if it is not in the run.
 bool remove_particle(const Model& model, State& state, std::int64_t id);
 
+/// Give particles ids[q] the position (*positions)[q] and/or the velocity (*velocities)[q] (either
+/// may be null) at the State's time. Only particles in no contact (touching, or released with
+/// their memory held), and only positions where they overlap no particle and no wall, inside a
+/// bounded domain: otherwise std::invalid_argument naming the particle, and nothing changes. The
+/// kinetic energy the velocities bring counts as carried in (Diagnostics' balance stays closed).
+void set_particles(const Model& model, State& state, const std::vector<std::int64_t>& ids,
+                   const std::vector<Vec3>* positions, const std::vector<Vec3>* velocities);
+
 struct Diagnostics {
   double time = 0.0;           // s
   double kinetic = 0.0;        // J
@@ -92,10 +100,13 @@ Diagnostics diagnostics(const Model& model, const State& state);
 
 /// A touching contact as outputs show it: partners by id (j: a wall as -1 - w), the normal force P
 /// (positive repulsive), the tangential force on j (zero without friction), the contact point, and
-/// the partners' centres (j's image next to i; for a wall, the contact point).
+/// the partners' centres (j's image next to i; for a wall, the contact point), the overlap and when
+/// the contact began.
 struct ContactForce {
   std::int64_t i = 0, j = 0;
   double normal = 0.0;
+  double overlap = 0.0;  // m
+  double begin = 0.0;    // the located begin t*, s
   Vec3 tangential, point, xi, xj;
 };
 /// Every touching contact, ordered by (i, j) ids (a particle's walls first).

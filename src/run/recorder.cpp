@@ -45,6 +45,11 @@ void Recorder::checkpoint(const State& st) {
   last_ck_ = ck_path_, last_ck_time_ = st.time;
 }
 
+void Recorder::save(const std::string& path, const State& st) {
+  out_.write_collection(true);
+  write_checkpoint(path, m_, st, out_.record(), next_checkpoint_);
+}
+
 void Recorder::after_step(State& st) {
   out_.write_events(m_, st);
   if (out_.frame_due(m_, st)) out_.write_frame(m_, st);

@@ -37,6 +37,9 @@ class Recorder {
   /// A write that failed (a full disk) leaves every file whole: the error, saying what the user still has.
   std::runtime_error failure(const std::runtime_error& e) const;
   const std::string& checkpoint_path() const { return ck_path_; }
+  /// A checkpoint at `path` besides the run's own (the outputs' record in it, the collection
+  /// rewritten first so that a run resumed from it continues the files).
+  void save(const std::string& path, const State& st);
 
  private:
   void checkpoint(const State& st);

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 
 #include "checkpoint/checkpoint.hpp"
 #include "fmt/format.h"
 #include "output/output.hpp"
-#include "run/recorder.hpp"
+#include "run/driver.hpp"
 #include "run/split_run.hpp"
 #include "run/start.hpp"
 
@@ -97,6 +98,7 @@ Start starting_state(const RunOptions& opt, Loaded& l, const std::string& direct
                                   "forward from it; give a time.end after {} s",
                                   sc.end_time, *opt.resume, st.time, st.time));
   std::string why;
+  if (directory.empty()) return s;  // a run that writes no files: nothing to continue
   const Holds h = holds_outputs(sc, directory, s.record, why);
   if (h == Holds::Mismatch)
     throw input_error({directory, 0, 0},
@@ -133,39 +135,26 @@ void report(const RunOptions& opt, Progress& pr, const Model& m, const State& st
 }
 
 // Step to time.end, or until interrupted or stopped by an unstable step or a particle that left the
-// domain; the files kept up after each step. The status and the counts go into `result`.
-void step_to_end(const RunOptions& opt, const Model& m, double end, State& st, Recorder& rec, Progress& pr,
-                 RunResult& result) {
+// domain; the files kept up after each step. The status and the counts go into the driver's result.
+void step_to_end(const RunOptions& opt, Driver& d, Progress& pr) {
   const auto t_begin = Clock::now();
+  RunResult& result = d.result();
+  const double end = d.scenario().end_time;
   try {
-    // the last step ends within half a step of time.end
-    while (st.time < end - 0.5 * m.dt) {
-      step(m, st);
-      ++result.steps;
-      result.particle_steps += static_cast<double>(st.particles.size());
-      rec.after_step(st);
-      if (opt.progress && result.steps % 256 == 0) report(opt, pr, m, st, result, t_begin, end);
+    while (!d.ended()) {
+      d.step();
+      if (opt.progress && result.steps % 256 == 0) report(opt, pr, d.model(), d.state(), result, t_begin, end);
       if (opt.interrupt && opt.interrupt->load()) {
         result.status = RunStatus::Interrupted;
-        result.message =
-            fmt::format("interrupted at t = {} s; resume with --resume {}", st.time, rec.checkpoint_path());
+        result.message = fmt::format("interrupted at t = {} s; resume with --resume {}", d.state().time,
+                                     (std::filesystem::path(result.directory) / "checkpoint.fdc").string());
         break;
       }
     }
-  } catch (const UnstableError& e) {
-    result.status = RunStatus::Unstable;
-    result.message = e.what();
-  } catch (const LeftDomainError& e) {
-    ++result.steps;  // the step it left in is whole (and in the checkpoint)
-    result.particle_steps += static_cast<double>(st.particles.size());
-    result.status = RunStatus::LeftDomain;
-    result.message = e.what();
-  } catch (const std::runtime_error& e) {
-    throw rec.failure(e);
+  } catch (const UnstableError&) {
+  } catch (const LeftDomainError&) {
   }
   result.loop_seconds = std::chrono::duration<double>(Clock::now() - t_begin).count();
-  // (a particle that left the domain stopped its step before that step's insertions)
-  result.inserted_by = result.status == RunStatus::LeftDomain ? st.time - m.dt : st.time;
 }
 
 // the progress line's last word: the whole run
@@ -190,9 +179,12 @@ void shortfall_warnings(const RunOptions& opt, const Scenario& sc, const Model& 
 }
 
 Loaded load_and_compile(const std::string& path, const std::function<void(const Diagnostic&)>& warning) {
+  return compile_parsed(load_scenario_partial(path), path, warning);
+}
+
+Loaded compile_parsed(Parsed parsed, const std::string& path, const std::function<void(const Diagnostic&)>& warning) {
   // one pass: the reader's problems, then those the Spec's checks find in the fields the reader
   // did not already flag (a field it could not read would only be reported again, worse)
-  Parsed parsed = load_scenario_partial(path);
   InputError e{parsed.errors};
   Loaded l{std::move(parsed.scenario), {}};
   if (!parsed.fatal) {
@@ -226,23 +218,14 @@ RunResult run(const RunOptions& opt) {
   Loaded l = load_and_compile(opt.scenario, opt.warning);
   l.compiled.model.threads = std::max(1, opt.threads);
   if (opt.comm && opt.comm->size() > 1) return run_split(opt, l, *opt.comm);
-  const Scenario& sc = l.scenario;
-  const Model& m = l.compiled.model;
-  RunResult result;
-  Start start = start_run(opt, l, result);
-  State& st = start.state;
-  Recorder rec(sc, m, result.directory, start.continuing ? &start.record : nullptr, st, opt.resume,
-               start.next_checkpoint);
-  Progress pr{st.time, m.start_time, sc.end_time, 0.0, 0, st.particles.size(), 0};
-  step_to_end(opt, m, sc.end_time, st, rec, pr, result);
-  try {
-    rec.finish(st, result);
-  } catch (const std::runtime_error& e) {
-    throw rec.failure(e);
-  }
-  report_end(opt, pr, st, result);
-  shortfall_warnings(opt, sc, m, st, result);
-  return result;
+  Driver d(std::move(l), opt, true);
+  const State& st = d.state();
+  Progress pr{st.time, d.model().start_time, d.scenario().end_time, 0.0, 0, st.particles.size(), 0};
+  step_to_end(opt, d, pr);
+  d.finish();
+  report_end(opt, pr, st, d.result());
+  shortfall_warnings(opt, d.scenario(), d.model(), st, d.result());
+  return d.result();
 }
 
 }  // namespace fracdem::io

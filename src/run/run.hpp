@@ -66,6 +66,8 @@ struct Loaded {
 /// Load and compile a scenario; throws InputError with every problem located in the file (at most
 /// kMaxProblems of them, then a count of the rest).
 Loaded load_and_compile(const std::string& path, const std::function<void(const Diagnostic&)>& warning = {});
+/// The same from a scenario already parsed (from text: parse_scenario_partial), `path` naming it.
+Loaded compile_parsed(Parsed parsed, const std::string& path, const std::function<void(const Diagnostic&)>& warning = {});
 
 /// How many of an inserter's particles are due by time t (placed, or waiting for room).
 std::int64_t due_by(const Model& m, const Inserter& in, double t);

@@ -109,6 +109,7 @@ std::vector<ContactForce> contact_forces(const Model& m, const State& st) {
     f.normal = ct.force(k);
     f.xi = P.x[i];
     const double d = ct.overlap(k);
+    f.overlap = d, f.begin = ct.t_begin[k];
     if (j >= 0) {
       f.j = P.id[j];
       const Vec3 sep = box.separation(P.x[i], P.x[j]);

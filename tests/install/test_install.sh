@@ -1,7 +1,8 @@
 #!/bin/bash
 # fracdem installed into a fresh prefix (cmake --install), then a program outside the tree built
 # against it twice, with CMake's find_package(fracdem) and with pkg-config, and run; the installed
-# CLI runs a scenario. Run by ctest: test_install.sh BUILD_DIR SOURCE_DIR
+# CLI runs a scenario, and so does the installed Python module with only the prefix on its path.
+# Run by ctest: test_install.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$1 root=$2
 tmp=$(mktemp -d)
@@ -34,5 +35,19 @@ expect "$tmp/pc.out" "the pkg-config-built program"
 # the installed CLI
 "$prefix/bin/fracdem" run "$root/tests/scenarios/cohesive2d.yaml" -o "$tmp/out" --quiet
 [ -s "$tmp/out/summary.json" ] || { echo "FAIL: the installed fracdem wrote no summary.json"; exit 1; }
+# the Python module, with only the prefix on Python's path, from outside the tree
+site=$prefix/lib/python3/dist-packages
+if [ -d "$site/fracdem" ]; then
+  (cd "$tmp" && PYTHONPATH=$site /usr/bin/python3 -c "
+import fracdem, sys
+assert fracdem.__file__.startswith('$site'), fracdem.__file__
+sim = fracdem.Simulation('$root/tests/scenarios/cohesive2d.yaml')
+sim.run(until=0.002)
+assert sim.steps == 1000 and len(sim.positions) == 60
+print('python', fracdem.__version__, 'ran', sim.steps, 'steps')") > "$tmp/py.out" ||
+    { echo "FAIL: the installed Python module"; cat "$tmp/py.out"; exit 1; }
+  grep -q "ran 1000 steps" "$tmp/py.out" || { echo "FAIL: the installed Python module printed:"; cat "$tmp/py.out"; exit 1; }
+fi
 echo "installed into a fresh prefix: a program outside the tree built with find_package(fracdem) and with" \
-  "pkg-config ($(PKG_CONFIG_PATH=$pc pkg-config --modversion fracdem)) ran; the installed CLI ran a scenario"
+  "pkg-config ($(PKG_CONFIG_PATH=$pc pkg-config --modversion fracdem)) ran; the installed CLI ran a scenario" \
+  "$( [ -d "$site/fracdem" ] && echo "and so did the installed Python module")"

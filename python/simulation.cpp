@@ -1,0 +1,256 @@
+#include "simulation.hpp"
+
+#include <Python.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "fmt/format.h"
+
+namespace fracdem::python {
+
+namespace {
+
+// every field a view can show, moved out of or back into the State's particles
+template <class F>
+void each_field(Particles& p, Layout& l, F&& f) {
+  f(p.x, l.x), f(p.v, l.v), f(p.f, l.f), f(p.radius, l.radius), f(p.mass, l.mass), f(p.id, l.id);
+  f(p.material, l.material);
+  if (p.rotating) f(p.w, l.w);
+}
+
+template <class T>
+void poison(std::vector<T>& a) {
+  if constexpr (std::is_same_v<T, Vec3>)
+    std::fill(a.begin(), a.end(), Vec3{NAN, NAN, NAN});
+  else if constexpr (std::is_floating_point_v<T>)
+    std::fill(a.begin(), a.end(), NAN);
+  else
+    std::fill(a.begin(), a.end(), T{-1});
+}
+
+// a step's worth of wall time between looks at Python's signals
+constexpr double kSignalSeconds = 0.02;
+
+}  // namespace
+
+Simulation::Simulation(io::Loaded loaded, bool write, std::optional<std::string> output,
+                       std::optional<std::string> resume, int threads, bool keep_events)
+    : layout_(std::make_shared<Layout>()), keep_events_(keep_events) {
+  io::RunOptions opt;
+  opt.output_directory = std::move(output);
+  opt.resume = std::move(resume);
+  opt.threads = std::max(1, threads);
+  loaded.compiled.model.threads = opt.threads;
+  d_ = std::make_unique<io::Driver>(std::move(loaded), opt, write);
+}
+
+Simulation::~Simulation() {
+  // views that outlive the simulation keep their storage, invalid
+  if (layout_.use_count() > 1) {
+    detach();
+    for (auto* a : {&layout_->x, &layout_->v, &layout_->f, &layout_->w}) poison(*a);
+    poison(layout_->radius), poison(layout_->mass), poison(layout_->id), poison(layout_->material);
+    layout_->valid = false;
+  }
+}
+
+void Simulation::check_idle() const {
+  if (busy_.load()) throw std::runtime_error("the simulation is stepping in another thread: wait for it");
+}
+
+void Simulation::detach() {
+  Layout& l = *layout_;
+  if (l.detached || layout_.use_count() == 1) return;  // no view alive: nothing to keep
+  each_field(d_->state().particles, l, [](auto& in_state, auto& kept) {
+    kept = std::move(in_state);  // the buffer the views point at, now theirs
+    in_state = kept;             // the State goes on with a copy
+  });
+  l.detached = true;
+}
+
+void Simulation::reattach() {
+  Layout& l = *layout_;
+  if (!l.detached) return;
+  Particles& p = d_->state().particles;
+  if (p.id == l.id) {
+    // the same rows: the views' buffers hold the State's values again, and the State holds them
+    each_field(p, l, [](auto& in_state, auto& kept) {
+      std::copy(in_state.begin(), in_state.end(), kept.begin());
+      in_state.swap(kept);
+      std::remove_reference_t<decltype(kept)>().swap(kept);
+    });
+    l.detached = false;
+    return;
+  }
+  for (auto* a : {&l.x, &l.v, &l.f, &l.w}) poison(*a);
+  poison(l.radius), poison(l.mass), poison(l.id), poison(l.material);
+  l.valid = false;
+  layout_ = std::make_shared<Layout>();
+  ++generation_;
+}
+
+template <class T>
+py::array Simulation::make_view(const T* data, std::size_t rows, std::size_t cols) {
+  static const T none{};
+  auto* keep = new std::shared_ptr<Layout>(layout_);
+  py::capsule owner(keep, [](void* p) { delete static_cast<std::shared_ptr<Layout>*>(p); });
+  using E = std::conditional_t<std::is_same_v<T, Vec3>, double, T>;
+  std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(rows)}, strides{static_cast<py::ssize_t>(sizeof(T))};
+  if (cols > 1) shape.push_back(static_cast<py::ssize_t>(cols)), strides.push_back(sizeof(double));
+  py::array a(py::dtype::of<E>(), shape, strides, reinterpret_cast<const E*>(rows ? data : &none), owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+py::object Simulation::view(Field f) {
+  check_idle();
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 is three doubles");
+  const Particles& p = d_->state().particles;
+  const std::size_t n = d_->state().owned();
+  switch (f) {
+    case Field::Position:
+      return make_view(p.x.data(), n, 3);
+    case Field::Velocity:
+      return make_view(p.v.data(), n, 3);
+    case Field::Force:
+      return make_view(p.f.data(), n, 3);
+    case Field::Spin:
+      return p.rotating ? py::object(make_view(p.w.data(), n, 3)) : py::none();
+    case Field::Radius:
+      return make_view(p.radius.data(), n, 1);
+    case Field::Mass:
+      return make_view(p.mass.data(), n, 1);
+    case Field::Id:
+      return make_view(p.id.data(), n, 1);
+    case Field::Material:
+      return make_view(p.material.data(), n, 1);
+  }
+  return py::none();
+}
+
+std::uintptr_t Simulation::address(Field f) {
+  const Particles& p = d_->state().particles;
+  switch (f) {
+    case Field::Position:
+      return reinterpret_cast<std::uintptr_t>(p.x.data());
+    case Field::Velocity:
+      return reinterpret_cast<std::uintptr_t>(p.v.data());
+    case Field::Force:
+      return reinterpret_cast<std::uintptr_t>(p.f.data());
+    case Field::Spin:
+      return reinterpret_cast<std::uintptr_t>(p.w.data());
+    case Field::Radius:
+      return reinterpret_cast<std::uintptr_t>(p.radius.data());
+    case Field::Mass:
+      return reinterpret_cast<std::uintptr_t>(p.mass.data());
+    case Field::Id:
+      return reinterpret_cast<std::uintptr_t>(p.id.data());
+    case Field::Material:
+      return reinterpret_cast<std::uintptr_t>(p.material.data());
+  }
+  return 0;
+}
+
+std::int64_t Simulation::advance(std::int64_t n, double until, const py::object& callback, std::int64_t every) {
+  check_idle();
+  if (every < 1) throw std::invalid_argument(fmt::format("every must be a positive number of steps, got {}", every));
+  io::Driver& d = *d_;
+  const double half = 0.5 * d.model().dt;
+  const auto more = [&](std::int64_t done) { return n >= 0 ? done < n : d.state().time < until - half; };
+  std::int64_t done = 0;
+  if (d.result().status == io::RunStatus::Interrupted) d.result().status = io::RunStatus::Completed;
+  busy_ = true;
+  detach();
+  try {
+    while (more(done)) {
+      {
+        py::gil_scoped_release release;
+        using Clock = std::chrono::steady_clock;
+        const auto t0 = Clock::now();
+        // to the next callback, or the next look at the signals
+        while (more(done)) {
+          d.step(keep_events_ ? &events_ : nullptr);
+          ++done;
+          if (!callback.is_none() && done % every == 0) break;
+          if (std::chrono::duration<double>(Clock::now() - t0).count() > kSignalSeconds) break;
+        }
+      }
+      if (PyErr_CheckSignals() != 0) {
+        d.result().status = io::RunStatus::Interrupted;
+        d.result().message = fmt::format("interrupted at t = {} s", d.state().time);
+        throw py::error_already_set();
+      }
+      if (!callback.is_none() && done % every == 0) {
+        reattach();
+        busy_ = false;
+        callback();
+        busy_ = true;
+        detach();
+      }
+    }
+  } catch (...) {
+    reattach();
+    busy_ = false;
+    throw;
+  }
+  reattach();
+  busy_ = false;
+  return done;
+}
+
+std::vector<ContactEvent> Simulation::take_events() {
+  check_idle();
+  std::vector<ContactEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+void Simulation::set(const std::vector<std::int64_t>& ids, const std::vector<Vec3>* x, const std::vector<Vec3>* v) {
+  check_idle();
+  // (set_particles swaps whole arrays in: the views' buffers kept, the rows the same)
+  detach();
+  try {
+    set_particles(d_->model(), d_->state(), ids, x, v);
+  } catch (...) {
+    reattach();
+    throw;
+  }
+  reattach();
+}
+
+std::int64_t Simulation::insert(const NewParticle& np) {
+  check_idle();
+  detach();
+  std::int64_t id = -1;
+  try {
+    id = insert_particle(d_->model(), d_->state(), np);
+  } catch (...) {
+    reattach();
+    throw;
+  }
+  reattach();
+  return id;
+}
+
+bool Simulation::remove(std::int64_t id) {
+  check_idle();
+  detach();
+  const bool found = remove_particle(d_->model(), d_->state(), id);
+  reattach();
+  return found;
+}
+
+void Simulation::save(const std::string& path) {
+  check_idle();
+  d_->save(path);
+}
+
+void Simulation::finish() {
+  check_idle();
+  d_->finish();
+}
+
+}  // namespace fracdem::python

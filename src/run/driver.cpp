@@ -1,0 +1,77 @@
+#include "run/driver.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "checkpoint/checkpoint.hpp"
+
+namespace fracdem::io {
+
+Driver::Driver(Loaded loaded, const RunOptions& opt, bool write) : l_(std::move(loaded)) {
+  if (write) {
+    start_ = start_run(opt, l_, result_);
+    rec_.emplace(l_.scenario, model(), result_.directory, start_.continuing ? &start_.record : nullptr, start_.state,
+                 opt.resume, start_.next_checkpoint);
+  } else {
+    start_ = starting_state(opt, l_, std::string());  // no directory: nothing to continue or check
+    std::vector<ParticleSpec>().swap(l_.scenario.spec.particles);
+  }
+}
+
+void Driver::step(std::vector<ContactEvent>* events) {
+  if (finished_) throw std::logic_error("the run is finished: it takes no more steps");
+  State& st = start_.state;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto lap = [&] {
+    result_.loop_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  try {
+    fracdem::step(model(), st);
+  } catch (const UnstableError& e) {
+    result_.status = RunStatus::Unstable, result_.message = e.what();
+    lap();
+    throw;
+  } catch (const LeftDomainError& e) {
+    ++result_.steps;  // the step it left in is whole (and in the last checkpoint)
+    result_.particle_steps += static_cast<double>(st.particles.size());
+    result_.status = RunStatus::LeftDomain, result_.message = e.what();
+    lap();
+    throw;
+  }
+  ++result_.steps;
+  result_.particle_steps += static_cast<double>(st.particles.size());
+  if (events) events->insert(events->end(), st.events.begin(), st.events.end());
+  if (rec_) {
+    try {
+      rec_->after_step(st);
+    } catch (const std::runtime_error& e) {
+      throw rec_->failure(e);
+    }
+  } else {
+    st.events.clear();
+  }
+  lap();
+}
+
+void Driver::finish() {
+  if (finished_) return;
+  finished_ = true;
+  // (a particle that left the domain stopped its step before that step's insertions)
+  const State& st = start_.state;
+  result_.inserted_by = result_.status == RunStatus::LeftDomain ? st.time - model().dt : st.time;
+  if (!rec_) return;
+  try {
+    rec_->finish(st, result_);
+  } catch (const std::runtime_error& e) {
+    throw rec_->failure(e);
+  }
+}
+
+void Driver::save(const std::string& path) {
+  if (rec_)
+    rec_->save(path, start_.state);
+  else
+    write_checkpoint(path, model(), start_.state, {}, start_.next_checkpoint);
+}
+
+}  // namespace fracdem::io
