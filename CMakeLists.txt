@@ -64,6 +64,7 @@ else()
   set(FRACDEM_HAVE_PYTHON OFF)
 endif()
 include(cmake/install.cmake)
+include(cmake/package.cmake)
 
 if(FRACDEM_BUILD_TESTS)
   enable_testing()

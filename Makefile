@@ -7,7 +7,7 @@ JOBS          ?= $(shell nproc 2>/dev/null || echo 2)
 FUZZ_SECONDS  ?= 60
 ASAN_TESTS    ?=
 
-.PHONY: all setup configure build test test-asan fuzz run bench figures format clean
+.PHONY: all setup configure build test test-asan fuzz run bench figures format clean package
 
 all: build
 
@@ -59,6 +59,10 @@ bench: build
 	@$(BUILD_DIR)/bin/bench-engine
 	@bench/peers/run.sh
 	@bench/peers/ranks.sh
+
+# a Debian package of the whole install (build/package/fracdem_VERSION_ARCH.deb): apt install ./that.deb
+package: build
+	@cd $(BUILD_DIR) && cpack -G DEB >/dev/null && ls package/*.deb
 
 format:
 	@find include src apps tests bench examples python -name '*.[ch]pp' | xargs clang-format -i
