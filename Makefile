@@ -59,6 +59,7 @@ bench: build
 	@$(BUILD_DIR)/bin/bench-engine
 	@bench/peers/run.sh
 	@bench/peers/ranks.sh
+	@PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 bench/python_step.py
 
 # a Debian package of the whole install (build/package/fracdem_VERSION_ARCH.deb): apt install ./that.deb
 package: build

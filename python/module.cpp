@@ -78,12 +78,7 @@ py::dict calibrate(std::optional<double> e, std::optional<double> tc, std::optio
   const double m_eff = m2 ? m1 * *m2 / (m1 + *m2) : m1;
   const fractional::FractionalParameters p =
       e ? fractional::calibrate_fractional(*e, *tc, m_eff) : fractional::predict_fractional(*alpha, *k, *c, m_eff);
-  if (!std::isfinite(p.K) || !std::isfinite(p.stiffness) || !std::isfinite(p.damping) || !(p.K > 0.0))
-    throw std::invalid_argument(
-        fmt::format("these values are beyond what double precision represents (K = {:g}, "
-                    "stiffness = {:g}, damping = {:g}): give a contact time and masses of "
-                    "ordinary scales",
-                    p.K, p.stiffness, p.damping));
+  if (const std::string why = fractional::unrepresentable(p); !why.empty()) throw std::invalid_argument(why);
   py::dict out;
   out["alpha"] = p.alpha, out["K"] = p.K, out["stiffness"] = p.stiffness, out["damping"] = p.damping;
   out["restitution"] = p.contact_time ? py::object(py::float_(p.restitution)) : py::none();

@@ -38,6 +38,7 @@ fracdem_test(test_simulation
   simulation/test_threads.cpp
   simulation/test_layout.cpp
   simulation/test_population.cpp
+  simulation/test_edit.cpp
   simulation/test_step.cpp
   simulation/test_friction.cpp
   simulation/test_vector_overlap.cpp
@@ -218,6 +219,15 @@ if(FRACDEM_HAVE_PYTHON)
              COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
     set_tests_properties(python.${suite} PROPERTIES TIMEOUT 600
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FRACDEM_BIN=$<TARGET_FILE:fracdem_cli>;FRACDEM_ROOT=${PROJECT_SOURCE_DIR};FRACDEM_PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  endforeach()
+  # the Python examples run (each draws its figure into the build tree)
+  foreach(example fig2 pour_heap force_network)
+    add_test(NAME example.python_${example}
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
+                     -o ${CMAKE_CURRENT_BINARY_DIR}/python_examples/${example}.png
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(example.python_${example} PROPERTIES TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
   endforeach()
 endif()
 # fracdem installed into a fresh prefix and used from outside the tree (CMake package, pkg-config)

@@ -274,13 +274,8 @@ int cmd_calibrate(const CalibrateArgs& a) {
     print_error(ex.what());
     return 2;
   }
-  const auto finite = [](double v) { return std::isfinite(v); };
-  if (!finite(p.alpha) || !finite(p.K) || !finite(p.stiffness) || !finite(p.damping) || !(p.K > 0.0) ||
-      !(p.stiffness > 0.0) || (p.contact_time && !finite(*p.contact_time))) {
-    print_error(
-        fmt::format("these values are beyond what double precision represents (K = {:g}, stiffness = {:g}, "
-                    "damping = {:g}): give a contact time and masses of ordinary scales",
-                    p.K, p.stiffness, p.damping));
+  if (const std::string why = fracdem::fractional::unrepresentable(p); !why.empty()) {
+    print_error(why);
     return 2;
   }
   if (a.json)

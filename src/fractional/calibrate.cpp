@@ -4,7 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "fmt/core.h"
+#include "fmt/format.h"
 #include "fractional/mittag_leffler.hpp"
 
 namespace fracdem::fractional {
@@ -86,6 +86,17 @@ FractionalParameters predict_fractional(double alpha, double k, double c, double
   p.restitution = tau ? -mittag_leffler(2.0 - alpha, 1.0, -std::pow(*tau, 2.0 - alpha)) : 0.0;
   if (tau) p.contact_time = *tau * std::pow(p.K / m_eff, -1.0 / (2.0 - alpha));
   return p;
+}
+
+std::string unrepresentable(const FractionalParameters& p) {
+  const auto finite = [](double v) { return std::isfinite(v); };
+  if (finite(p.alpha) && finite(p.K) && finite(p.stiffness) && finite(p.damping) && p.K > 0.0 && p.stiffness > 0.0 &&
+      (!p.contact_time || finite(*p.contact_time)))
+    return {};
+  return fmt::format(
+      "these values are beyond what double precision represents (K = {:g}, stiffness = {:g}, "
+      "damping = {:g}): give a contact time and masses of ordinary scales",
+      p.K, p.stiffness, p.damping);
 }
 
 }  // namespace fracdem::fractional

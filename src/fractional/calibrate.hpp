@@ -36,5 +36,8 @@ std::string calibration_range_message(double restitution);
 FractionalParameters calibrate_fractional(double restitution, double contact_time, double m_eff);
 /// The restitution and contact time that (a, k, c) give for m_eff.
 FractionalParameters predict_fractional(double alpha, double stiffness, double damping, double m_eff);
+/// What to say of parameters beyond what double precision represents (a contact time or masses far
+/// from ordinary scales), or empty when they are finite and usable.
+std::string unrepresentable(const FractionalParameters& p);
 
 }  // namespace fracdem::fractional

@@ -384,6 +384,21 @@ std::int64_t insert_particle(const Model& m, State& st, const NewParticle& p) {
     if (k >= m.dim && (p.position[k] != 0.0 || p.velocity[k] != 0.0))
       bad(fmt::format("a component beyond dimension {} is not zero", m.dim));
   }
+  // what the model was sized for at compile (by the scenario's particles and inserters)
+  if (!(m.skin > 0.0))
+    bad("the model has no neighbour skin: its scenario has no particle and no inserter to size one by; give "
+        "neighbor.skin (m) in the scenario");
+  if (const double travel = norm(p.velocity) * m.dt; travel > 0.5 * m.skin)
+    bad(
+        fmt::format("at {} m/s it would move {} m in one step, more than half the neighbour skin ({} m): contacts "
+                    "could be missed (a lower speed, a smaller step or a larger neighbor.skin)",
+                    norm(p.velocity), travel, 0.5 * m.skin));
+  for (std::size_t w = 0; w < m.walls.size(); ++w)
+    if (m.walls[w].mesh && 2.0 * p.radius + m.skin > m.walls[w].reach)
+      bad(
+          fmt::format("a radius of {} m is beyond what mesh wall {} is searched for (radii up to {} m: the "
+                      "scenario's largest)",
+                      p.radius, w, 0.5 * (m.walls[w].reach - m.skin)));
   const neighbor::Box box = neighbor::Box::of(m).at(st.time);
   Vec3 v = p.velocity;
   const Vec3 x = box.wrap(p.position, &v);

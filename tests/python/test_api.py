@@ -185,3 +185,20 @@ def test_calibrate_gives_the_clis_fields(cli):
         fracdem.calibrate(restitution=0.9, mass=1.0)
     with pytest.raises(ValueError, match="restitution"):
         fracdem.calibrate(restitution=1.5, contact_time=1e-4, mass=1.0)
+
+
+def test_insert_refuses_what_the_model_was_not_sized_for():
+    empty = {"name": "empty", "dimension": 2, "time": {"end": 1.0, "step": 1e-5}, "gravity": [0.0, -9.81],
+             "contact": {"law": "spring-dashpot", "contact_time": 5e-4, "restitution": 0.3},
+             "walls": [{"name": "floor", "point": [0.0, 0.0], "normal": [0.0, 1.0]}],
+             "materials": {"grain": {"density": 2500.0}}}
+    sim = fracdem.Simulation(empty)  # no particle and no inserter to size the neighbour skin by
+    with pytest.raises(ValueError, match="neighbor.skin"):
+        sim.insert((0.0, 0.0011), 0.001)
+    empty["neighbor"] = {"skin": 2e-4}
+    sim = fracdem.Simulation(empty)
+    sim.insert((0.0, 0.0011), 0.001), sim.insert((0.0, 0.010), 0.001)
+    with pytest.raises(ValueError, match="half the neighbour skin"):
+        sim.insert((0.0, 0.02), 0.001, velocity=(0.0, -50.0))  # 0.5 mm a step
+    sim.run(until=0.1)  # the upper one falls on the lower: a contact found, no error
+    assert len(sim) == 2 and sim.get_positions([1])[0][1] < 0.004
