@@ -89,12 +89,46 @@ py::dict calibrate(std::optional<double> e, std::optional<double> tc, std::optio
 
 std::vector<Vec3> vectors(const py::array_t<double, py::array::c_style | py::array::forcecast>& a, std::size_t n,
                           const char* what) {
-  if (a.ndim() != 2 || a.shape(1) != 3 || static_cast<std::size_t>(a.shape(0)) != n)
-    throw std::invalid_argument(fmt::format("{} must be an array of shape ({}, 3)", what, n));
+  if (a.ndim() != 2 || a.shape(1) < 1 || a.shape(1) > 3 || static_cast<std::size_t>(a.shape(0)) != n)
+    throw std::invalid_argument(fmt::format("{} must be an array of shape ({}, 3) (or ({}, 2) in 2-D)", what, n, n));
+  const auto c = static_cast<std::size_t>(a.shape(1));
   std::vector<Vec3> out(n);
   const double* p = a.data();
-  for (std::size_t q = 0; q < n; ++q) out[q] = Vec3{p[3 * q], p[3 * q + 1], p[3 * q + 2]};
+  for (std::size_t q = 0; q < n; ++q)
+    for (std::size_t k = 0; k < c; ++k) out[q][static_cast<int>(k)] = p[c * q + k];
   return out;
+}
+
+// what a simulation is now: its time, its size, where its files go, how it stands
+void bind_state(py::class_<Simulation>& cls) {
+  cls.def_property_readonly("finished", [](Simulation& s) { return s.driver().finished(); })
+      .def_property_readonly("time", [](Simulation& s) { return s.state().time; })
+      .def_property_readonly("steps", [](Simulation& s) { return s.state().step; })
+      .def_property_readonly("dt", [](Simulation& s) { return s.model().dt; })
+      .def_property_readonly("dim", [](Simulation& s) { return s.model().dim; })
+      .def_property_readonly("end_time", [](Simulation& s) { return s.driver().scenario().end_time; })
+      .def_property_readonly("size", [](Simulation& s) { return s.state().owned(); })
+      .def_property_readonly("next_id", [](Simulation& s) { return s.state().next_id; })
+      .def_property_readonly("directory",
+                             [](Simulation& s) {
+                               return s.driver().writes() ? py::object(py::str(s.driver().result().directory))
+                                                          : py::none();
+                             })
+      .def_property_readonly("materials", [](Simulation& s) { return s.model().material_names; })
+      .def_property_readonly("status", [](Simulation& s) {
+        switch (s.driver().result().status) {
+          case io::RunStatus::Completed:
+            return s.driver().finished() ? "finished" : "running";
+          case io::RunStatus::Interrupted:
+            return "interrupted";
+          case io::RunStatus::Unstable:
+            return "unstable";
+          case io::RunStatus::LeftDomain:
+            return "left_domain";
+        }
+        return "running";
+      });
+  ;
 }
 
 void bind_simulation(py::module_& m) {
@@ -107,44 +141,27 @@ void bind_simulation(py::module_& m) {
       .value("mass", Field::Mass)
       .value("id", Field::Id)
       .value("material", Field::Material);
-  py::class_<Simulation>(m, "Simulation")
-      .def(py::init([](const ScenarioHandle& sc, bool write, std::optional<std::string> output,
-                       std::optional<std::string> resume, int threads, bool keep_events) {
-             if (threads < 1) throw std::invalid_argument(fmt::format("threads must be at least 1, got {}", threads));
-             return std::make_unique<Simulation>(sc.loaded, write, std::move(output), std::move(resume), threads,
-                                                 keep_events);
-           }),
-           py::arg("scenario"), py::arg("write"), py::arg("output"), py::arg("resume"), py::arg("threads"),
-           py::arg("keep_events"))
+  py::class_<Simulation> cls(m, "Simulation");
+  cls.def(py::init([](const ScenarioHandle& sc, bool write, std::optional<std::string> output,
+                      std::optional<std::string> resume, int threads, bool keep_events) {
+            if (threads < 1) throw std::invalid_argument(fmt::format("threads must be at least 1, got {}", threads));
+            return std::make_unique<Simulation>(sc.loaded, write, std::move(output), std::move(resume), threads,
+                                                keep_events);
+          }),
+          py::arg("scenario"), py::arg("write"), py::arg("output"), py::arg("resume"), py::arg("threads"),
+          py::arg("keep_events"))
       .def("view", &Simulation::view)
       .def("address", &Simulation::address)
       .def_property_readonly("generation", &Simulation::generation)
       .def("advance", &Simulation::advance, py::arg("n"), py::arg("until"), py::arg("callback"), py::arg("every"))
       .def("events", [](Simulation& s) { return python::events_array(s.take_events()); })
       .def_property_readonly("keeps_events", &Simulation::keeps_events)
-      .def("contacts",
-           [](Simulation& s) {
-             s.check_idle();
-             return python::contacts_array(s.model(), s.state());
-           })
-      .def("diagnostics",
-           [](Simulation& s) {
-             s.check_idle();
-             return python::diagnostics_dict(s.model(), s.state());
-           })
-      .def("clusters",
-           [](Simulation& s) {
-             s.check_idle();
-             return python::clusters_list(s.model(), s.state());
-           })
-      .def("walls",
-           [](Simulation& s) {
-             s.check_idle();
-             return python::walls_array(s.model(), s.state());
-           })
+      .def("contacts", [](Simulation& s) { return python::contacts_array(s.model(), s.state()); })
+      .def("diagnostics", [](Simulation& s) { return python::diagnostics_dict(s.model(), s.state()); })
+      .def("clusters", [](Simulation& s) { return python::clusters_list(s.model(), s.state()); })
+      .def("walls", [](Simulation& s) { return python::walls_array(s.model(), s.state()); })
       .def("rows",
            [](Simulation& s, const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& ids) {
-             s.check_idle();
              py::array_t<std::int64_t> out(ids.size());
              for (py::ssize_t q = 0; q < ids.size(); ++q) out.mutable_data()[q] = s.state().index_of(ids.data()[q]);
              return out;
@@ -166,34 +183,8 @@ void bind_simulation(py::module_& m) {
            })
       .def("remove", &Simulation::remove)
       .def("save", &Simulation::save)
-      .def("finish", &Simulation::finish)
-      .def_property_readonly("finished", [](Simulation& s) { return s.driver().finished(); })
-      .def_property_readonly("time", [](Simulation& s) { return s.state().time; })
-      .def_property_readonly("steps", [](Simulation& s) { return s.state().step; })
-      .def_property_readonly("dt", [](Simulation& s) { return s.model().dt; })
-      .def_property_readonly("dim", [](Simulation& s) { return s.model().dim; })
-      .def_property_readonly("end_time", [](Simulation& s) { return s.driver().scenario().end_time; })
-      .def_property_readonly("size", [](Simulation& s) { return s.state().owned(); })
-      .def_property_readonly("next_id", [](Simulation& s) { return s.state().next_id; })
-      .def_property_readonly("directory",
-                             [](Simulation& s) {
-                               return s.driver().writes() ? py::object(py::str(s.driver().result().directory))
-                                                          : py::none();
-                             })
-      .def_property_readonly("materials", [](Simulation& s) { return s.model().material_names; })
-      .def_property_readonly("status", [](Simulation& s) {
-        switch (s.driver().result().status) {
-          case io::RunStatus::Completed:
-            return "running";
-          case io::RunStatus::Interrupted:
-            return "interrupted";
-          case io::RunStatus::Unstable:
-            return "unstable";
-          case io::RunStatus::LeftDomain:
-            return "left_domain";
-        }
-        return "running";
-      });
+      .def("finish", &Simulation::finish);
+  bind_state(cls);
 }
 
 }  // namespace

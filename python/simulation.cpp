@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "fmt/format.h"
 
@@ -22,13 +23,18 @@ void each_field(Particles& p, Layout& l, F&& f) {
 }
 
 template <class T>
-void poison(std::vector<T>& a) {
+void poison(std::vector<T>& a) noexcept {
   if constexpr (std::is_same_v<T, Vec3>)
     std::fill(a.begin(), a.end(), Vec3{NAN, NAN, NAN});
   else if constexpr (std::is_floating_point_v<T>)
     std::fill(a.begin(), a.end(), NAN);
   else
     std::fill(a.begin(), a.end(), T{-1});
+}
+
+void poison_all(Layout& l) noexcept {
+  for (auto* a : {&l.x, &l.v, &l.f, &l.w}) poison(*a);
+  poison(l.radius), poison(l.mass), poison(l.id), poison(l.material);
 }
 
 // a step's worth of wall time between looks at Python's signals
@@ -51,27 +57,37 @@ Simulation::~Simulation() {
   // views that outlive the simulation keep their storage, invalid
   if (layout_.use_count() > 1) {
     detach();
-    for (auto* a : {&layout_->x, &layout_->v, &layout_->f, &layout_->w}) poison(*a);
-    poison(layout_->radius), poison(layout_->mass), poison(layout_->id), poison(layout_->material);
+    poison_all(*layout_);
     layout_->valid = false;
   }
 }
 
 void Simulation::check_idle() const {
-  if (busy_.load()) throw std::runtime_error("the simulation is stepping in another thread: wait for it");
+  if (depth_ > 0 && std::this_thread::get_id() != owner_)
+    throw std::runtime_error("the simulation is stepping in another thread: wait for it");
 }
+
+Simulation::Hold::Hold(Simulation& s) : s_(s) {
+  s.check_idle();
+  if (s.depth_++ == 0) s.owner_ = std::this_thread::get_id();
+}
+Simulation::Hold::~Hold() { --s_.depth_; }
 
 void Simulation::detach() {
   Layout& l = *layout_;
   if (l.detached || layout_.use_count() == 1) return;  // no view alive: nothing to keep
-  each_field(d_->state().particles, l, [](auto& in_state, auto& kept) {
-    kept = std::move(in_state);  // the buffer the views point at, now theirs
-    in_state = kept;             // the State goes on with a copy
-  });
+  // what may fail first (the copies, the next generation's layout), then swaps that cannot
+  auto next = std::make_shared<Layout>();
+  Layout copies;
+  Particles& p = d_->state().particles;
+  each_field(p, copies, [](auto& in_state, auto& copy) { copy = in_state; });
+  each_field(p, l, [](auto& in_state, auto& kept) { kept.swap(in_state); });       // the views' buffers, theirs now
+  each_field(p, copies, [](auto& in_state, auto& copy) { in_state.swap(copy); });  // the State goes on with copies
+  next_ = std::move(next);
   l.detached = true;
 }
 
-void Simulation::reattach() {
+void Simulation::reattach() noexcept {
   Layout& l = *layout_;
   if (!l.detached) return;
   Particles& p = d_->state().particles;
@@ -85,10 +101,9 @@ void Simulation::reattach() {
     l.detached = false;
     return;
   }
-  for (auto* a : {&l.x, &l.v, &l.f, &l.w}) poison(*a);
-  poison(l.radius), poison(l.mass), poison(l.id), poison(l.material);
+  poison_all(l);
   l.valid = false;
-  layout_ = std::make_shared<Layout>();
+  layout_ = std::move(next_);  // made by detach(): nothing here can fail
   ++generation_;
 }
 
@@ -105,66 +120,65 @@ py::array Simulation::make_view(const T* data, std::size_t rows, std::size_t col
   return a;
 }
 
+// the State's array behind a field, and its columns
+template <class F>
+decltype(auto) with_field(const Particles& p, Field f, F&& use) {
+  switch (f) {
+    case Field::Position:
+      return use(p.x, 3);
+    case Field::Velocity:
+      return use(p.v, 3);
+    case Field::Force:
+      return use(p.f, 3);
+    case Field::Spin:
+      return use(p.w, 3);
+    case Field::Radius:
+      return use(p.radius, 1);
+    case Field::Mass:
+      return use(p.mass, 1);
+    case Field::Id:
+      return use(p.id, 1);
+    case Field::Material:
+      break;
+  }
+  return use(p.material, 1);
+}
+
 py::object Simulation::view(Field f) {
   check_idle();
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 is three doubles");
   const Particles& p = d_->state().particles;
+  if (f == Field::Spin && !p.rotating) return py::none();
   const std::size_t n = d_->state().owned();
-  switch (f) {
-    case Field::Position:
-      return make_view(p.x.data(), n, 3);
-    case Field::Velocity:
-      return make_view(p.v.data(), n, 3);
-    case Field::Force:
-      return make_view(p.f.data(), n, 3);
-    case Field::Spin:
-      return p.rotating ? py::object(make_view(p.w.data(), n, 3)) : py::none();
-    case Field::Radius:
-      return make_view(p.radius.data(), n, 1);
-    case Field::Mass:
-      return make_view(p.mass.data(), n, 1);
-    case Field::Id:
-      return make_view(p.id.data(), n, 1);
-    case Field::Material:
-      return make_view(p.material.data(), n, 1);
-  }
-  return py::none();
+  return with_field(p, f, [&](const auto& a, std::size_t cols) -> py::object { return make_view(a.data(), n, cols); });
 }
 
-std::uintptr_t Simulation::address(Field f) {
-  const Particles& p = d_->state().particles;
-  switch (f) {
-    case Field::Position:
-      return reinterpret_cast<std::uintptr_t>(p.x.data());
-    case Field::Velocity:
-      return reinterpret_cast<std::uintptr_t>(p.v.data());
-    case Field::Force:
-      return reinterpret_cast<std::uintptr_t>(p.f.data());
-    case Field::Spin:
-      return reinterpret_cast<std::uintptr_t>(p.w.data());
-    case Field::Radius:
-      return reinterpret_cast<std::uintptr_t>(p.radius.data());
-    case Field::Mass:
-      return reinterpret_cast<std::uintptr_t>(p.mass.data());
-    case Field::Id:
-      return reinterpret_cast<std::uintptr_t>(p.id.data());
-    case Field::Material:
-      return reinterpret_cast<std::uintptr_t>(p.material.data());
+std::uintptr_t Simulation::address(Field f) const {
+  check_idle();
+  return with_field(d_->state().particles, f,
+                    [](const auto& a, std::size_t) { return reinterpret_cast<std::uintptr_t>(a.data()); });
+}
+
+template <class F>
+auto Simulation::changing(F&& change) {
+  const Hold hold(*this);
+  detach();
+  try {
+    return change();
+  } catch (...) {
+    reattach();
+    throw;
   }
-  return 0;
 }
 
 std::int64_t Simulation::advance(std::int64_t n, double until, const py::object& callback, std::int64_t every) {
-  check_idle();
   if (every < 1) throw std::invalid_argument(fmt::format("every must be a positive number of steps, got {}", every));
   io::Driver& d = *d_;
   const double half = 0.5 * d.model().dt;
   const auto more = [&](std::int64_t done) { return n >= 0 ? done < n : d.state().time < until - half; };
   std::int64_t done = 0;
-  if (d.result().status == io::RunStatus::Interrupted) d.result().status = io::RunStatus::Completed;
-  busy_ = true;
-  detach();
-  try {
+  changing([&] {
+    if (d.result().status == io::RunStatus::Interrupted) d.result().status = io::RunStatus::Completed;
     while (more(done)) {
       {
         py::gil_scoped_release release;
@@ -184,20 +198,15 @@ std::int64_t Simulation::advance(std::int64_t n, double until, const py::object&
         throw py::error_already_set();
       }
       if (!callback.is_none() && done % every == 0) {
+        // the views alias the State while it runs; this thread alone may use the simulation
         reattach();
-        busy_ = false;
         callback();
-        busy_ = true;
         detach();
       }
     }
-  } catch (...) {
-    reattach();
-    busy_ = false;
-    throw;
-  }
+    return 0;
+  });
   reattach();
-  busy_ = false;
   return done;
 }
 
@@ -209,47 +218,30 @@ std::vector<ContactEvent> Simulation::take_events() {
 }
 
 void Simulation::set(const std::vector<std::int64_t>& ids, const std::vector<Vec3>* x, const std::vector<Vec3>* v) {
-  check_idle();
   // (set_particles swaps whole arrays in: the views' buffers kept, the rows the same)
-  detach();
-  try {
-    set_particles(d_->model(), d_->state(), ids, x, v);
-  } catch (...) {
-    reattach();
-    throw;
-  }
+  changing([&] { return set_particles(d_->model(), d_->state(), ids, x, v), 0; });
   reattach();
 }
 
 std::int64_t Simulation::insert(const NewParticle& np) {
-  check_idle();
-  detach();
-  std::int64_t id = -1;
-  try {
-    id = insert_particle(d_->model(), d_->state(), np);
-  } catch (...) {
-    reattach();
-    throw;
-  }
+  const std::int64_t id = changing([&] { return insert_particle(d_->model(), d_->state(), np); });
   reattach();
   return id;
 }
 
 bool Simulation::remove(std::int64_t id) {
-  check_idle();
-  detach();
-  const bool found = remove_particle(d_->model(), d_->state(), id);
+  const bool found = changing([&] { return remove_particle(d_->model(), d_->state(), id); });
   reattach();
   return found;
 }
 
 void Simulation::save(const std::string& path) {
-  check_idle();
+  const Hold hold(*this);
   d_->save(path);
 }
 
 void Simulation::finish() {
-  check_idle();
+  const Hold hold(*this);
   d_->finish();
 }
 

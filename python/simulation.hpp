@@ -4,10 +4,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "run/driver.hpp"
@@ -41,14 +41,22 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  io::Driver& driver() { return *d_; }
+  /// The run, for a reader (refused while another thread steps it).
+  io::Driver& driver() {
+    check_idle();
+    return *d_;
+  }
   const Model& model() const { return d_->model(); }
-  const State& state() const { return d_->state(); }
+  /// The State, for a reader (refused while another thread steps it).
+  const State& state() const {
+    check_idle();
+    return d_->state();
+  }
 
   /// A read-only view of one of the particles' arrays (None for spins where nothing rotates).
   py::object view(Field f);
   /// The address of the State's array behind a field (the tests' zero-copy check).
-  std::uintptr_t address(Field f);
+  std::uintptr_t address(Field f) const;
   /// The generation views taken now belong to (a view of an older one is invalid).
   std::int64_t generation() const { return generation_; }
 
@@ -67,24 +75,43 @@ class Simulation {
   void save(const std::string& path);
   void finish();
 
-  /// Refuses a call while another thread steps this simulation (RuntimeError).
+  /// Refuses a call from another thread while one steps this simulation or runs its callback
+  /// (RuntimeError); the stepping thread's own calls (from its callback) are let through.
   void check_idle() const;
 
  private:
+  // the simulation used by this thread (check_idle first): every member runs with the GIL held,
+  // so the owner and the depth need no atomics
+  class Hold {
+   public:
+    explicit Hold(Simulation& s);
+    ~Hold();
+    Hold(const Hold&) = delete;
+    Hold& operator=(const Hold&) = delete;
+
+   private:
+    Simulation& s_;
+  };
   // before anything that may move rows or free the State's arrays while views are alive: the
-  // views' storage taken out of the State (which keeps copies)
+  // views' storage taken out of the State (which goes on with copies); all or nothing
   void detach();
   // after: the views alias the State again where no row moved, else their generation is invalid
-  void reattach();
+  void reattach() noexcept;
+  // `change` (returning its result) with this thread holding the simulation, the views' storage
+  // kept out of the State's way; reattached if it throws (the caller reattaches after success)
+  template <class F>
+  auto changing(F&& change);
   template <class T>
   py::array make_view(const T* data, std::size_t rows, std::size_t cols);
 
   std::unique_ptr<io::Driver> d_;
   std::shared_ptr<Layout> layout_;
+  std::shared_ptr<Layout> next_;  // the next generation's, made before it is needed
   std::int64_t generation_ = 0;
   std::vector<ContactEvent> events_;
   bool keep_events_ = true;
-  std::atomic<bool> busy_{false};
+  std::thread::id owner_{};  // the thread that holds it, while depth_ > 0
+  int depth_ = 0;
 };
 
 }  // namespace fracdem::python

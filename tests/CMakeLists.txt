@@ -233,6 +233,6 @@ endif()
 # fracdem installed into a fresh prefix and used from outside the tree (CMake package, pkg-config)
 if(NOT FRACDEM_SANITIZE AND NOT FRACDEM_FUZZ)
   add_test(NAME install.package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR}
-                                        ${PROJECT_SOURCE_DIR})
+                                        ${PROJECT_SOURCE_DIR} ${FRACDEM_HAVE_PYTHON})
   set_tests_properties(install.package PROPERTIES TIMEOUT 600)
 endif()

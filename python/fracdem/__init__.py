@@ -126,7 +126,8 @@ class Simulation:
     end_time = property(lambda self: self._s.end_time, doc="the scenario's time.end, s")
     directory = property(lambda self: self._s.directory, doc="where the files go (None: none)")
     materials = property(lambda self: list(self._s.materials))
-    status = property(lambda self: self._s.status, doc="running, interrupted, unstable or left_domain")
+    status = property(lambda self: self._s.status,
+                      doc="running, interrupted, unstable, left_domain, or finished (after finish())")
     finished = property(lambda self: self._s.finished)
     generation = property(lambda self: self._s.generation,
                           doc="increases each time the rows change; views of an older one read NaN")

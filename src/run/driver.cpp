@@ -49,6 +49,9 @@ void Driver::step(std::vector<ContactEvent>* events) {
     }
   } else {
     st.events.clear();
+    // the checkpoints' schedule goes on as the files' would, for a checkpoint saved from here
+    if (st.time >= start_.next_checkpoint - 0.5 * model().dt)
+      start_.next_checkpoint += scenario().output.checkpoint_every;
   }
   lap();
 }

@@ -60,15 +60,16 @@ void set_particles(const Model& m, State& st, const std::vector<std::int64_t>& i
                    const std::vector<Vec3>* velocities) {
   Particles& P = st.particles;
   if ((positions && positions->size() != ids.size()) || (velocities && velocities->size() != ids.size()))
-    throw std::invalid_argument(fmt::format("set_particles: {} ids but {} values", ids.size(),
-                                            positions ? positions->size() : velocities->size()));
+    throw std::invalid_argument(
+        fmt::format("set_particles: {} ids but {} values", ids.size(),
+                    positions && positions->size() != ids.size() ? positions->size() : velocities->size()));
   if (st.ghosts > 0) throw std::invalid_argument("set_particles: not in a run split between processes");
-  std::vector<std::uint8_t> in_contact(P.size(), 0);
+  std::vector<std::uint8_t> mark(P.size(), 0);  // 1: in a contact; 2: given already
   const Contacts& ct = st.contacts;
   for (std::size_t k = 0; k < ct.capacity(); ++k)
     if (ct.is_live(k)) {
-      in_contact[ct.i[k]] = 1;
-      if (ct.j[k] >= 0) in_contact[ct.j[k]] = 1;
+      mark[ct.i[k]] = 1;
+      if (ct.j[k] >= 0) mark[ct.j[k]] = 1;
     }
   const neighbor::Box box = neighbor::Box::of(m).at(st.time);
   std::vector<std::int32_t> rows(ids.size());
@@ -77,12 +78,21 @@ void set_particles(const Model& m, State& st, const std::vector<std::int64_t>& i
   for (std::size_t q = 0; q < ids.size(); ++q) {
     const std::int32_t i = st.index_of(ids[q]);
     if (i < 0 || !st.owns(i)) bad(ids[q], "not in the run");
-    if (in_contact[i])
+    if (mark[i] == 2) bad(ids[q], "given twice");
+    if (mark[i] == 1)
       bad(ids[q],
           "it is in a contact (touching, or its contact's memory still held): a contact's history would "
           "contradict the jump; set particles that touch nothing");
+    mark[i] = 2;
     rows[q] = i;
-    if (velocities) check_vector(m, ids[q], (*velocities)[q], "velocity"), v[i] = (*velocities)[q];
+    if (velocities) {
+      check_vector(m, ids[q], (*velocities)[q], "velocity");
+      v[i] = (*velocities)[q];
+      if (const double travel = norm(v[i]) * m.dt; travel > 0.5 * m.skin)
+        bad(ids[q], fmt::format("at {} m/s it would move {} m in one step, more than half the neighbour skin ({} m): "
+                                "contacts could be missed (a lower speed, a smaller step or a larger neighbor.skin)",
+                                norm(v[i]), travel, 0.5 * m.skin));
+    }
     if (positions) {
       check_vector(m, ids[q], (*positions)[q], "position");
       x[i] = box.wrap((*positions)[q], &v[i]);

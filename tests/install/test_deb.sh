@@ -5,14 +5,21 @@
 # or directories is left. Needs root (CI runs it). test_deb.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$(cd "$1" && pwd) root=$(cd "$2" && pwd)
-deb=$(ls "$build"/package/fracdem_*.deb | head -1)
+deb=$(ls -t "$build"/package/fracdem_*.deb | head -1)  # the newest: make package's
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+# a failure part way leaves the machine as it was: the package removed, if this script installed it
+installed=0
+cleanup() {
+  if [ $installed -eq 1 ]; then apt-get -o DPkg::Lock::Timeout=300 remove -y -qq fracdem > /dev/null 2>&1; fi
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
 export DEBIAN_FRONTEND=noninteractive
 if dpkg-query -W -f='${Status}' fracdem 2>/dev/null | grep -q "install ok installed"; then
   echo "FAIL: fracdem is already installed here; remove it first (apt-get remove fracdem)"; exit 1
 fi
 apt-get -o DPkg::Lock::Timeout=300 install -y -qq "$deb" > "$tmp/apt.log" 2>&1 || { cat "$tmp/apt.log"; exit 1; }
+installed=1
 dpkg -L fracdem | sort > "$tmp/files"
 cd "$tmp"
 /usr/bin/fracdem run "$root/tests/scenarios/cohesive2d.yaml" -o "$tmp/out" --quiet
@@ -28,6 +35,7 @@ cmake -S "$root/tests/install" -B "$tmp/cmake" -DFRACDEM_EXAMPLE="$root/examples
   cmake --build "$tmp/cmake" >> "$tmp/cmake.log" 2>&1 || { cat "$tmp/cmake.log"; exit 1; }
 "$tmp/cmake/user" | grep -q "contacts begun" || { echo "FAIL: the program built against the package"; exit 1; }
 apt-get -o DPkg::Lock::Timeout=300 remove -y -qq fracdem > "$tmp/apt.log" 2>&1 || { cat "$tmp/apt.log"; exit 1; }
+installed=0
 left=0
 while read -r f; do
   # its files, and its own directories (those with fracdem in their path; /usr/bin and the like stay)

@@ -2,9 +2,9 @@
 # fracdem installed into a fresh prefix (cmake --install), then a program outside the tree built
 # against it twice, with CMake's find_package(fracdem) and with pkg-config, and run; the installed
 # CLI runs a scenario, and so does the installed Python module with only the prefix on its path.
-# Run by ctest: test_install.sh BUILD_DIR SOURCE_DIR
+# Run by ctest: test_install.sh BUILD_DIR SOURCE_DIR PYTHON (ON: the module was built, and must be installed)
 set -euo pipefail
-build=$1 root=$2
+build=$1 root=$2 python=${3:-OFF}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
@@ -37,7 +37,9 @@ expect "$tmp/pc.out" "the pkg-config-built program"
 [ -s "$tmp/out/summary.json" ] || { echo "FAIL: the installed fracdem wrote no summary.json"; exit 1; }
 # the Python module, with only the prefix on Python's path, from outside the tree
 site=$prefix/lib/python3/dist-packages
-if [ -d "$site/fracdem" ]; then
+if [ "$python" = ON ]; then
+  [ -f "$site/fracdem/__init__.py" ] && ls "$site"/fracdem/_core.*.so > /dev/null 2>&1 ||
+    { echo "FAIL: the Python module was built but not installed into $site"; exit 1; }
   (cd "$tmp" && PYTHONPATH=$site /usr/bin/python3 -c "
 import fracdem, sys
 assert fracdem.__file__.startswith('$site'), fracdem.__file__
@@ -50,4 +52,4 @@ print('python', fracdem.__version__, 'ran', sim.steps, 'steps')") > "$tmp/py.out
 fi
 echo "installed into a fresh prefix: a program outside the tree built with find_package(fracdem) and with" \
   "pkg-config ($(PKG_CONFIG_PATH=$pc pkg-config --modversion fracdem)) ran; the installed CLI ran a scenario" \
-  "$( [ -d "$site/fracdem" ] && echo "and so did the installed Python module")"
+  "$( [ "$python" = ON ] && echo "and so did the installed Python module")"

@@ -11,17 +11,22 @@ import fracdem
 from conftest import pair, scenario
 
 
-def test_scenario_from_file_and_from_dict_run_the_same():
+def test_scenario_from_file_and_from_dict_run_the_same(tmp_path):
     d = pair()
     a = fracdem.Simulation(d)
-    text, _ = fracdem._yaml.to_yaml(d)
-    b = fracdem.Simulation(fracdem.Scenario(d))
-    assert a.scenario.name == "pair" and a.dt == 1e-6 and len(a) == 2
+    f = tmp_path / "pair.yaml"  # the same scenario written by hand, as a user would
+    f.write_text("name: pair\ndimension: 3\ntime: {end: 2.0e-3, step: 1.0e-6}\n"
+                 "contact: {law: spring-dashpot, contact_time: 1.0e-4, restitution: 0.5}\n"
+                 "materials: {grain: {density: 2500.0}}\nparticles:\n"
+                 "  - {material: grain, radius: 1.0e-3, position: [-1.05e-3, 0, 0], velocity: [0.1, 0, 0]}\n"
+                 "  - {material: grain, radius: 1.0e-3, position: [1.05e-3, 0, 0], velocity: [-0.1, 0, 0]}\n"
+                 "output: {every: 1.0e-4}\n")
+    b = fracdem.Simulation(fracdem.Scenario(f))
+    assert a.scenario.name == b.scenario.name == "pair" and a.dt == 1e-6 and len(a) == 2
     a.step(1500)
     b.step(700)
     b.step(800)
     assert np.array_equal(a.positions, b.positions) and np.array_equal(a.velocities, b.velocities)
-    assert "pair" in text
 
 
 def test_event_times_and_overlaps_are_the_geometry():
@@ -109,6 +114,10 @@ def test_setters_by_id():
         sim.set_velocities([0], [[np.nan, 0.0, 0.0]])
     with pytest.raises(ValueError, match="not in the run"):
         sim.get_positions([7])
+    with pytest.raises(ValueError, match="given twice"):
+        sim.set_velocities([0, 0], [[0.2, 0.0, 0.0], [0.2, 0.0, 0.0]])
+    with pytest.raises(ValueError, match="half the neighbour skin"):
+        sim.set_velocities([0], [[500.0, 0.0, 0.0]])
     # particle 0 (centre at -3 mm, 0.1 m/s) now reaches the resting particle 1 (centre at 1.05 mm,
     # radii 1 mm) after its gap of 2.05 mm at 0.1 m/s, beyond time.end: stepping goes on past it
     sim.run(until=0.0215)
@@ -202,3 +211,29 @@ def test_insert_refuses_what_the_model_was_not_sized_for():
         sim.insert((0.0, 0.02), 0.001, velocity=(0.0, -50.0))  # 0.5 mm a step
     sim.run(until=0.1)  # the upper one falls on the lower: a contact found, no error
     assert len(sim) == 2 and sim.get_positions([1])[0][1] < 0.004
+
+
+def test_a_particle_moved_mid_run_goes_on_as_a_resumed_run_would(tmp_path):
+    """The engine's neighbour list and wall slots, built for the old positions, are rebuilt: a run
+    edited after some steps matches the same edit saved and resumed in a fresh simulation."""
+    path = scenario("cohesive2d.yaml")
+    a, b = fracdem.Simulation(path), fracdem.Simulation(path)
+    for s in (a, b):
+        s.run(until=0.004)
+    free = [int(i) for i in a.ids if int(i) not in set(a.contacts()["i"]) | set(a.contacts()["j"])
+            and not any(int(i) in g for g in a.clusters())]
+    moved = None
+    for i in free:  # one that a jump of 2 mm up leaves clear
+        try:
+            a.set_positions([i], a.get_positions([i]) + [0.0, 2e-3, 0.0])
+            moved = i
+            break
+        except ValueError:
+            continue
+    assert moved is not None
+    b.set_positions([moved], b.get_positions([moved]) + [0.0, 2e-3, 0.0])
+    b.save(tmp_path / "moved.fdc")
+    c = fracdem.Simulation(path, resume=tmp_path / "moved.fdc")
+    a.run(until=0.008)
+    c.run(until=0.008)
+    assert np.array_equal(a.positions[np.argsort(a.ids)], c.positions[np.argsort(c.ids)])

@@ -79,34 +79,72 @@ def test_checkpoints_from_python_go_on_in_python_and_in_the_cli(tmp_path, cli):
 
 
 def test_the_gil_is_released_while_stepping():
+    """Another Python thread runs in the middle of one long call (it could not while the engine held
+    the GIL), and one that reads the arrays meanwhile is refused."""
     sim = fracdem.Simulation(scenario("cohesive2d.yaml"))
-    count, stop = [0], threading.Event()
+    stamps, stop, errors = [], threading.Event(), []
 
-    def spin():
+    def other():
         while not stop.is_set():
-            count[0] += 1
-    t = threading.Thread(target=spin)
-    t.start()
-    before = count[0]
-    errors = []
-
-    def reader():  # another thread may not read the arrays while the run steps
-        time.sleep(0.02)
-        try:
-            sim.positions
-        except RuntimeError as e:
-            errors.append(str(e))
-    r = threading.Thread(target=reader)
-    r.start()
+            stamps.append(time.perf_counter())
+            if len(stamps) == 20:
+                try:
+                    sim.positions
+                except RuntimeError as e:
+                    errors.append(str(e))
+            time.sleep(0.002)
+    t = threading.Thread(target=other)
     t0 = time.perf_counter()
-    sim.run(until=0.1)  # beyond time.end: stepping goes on
-    elapsed = time.perf_counter() - t0
-    r.join()
+    t.start()
+    sim.run(until=0.1)  # one call, no callback; beyond time.end: stepping goes on
+    t1 = time.perf_counter()
     stop.set()
     t.join()
-    assert elapsed > 0.1  # long enough for the other thread to show
-    assert count[0] - before > 10000, count[0] - before
+    assert t1 - t0 > 0.2
+    middle = [s for s in stamps if t0 + 0.05 < s < t1 - 0.05]
+    assert len(middle) > 10, (len(middle), t1 - t0)
     assert errors and "another thread" in errors[0]
+
+
+def test_only_the_stepping_thread_uses_the_simulation_in_a_callback():
+    sim = fracdem.Simulation(scenario("cohesive2d.yaml"))
+    seen = []
+
+    def other():
+        for call in (lambda: sim.step(1), lambda: sim.positions, lambda: sim.time):
+            try:
+                call()
+                seen.append("ran")
+            except RuntimeError as e:
+                seen.append(str(e))
+
+    def callback(s):
+        s.step(2)  # the stepping thread itself may step, from its callback
+        t = threading.Thread(target=other)
+        t.start()
+        t.join()
+    steps = sim.step(10, callback=callback, every=5)
+    assert steps == 10 and sim.steps == 14
+    assert len(seen) == 6 and all("another thread" in x for x in seen), seen
+
+
+def test_a_failing_callback_or_step_leaves_views_and_simulation_whole():
+    sim = fracdem.Simulation(pair())
+    x = sim.positions
+
+    def boom(s):
+        raise KeyError("from the callback")
+    with pytest.raises(KeyError):
+        sim.step(10, callback=boom, every=3)
+    assert sim.steps == 3 and sim.is_current(x) and np.array_equal(x, sim.positions)
+    d = pair(speed=50.0)
+    d["time"]["step"] = 1e-7
+    sim = fracdem.Simulation(d)
+    x = sim.positions
+    with pytest.raises(fracdem.UnstableError):
+        sim.run()
+    assert sim.is_current(x) and np.isfinite(x).all() and np.array_equal(x, sim.positions)
+    assert sim.step(0) == 0
 
 
 def test_ctrl_c_stops_between_steps_and_the_run_goes_on():
