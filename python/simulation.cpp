@@ -184,13 +184,19 @@ std::int64_t Simulation::advance(std::int64_t n, double until, const py::object&
         py::gil_scoped_release release;
         using Clock = std::chrono::steady_clock;
         const auto t0 = Clock::now();
-        // to the next callback, or the next look at the signals
-        while (more(done)) {
-          d.step(keep_events_ ? &events_ : nullptr);
-          ++done;
-          if (!callback.is_none() && done % every == 0) break;
-          if (std::chrono::duration<double>(Clock::now() - t0).count() > kSignalSeconds) break;
+        // to the next callback, or the next look at the signals (the time goes into the summary's)
+        const auto lap = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+        try {
+          while (more(done)) {
+            d.step(keep_events_ ? &events_ : nullptr);
+            ++done;
+            if ((!callback.is_none() && done % every == 0) || lap() > kSignalSeconds) break;
+          }
+        } catch (...) {
+          d.result().loop_seconds += lap();
+          throw;
         }
+        d.result().loop_seconds += lap();
       }
       if (PyErr_CheckSignals() != 0) {
         d.result().status = io::RunStatus::Interrupted;

@@ -1,6 +1,5 @@
 #include "run/driver.hpp"
 
-#include <chrono>
 #include <stdexcept>
 
 #include "checkpoint/checkpoint.hpp"
@@ -21,21 +20,15 @@ Driver::Driver(Loaded loaded, const RunOptions& opt, bool write) : l_(std::move(
 void Driver::step(std::vector<ContactEvent>* events) {
   if (finished_) throw std::logic_error("the run is finished: it takes no more steps");
   State& st = start_.state;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto lap = [&] {
-    result_.loop_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
   try {
     fracdem::step(model(), st);
   } catch (const UnstableError& e) {
     result_.status = RunStatus::Unstable, result_.message = e.what();
-    lap();
     throw;
   } catch (const LeftDomainError& e) {
     ++result_.steps;  // the step it left in is whole (and in the last checkpoint)
     result_.particle_steps += static_cast<double>(st.particles.size());
     result_.status = RunStatus::LeftDomain, result_.message = e.what();
-    lap();
     throw;
   }
   ++result_.steps;
@@ -53,7 +46,6 @@ void Driver::step(std::vector<ContactEvent>* events) {
     if (st.time >= start_.next_checkpoint - 0.5 * model().dt)
       start_.next_checkpoint += scenario().output.checkpoint_every;
   }
-  lap();
 }
 
 void Driver::finish() {

@@ -34,7 +34,8 @@ class Driver {
   /// One step, then the files. The step's begin and end events are appended to `events` first,
   /// where given (the files then drain the State's log; without files it is cleared). Throws
   /// UnstableError (the State as it was) or LeftDomainError (the step whole) with result() saying
-  /// so, and std::runtime_error for a write that failed (saying what the user still has).
+  /// so, and std::runtime_error for a write that failed (saying what the user still has). The
+  /// caller times its loop (result().loop_seconds: the summary's wall time).
   void step(std::vector<ContactEvent>* events = nullptr);
   /// The end of the run: its last checkpoint, the open contacts of a completed run and
   /// summary.json, where it writes files. Once; stepping after it is refused (std::logic_error).

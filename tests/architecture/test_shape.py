@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The code's shape, measured (docs/architecture.md, "The shape of the code"):
 
-- no function in src/ or apps/ is longer than MAX_FUNCTION body lines, no file longer than MAX_FILE
+- no function in src/, apps/ or python/ is longer than MAX_FUNCTION body lines, no file longer than MAX_FILE
   lines;
 - a contact law is one unit: every law file of src/laws/ is in the one list (laws::All in
   src/laws/list.hpp), in the order of laws::Kind, and nothing outside src/laws/ names a law's kind
@@ -151,7 +151,7 @@ def forbid(paths, pattern, why):
 
 
 # function and file lengths
-for path in sources("src", "apps"):
+for path in sources("src", "apps", "python"):
     text = open(path).read()
     lines = text.count("\n")
     if lines > MAX_FILE:

@@ -48,7 +48,12 @@ def test_the_same_bytes_as_the_cli(tmp_path, cli, name):
         sim.step(777, callback=lambda s: s.velocities.sum(), every=50)
         sim.run(callback=lambda s: s.contacts(), every=333)
         assert sim.time == pytest.approx(sim.end_time) and held is not None
+    assert sim.finished and sim.status == "finished"
+    with pytest.raises(RuntimeError, match="finished"):
+        sim.step(1)
     assert_same_outputs(tmp_path / "cli", tmp_path / "py")
+    summary = json.load(open(tmp_path / "py" / "summary.json"))
+    assert summary["status"] == "completed" and summary["wall_seconds"] > 0.0
 
 
 def test_checkpoints_from_python_go_on_in_python_and_in_the_cli(tmp_path, cli):
