@@ -24,13 +24,15 @@ def files_under(folder):
     return sorted(f for f in out if f != ".fracdem.lock")
 
 
-def assert_same_outputs(a, b):
+def assert_same_outputs(a, b, ignore=()):
+    """Every file the same bytes (summary.json: every key but the timings and those in `ignore`)."""
+    skip = TIMING + tuple(ignore)
     fa, fb = files_under(a), files_under(b)
     assert fa == fb and len(fa) > 5
     for f in fa:
         if f == "summary.json":
             sa, sb = (json.load(open(os.path.join(d, f))) for d in (a, b))
-            assert {k: v for k, v in sa.items() if k not in TIMING} == {k: v for k, v in sb.items() if k not in TIMING}
+            assert {k: v for k, v in sa.items() if k not in skip} == {k: v for k, v in sb.items() if k not in skip}
         else:
             assert filecmp.cmp(os.path.join(a, f), os.path.join(b, f), shallow=False), f
 
@@ -81,6 +83,12 @@ def test_checkpoints_from_python_go_on_in_python_and_in_the_cli(tmp_path, cli):
     assert np.allclose(x, whole.positions[order][:, :2], rtol=0, atol=1e-15)
     with pytest.raises(fracdem.ScenarioError, match="checkpoint"):
         fracdem.Simulation(pair(), resume=tmp_path / "mid.fdc")  # another model's
+    # the files of the run it was saved from, continued from it to the end: the CLI's bytes
+    del half
+    with fracdem.Simulation(path, output=tmp_path / "a", resume=tmp_path / "mid.fdc") as sim:
+        sim.run()
+    subprocess.run([cli, "run", path, "-o", str(tmp_path / "whole"), "--quiet"], check=True)
+    assert_same_outputs(tmp_path / "whole", tmp_path / "a", ignore=("steps_this_run",))
 
 
 def test_the_gil_is_released_while_stepping():
