@@ -115,6 +115,12 @@ void bind_state(py::class_<Simulation>& cls) {
                                                           : py::none();
                              })
       .def_property_readonly("materials", [](Simulation& s) { return s.model().material_names; })
+      .def_property_readonly("wall_names",
+                             [](Simulation& s) {
+                               std::vector<std::string> out;
+                               for (const Wall& w : s.model().walls) out.push_back(w.name);
+                               return out;
+                             })
       .def_property_readonly("status", [](Simulation& s) {
         switch (s.driver().result().status) {
           case io::RunStatus::Completed:

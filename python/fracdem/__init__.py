@@ -126,6 +126,8 @@ class Simulation:
     end_time = property(lambda self: self._s.end_time, doc="the scenario's time.end, s")
     directory = property(lambda self: self._s.directory, doc="where the files go (None: none)")
     materials = property(lambda self: list(self._s.materials))
+    wall_names = property(lambda self: list(self._s.wall_names),
+                          doc="the walls' names, in the order of walls() (wall w is -1 - w in contacts())")
     status = property(lambda self: self._s.status,
                       doc="running, interrupted, unstable, left_domain, or finished (after finish())")
     finished = property(lambda self: self._s.finished)

@@ -75,6 +75,7 @@ def test_diagnostics_clusters_and_walls():
     assert [list(g) for g in groups] == expect and len(groups) == sim.diagnostics()["clusters"]
     w = sim.walls()
     assert len(w) == 3 and w.dtype.names == ("point", "velocity", "force", "torque")
+    assert sim.wall_names == ["floor", "left", "right"]
     assert w["force"][0][1] < 0.0  # the grains press on the floor
 
 
