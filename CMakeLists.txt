@@ -48,10 +48,10 @@ configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/fracdem/versio
 add_subdirectory(src)
 add_subdirectory(apps/fracdem)
 add_subdirectory(examples)
-# the Python module: Debian's pybind11-dev and python3-dev (not under the sanitizers: a Python
-# that loads an instrumented module needs the sanitizers' runtime preloaded)
+# the Python module: Debian's pybind11-dev and python3-dev (not for the fuzzer; under the
+# sanitizers its tests preload their runtime into Python)
 option(FRACDEM_PYTHON "Build the Python module (pybind11)" ON)
-if(FRACDEM_PYTHON AND NOT FRACDEM_SANITIZE AND NOT FRACDEM_FUZZ)
+if(FRACDEM_PYTHON AND NOT FRACDEM_FUZZ)
   if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, with its numpy (another python3 may be first on PATH)
   endif()

@@ -212,16 +212,31 @@ add_test(NAME architecture.shape COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
                                          ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture.references COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/test_references.py
                                               ${PROJECT_SOURCE_DIR})
-# the Python module's suite (pytest), against the CLI of this build
+# the Python module's suite (pytest), against the CLI of this build. Under the sanitizers Python
+# (not instrumented) loads their runtime first, leaks unchecked (the interpreter's own allocations
+# live to its end), and resident memory is the sanitizer's own, so its test is left out there.
 if(FRACDEM_HAVE_PYTHON)
+  set(FRACDEM_PY_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FRACDEM_BIN=$<TARGET_FILE:fracdem_cli>;FRACDEM_ROOT=${PROJECT_SOURCE_DIR};FRACDEM_PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  set(FRACDEM_PY_SELECT)
+  if(FRACDEM_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_lib
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan_lib
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND FRACDEM_PY_ENV "LD_PRELOAD=${asan_lib} ${ubsan_lib}" "ASAN_OPTIONS=abort_on_error=1:detect_leaks=0")
+    set(FRACDEM_PY_SELECT -k "not memory_stays_flat")
+  endif()
   foreach(suite api views run)
     add_test(NAME python.${suite}
-             COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
-    set_tests_properties(python.${suite} PROPERTIES TIMEOUT 600
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FRACDEM_BIN=$<TARGET_FILE:fracdem_cli>;FRACDEM_ROOT=${PROJECT_SOURCE_DIR};FRACDEM_PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+             COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${FRACDEM_PY_SELECT}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES TIMEOUT 900 ENVIRONMENT "${FRACDEM_PY_ENV}")
   endforeach()
   # the Python examples run (each draws its figure into the build tree)
   foreach(example fig2 pour_heap force_network)
+    if(FRACDEM_SANITIZE)
+      break()
+    endif()
     add_test(NAME example.python_${example}
              COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
                      -o ${CMAKE_CURRENT_BINARY_DIR}/python_examples/${example}.png
