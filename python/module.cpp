@@ -48,7 +48,7 @@ void translate(std::exception_ptr p) {
     py::list problems;
     std::string message;
     for (const auto& d : e.diagnostics) {
-      problems.append(py::make_tuple(d.where.file, d.where.line, d.where.column, d.message));
+      problems.append(py::make_tuple(d.where.file, d.where.line, d.where.column, d.key, d.message));
       message += (message.empty() ? "" : "\n") + io::format(d);
     }
     raise("ScenarioError", py::make_tuple(message, problems));

@@ -38,7 +38,7 @@ class Scenario:
             try:
                 self._h = _core.Scenario.from_text(text, file)
             except ScenarioError as e:
-                problems = [Problem(None, None, None, _key(keys, p), p.message) if p.file == file else p
+                problems = [Problem(None, None, None, p.key or _key(keys, p), p.message) if p.file == file else p
                             for p in e.problems]
                 raise ScenarioError("\n".join(map(str, problems)), problems) from None
         elif isinstance(source, (str, os.PathLike)):

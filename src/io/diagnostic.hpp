@@ -17,8 +17,10 @@ struct Location {
 struct Diagnostic {
   Location where;
   std::string message;  // what is wrong (and what would be right)
+  std::string key;      // the field's path where the check knows it ("insert[0].count"), or empty
   Diagnostic() = default;
-  Diagnostic(Location w, std::string m) : where(std::move(w)), message(std::move(m)) {}
+  Diagnostic(Location w, std::string m, std::string k = {})
+      : where(std::move(w)), message(std::move(m)), key(std::move(k)) {}
 };
 
 /// The most problems listed for one input (a file wrong throughout: the first few say it); a

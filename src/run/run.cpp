@@ -197,7 +197,7 @@ Loaded compile_parsed(Parsed parsed, const std::string& path, const std::functio
       return false;
     };
     for (const auto& p : l.compiled.problems)
-      if (!flagged(p.where)) e.diagnostics.push_back({l.scenario.locate(p.where), p.what});
+      if (!flagged(p.where)) e.diagnostics.push_back({l.scenario.locate(p.where), p.what, p.where});
   }
   if (e.diagnostics.size() > kMaxProblems + 1) {
     // a file wrong throughout: the first few say it (a particle file's own count of the rest is the 21st)

@@ -53,7 +53,7 @@ struct Parser {
   std::vector<std::string> flagged;
   bool fatal = false;
   void error(const YAML::Node& n, std::string msg, std::string path = {}) {
-    errors.push_back({at(n), std::move(msg)});
+    errors.push_back({at(n), std::move(msg), path});
     if (!path.empty()) flagged.push_back(std::move(path));
   }
   void note(const std::string& path, const YAML::Node& n) { sc.locations[path] = at(n); }

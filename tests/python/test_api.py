@@ -160,6 +160,11 @@ def test_scenario_errors_list_every_problem_located(tmp_path):
     keys = {p.key for p in e.value.problems}
     assert "time.step" in keys and any(k.startswith("particles[1]") for k in keys), keys
     assert all(p.line is None for p in e.value.problems)
+    # a key the dict lacks is named, not the line the text would have had it on
+    del d["contact"]
+    with pytest.raises(fracdem.ScenarioError) as e:
+        fracdem.Scenario(d)
+    assert any(p.key == "contact" and "law" in p.message for p in e.value.problems), e.value.problems
 
 
 def test_engine_errors_are_exceptions():
