@@ -243,3 +243,19 @@ def test_a_particle_moved_mid_run_goes_on_as_a_resumed_run_would(tmp_path):
     a.run(until=0.008)
     c.run(until=0.008)
     assert np.array_equal(a.positions[np.argsort(a.ids)], c.positions[np.argsort(c.ids)])
+
+
+def test_a_large_dict_reads_back_every_value():
+    """3000 particles through the dict's YAML text (far beyond any one line or block): every
+    position, velocity and radius comes back to the bit, in order, with ids by position in the list."""
+    rng = np.random.default_rng(5)
+    n = 3000
+    x = np.column_stack([np.arange(n) * 3e-3, rng.uniform(-1e-3, 1e-3, n), np.zeros(n)])
+    v = rng.normal(0.0, 0.1, (n, 3))
+    r = rng.uniform(5e-4, 1e-3, n)
+    d = pair()
+    d["particles"] = [{"material": "grain", "radius": r[k], "position": x[k], "velocity": v[k]} for k in range(n)]
+    sim = fracdem.Simulation(d)
+    order = sim.rows(np.arange(n))
+    assert np.array_equal(sim.positions[order], x) and np.array_equal(sim.velocities[order], v)
+    assert np.array_equal(sim.radii[order], r)
