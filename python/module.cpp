@@ -5,8 +5,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <cmath>
-
 #include "fmt/format.h"
 #include "fracdem/version.hpp"
 #include "fractional/calibrate.hpp"
@@ -28,7 +26,8 @@ struct ScenarioHandle {
   std::vector<std::string> warnings;
 };
 
-ScenarioHandle scenario_from(const std::function<io::Loaded(const std::function<void(const io::Diagnostic&)>&)>& load) {
+template <class Load>
+ScenarioHandle scenario_from(Load&& load) {
   ScenarioHandle h;
   h.loaded = load([&](const io::Diagnostic& d) { h.warnings.push_back(io::format(d)); });
   return h;
@@ -59,26 +58,10 @@ void translate(std::exception_ptr p) {
   }
 }
 
-std::optional<double> positive(const char* name, std::optional<double> v) {
-  if (v && !(*v > 0.0 && std::isfinite(*v)))
-    throw std::invalid_argument(fmt::format("{} must be positive and finite, got {}", name, *v));
-  return v;
-}
-
 // `fracdem calibrate --json`'s fields
-py::dict calibrate(std::optional<double> e, std::optional<double> tc, std::optional<double> alpha,
-                   std::optional<double> k, std::optional<double> c, double m1, std::optional<double> m2) {
-  const bool forward = e || tc, reverse = alpha || k || c;
-  if (forward == reverse)
-    throw std::invalid_argument("give either restitution and contact_time, or alpha, stiffness and damping");
-  if ((forward && !(e && tc)) || (reverse && !(alpha && k && c)))
-    throw std::invalid_argument(forward ? "restitution and contact_time go together"
-                                        : "alpha, stiffness and damping go together");
-  positive("mass", m1), positive("mass2", m2);
-  const double m_eff = m2 ? m1 * *m2 / (m1 + *m2) : m1;
+py::dict calibrate(const fractional::CalibrationRequest& r) {
   const fractional::FractionalParameters p =
-      e ? fractional::calibrate_fractional(*e, *tc, m_eff) : fractional::predict_fractional(*alpha, *k, *c, m_eff);
-  if (const std::string why = fractional::unrepresentable(p); !why.empty()) throw std::invalid_argument(why);
+      fractional::calibrate(r, {"restitution", "contact_time", "alpha", "stiffness", "damping"});
   py::dict out;
   out["alpha"] = p.alpha, out["K"] = p.K, out["stiffness"] = p.stiffness, out["damping"] = p.damping;
   out["restitution"] = p.contact_time ? py::object(py::float_(p.restitution)) : py::none();
@@ -222,6 +205,12 @@ PYBIND11_MODULE(_core, m) {
                              [](const ScenarioHandle& h) { return h.loaded.scenario.output.directory; })
       .def_property_readonly("warnings", [](const ScenarioHandle& h) { return h.warnings; });
   bind_simulation(m);
-  m.def("calibrate", &calibrate, py::arg("restitution"), py::arg("contact_time"), py::arg("alpha"),
-        py::arg("stiffness"), py::arg("damping"), py::arg("mass"), py::arg("mass2"));
+  m.def(
+      "calibrate",
+      [](std::optional<double> e, std::optional<double> tc, std::optional<double> alpha, std::optional<double> k,
+         std::optional<double> c, double mass, std::optional<double> mass2) {
+        return calibrate({e, tc, alpha, k, c, mass2, mass});
+      },
+      py::arg("restitution"), py::arg("contact_time"), py::arg("alpha"), py::arg("stiffness"), py::arg("damping"),
+      py::arg("mass"), py::arg("mass2"));
 }

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -37,7 +36,7 @@ void poison_all(Layout& l) noexcept {
   poison(l.radius), poison(l.mass), poison(l.id), poison(l.material);
 }
 
-// a step's worth of wall time between looks at Python's signals
+// the stepping's wall time between two looks at Python's signals (Ctrl-C), s
 constexpr double kSignalSeconds = 0.02;
 
 }  // namespace
@@ -58,7 +57,6 @@ Simulation::~Simulation() {
   if (layout_.use_count() > 1) {
     detach();
     poison_all(*layout_);
-    layout_->valid = false;
   }
 }
 
@@ -102,7 +100,6 @@ void Simulation::reattach() noexcept {
     return;
   }
   poison_all(l);
-  l.valid = false;
   layout_ = std::move(next_);  // made by detach(): nothing here can fail
   ++generation_;
 }
@@ -164,7 +161,9 @@ auto Simulation::changing(F&& change) {
   const Hold hold(*this);
   detach();
   try {
-    return change();
+    auto result = change();
+    reattach();
+    return result;
   } catch (...) {
     reattach();
     throw;
@@ -184,19 +183,19 @@ std::int64_t Simulation::advance(std::int64_t n, double until, const py::object&
         py::gil_scoped_release release;
         using Clock = std::chrono::steady_clock;
         const auto t0 = Clock::now();
-        // to the next callback, or the next look at the signals (the time goes into the summary's)
         const auto lap = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-        try {
-          while (more(done)) {
-            d.step(keep_events_ ? &events_ : nullptr);
-            ++done;
-            if ((!callback.is_none() && done % every == 0) || lap() > kSignalSeconds) break;
-          }
-        } catch (...) {
-          d.result().loop_seconds += lap();
-          throw;
+        // the time goes into the summary's, however the stepping ends
+        struct Tally {
+          double& seconds;
+          const decltype(lap)& elapsed;
+          ~Tally() { seconds += elapsed(); }
+        } tally{d.result().loop_seconds, lap};
+        // to the next callback, or the next look at the signals
+        while (more(done)) {
+          d.step(keep_events_ ? &events_ : nullptr);
+          ++done;
+          if ((!callback.is_none() && done % every == 0) || lap() > kSignalSeconds) break;
         }
-        d.result().loop_seconds += lap();
       }
       if (PyErr_CheckSignals() != 0) {
         d.result().status = io::RunStatus::Interrupted;
@@ -212,7 +211,6 @@ std::int64_t Simulation::advance(std::int64_t n, double until, const py::object&
     }
     return 0;
   });
-  reattach();
   return done;
 }
 
@@ -226,19 +224,14 @@ std::vector<ContactEvent> Simulation::take_events() {
 void Simulation::set(const std::vector<std::int64_t>& ids, const std::vector<Vec3>* x, const std::vector<Vec3>* v) {
   // (set_particles swaps whole arrays in: the views' buffers kept, the rows the same)
   changing([&] { return set_particles(d_->model(), d_->state(), ids, x, v), 0; });
-  reattach();
 }
 
 std::int64_t Simulation::insert(const NewParticle& np) {
-  const std::int64_t id = changing([&] { return insert_particle(d_->model(), d_->state(), np); });
-  reattach();
-  return id;
+  return changing([&] { return insert_particle(d_->model(), d_->state(), np); });
 }
 
 bool Simulation::remove(std::int64_t id) {
-  const bool found = changing([&] { return remove_particle(d_->model(), d_->state(), id); });
-  reattach();
-  return found;
+  return changing([&] { return remove_particle(d_->model(), d_->state(), id); });
 }
 
 void Simulation::save(const std::string& path) {

@@ -26,7 +26,6 @@ struct Layout {
   std::vector<std::int64_t> id;
   std::vector<std::int32_t> material;
   bool detached = false;
-  bool valid = true;
 };
 
 enum class Field { Position, Velocity, Force, Spin, Radius, Mass, Id, Material };
@@ -98,7 +97,7 @@ class Simulation {
   // after: the views alias the State again where no row moved, else their generation is invalid
   void reattach() noexcept;
   // `change` (returning its result) with this thread holding the simulation, the views' storage
-  // kept out of the State's way; reattached if it throws (the caller reattaches after success)
+  // kept out of the State's way; reattached after it, whether it returns or throws
   template <class F>
   auto changing(F&& change);
   template <class T>

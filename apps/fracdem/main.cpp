@@ -223,22 +223,11 @@ int cmd_check(const std::string& scenario) {
 
 std::string json_number(const std::optional<double>& v) { return v ? fracdem::io::json_number(*v) : "null"; }
 
-// the calibrate command's options: the forward values (e, tc) or the reverse (alpha, k, c), and the masses
+// the calibrate command's options: the request and the output's form
 struct CalibrateArgs {
-  std::optional<double> e, tc, alpha, k, c, m2;
-  double m1 = 0.0;
+  fracdem::fractional::CalibrationRequest r;
   bool json = false;
 };
-
-// what is wrong with the options, or nothing
-std::string calibrate_problem(const CalibrateArgs& a) {
-  const bool forward = a.e || a.tc, reverse = a.alpha || a.k || a.c;
-  if (forward == reverse) return "give either --restitution and --contact-time, or --alpha, --stiffness and --damping";
-  if ((forward && !(a.e && a.tc)) || (reverse && !(a.alpha && a.k && a.c)))
-    return forward ? "--restitution and --contact-time go together" : "--alpha, --stiffness and --damping go together";
-  if (!(a.m1 > 0.0) || (a.m2 && !(*a.m2 > 0.0))) return "masses must be positive (kg)";
-  return {};
-}
 
 void print_calibration_json(const fracdem::fractional::FractionalParameters& p) {
   // a contact that never ends has no restitution nor duration: null both, and "ends": false
@@ -261,27 +250,17 @@ void print_calibration(const fracdem::fractional::FractionalParameters& p, doubl
 }
 
 int cmd_calibrate(const CalibrateArgs& a) {
-  if (const std::string problem = calibrate_problem(a); !problem.empty()) {
-    print_error(problem);
-    return 2;
-  }
-  const double m_eff = a.m2 ? a.m1 * *a.m2 / (a.m1 + *a.m2) : a.m1;
   fracdem::fractional::FractionalParameters p;
   try {
-    p = a.e ? fracdem::fractional::calibrate_fractional(*a.e, *a.tc, m_eff)
-            : fracdem::fractional::predict_fractional(*a.alpha, *a.k, *a.c, m_eff);
+    p = fracdem::fractional::calibrate(a.r, {"--restitution", "--contact-time", "--alpha", "--stiffness", "--damping"});
   } catch (const std::invalid_argument& ex) {
     print_error(ex.what());
-    return 2;
-  }
-  if (const std::string why = fracdem::fractional::unrepresentable(p); !why.empty()) {
-    print_error(why);
     return 2;
   }
   if (a.json)
     print_calibration_json(p);
   else
-    print_calibration(p, m_eff, a.m2.has_value());
+    print_calibration(p, a.r.effective_mass(), a.r.mass2.has_value());
   return 0;
 }
 
@@ -314,13 +293,13 @@ CLI::App* add_run(CLI::App& app, RunArgs& a) {
 
 CLI::App* add_calibrate(CLI::App& app, CalibrateArgs& a) {
   auto* cal = app.add_subcommand("calibrate", "fractional-law parameters from restitution and contact time, or back");
-  cal->add_option("--restitution", a.e, "target restitution, (0, 1]");
-  cal->add_option("--contact-time", a.tc, "target contact time, s");
-  cal->add_option("--alpha", a.alpha, "fractional order, [0, 1]");
-  cal->add_option("--stiffness", a.k, "k, N/m");
-  cal->add_option("--damping", a.c, "c, N s/m");
-  cal->add_option("--mass", a.m1, "mass of the particle, kg (particle-wall contact)")->required();
-  cal->add_option("--mass2", a.m2, "mass of the second particle, kg (particle-particle contact)");
+  cal->add_option("--restitution", a.r.restitution, "target restitution, (0, 1]");
+  cal->add_option("--contact-time", a.r.contact_time, "target contact time, s");
+  cal->add_option("--alpha", a.r.alpha, "fractional order, [0, 1]");
+  cal->add_option("--stiffness", a.r.stiffness, "k, N/m");
+  cal->add_option("--damping", a.r.damping, "c, N s/m");
+  cal->add_option("--mass", a.r.mass, "mass of the particle, kg (particle-wall contact)")->required();
+  cal->add_option("--mass2", a.r.mass2, "mass of the second particle, kg (particle-particle contact)");
   cal->add_flag("--json", a.json, "print JSON");
   return cal;
 }

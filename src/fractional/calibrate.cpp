@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "fmt/format.h"
@@ -97,6 +98,28 @@ std::string unrepresentable(const FractionalParameters& p) {
       "these values are beyond what double precision represents (K = {:g}, stiffness = {:g}, "
       "damping = {:g}): give a contact time and masses of ordinary scales",
       p.K, p.stiffness, p.damping);
+}
+
+std::string calibration_problem(const CalibrationRequest& r, const CalibrationNames& n) {
+  const bool forward = r.restitution || r.contact_time, reverse = r.alpha || r.stiffness || r.damping;
+  if (forward == reverse)
+    return fmt::format("give either {} and {}, or {}, {} and {}", n.restitution, n.contact_time, n.alpha, n.stiffness,
+                       n.damping);
+  if (forward && !(r.restitution && r.contact_time))
+    return fmt::format("{} and {} go together", n.restitution, n.contact_time);
+  if (reverse && !(r.alpha && r.stiffness && r.damping))
+    return fmt::format("{}, {} and {} go together", n.alpha, n.stiffness, n.damping);
+  if (!(r.mass > 0.0) || (r.mass2 && !(*r.mass2 > 0.0))) return "masses must be positive (kg)";
+  return {};
+}
+
+FractionalParameters calibrate(const CalibrationRequest& r, const CalibrationNames& n) {
+  if (const std::string why = calibration_problem(r, n); !why.empty()) throw std::invalid_argument(why);
+  const double m_eff = r.effective_mass();
+  const FractionalParameters p = r.restitution ? calibrate_fractional(*r.restitution, *r.contact_time, m_eff)
+                                               : predict_fractional(*r.alpha, *r.stiffness, *r.damping, m_eff);
+  if (const std::string why = unrepresentable(p); !why.empty()) throw std::invalid_argument(why);
+  return p;
 }
 
 }  // namespace fracdem::fractional

@@ -40,4 +40,22 @@ FractionalParameters predict_fractional(double alpha, double stiffness, double d
 /// from ordinary scales), or empty when they are finite and usable.
 std::string unrepresentable(const FractionalParameters& p);
 
+/// A calibration asked for (the CLI's calibrate command, the Python module's calibrate): the
+/// forward values (restitution, contact time) or the reverse (alpha, stiffness, damping), for a
+/// particle of `mass` on a wall or, with `mass2`, a pair.
+struct CalibrationRequest {
+  std::optional<double> restitution, contact_time, alpha, stiffness, damping, mass2;
+  double mass = 0.0;
+  double effective_mass() const { return mass2 ? mass * *mass2 / (mass + *mass2) : mass; }
+};
+/// How the caller names each value, for the messages ("--contact-time", "contact_time").
+struct CalibrationNames {
+  const char *restitution, *contact_time, *alpha, *stiffness, *damping;
+};
+/// What is wrong with a request (a value missing or too many, a mass not positive), or empty.
+std::string calibration_problem(const CalibrationRequest& r, const CalibrationNames& n);
+/// The parameters a request asks for. Throws std::invalid_argument saying what is wrong
+/// (calibration_problem, the ranges of calibrate_fractional and predict_fractional, unrepresentable).
+FractionalParameters calibrate(const CalibrationRequest& r, const CalibrationNames& n);
+
 }  // namespace fracdem::fractional
