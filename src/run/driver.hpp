@@ -28,6 +28,8 @@ class Driver {
   RunResult& result() { return result_; }
   const RunResult& result() const { return result_; }
   bool writes() const { return rec_.has_value(); }
+  /// The run's own checkpoint, where it writes files.
+  const std::string& checkpoint_path() const { return rec_->checkpoint_path(); }
   /// Where the scenario's run ends: time.end reached (within half a step).
   bool ended() const { return start_.state.time >= l_.scenario.end_time - 0.5 * model().dt; }
 

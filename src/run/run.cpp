@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 
 #include "checkpoint/checkpoint.hpp"
 #include "fmt/format.h"
@@ -97,8 +96,8 @@ Start starting_state(const RunOptions& opt, Loaded& l, const std::string& direct
                       fmt::format("time.end is {} s, before the time of the checkpoint {} ({} s): a resumed run goes "
                                   "forward from it; give a time.end after {} s",
                                   sc.end_time, *opt.resume, st.time, st.time));
-  std::string why;
   if (directory.empty()) return s;  // a run that writes no files: nothing to continue
+  std::string why;
   const Holds h = holds_outputs(sc, directory, s.record, why);
   if (h == Holds::Mismatch)
     throw input_error({directory, 0, 0},
@@ -146,8 +145,8 @@ void step_to_end(const RunOptions& opt, Driver& d, Progress& pr) {
       if (opt.progress && result.steps % 256 == 0) report(opt, pr, d.model(), d.state(), result, t_begin, end);
       if (opt.interrupt && opt.interrupt->load()) {
         result.status = RunStatus::Interrupted;
-        result.message = fmt::format("interrupted at t = {} s; resume with --resume {}", d.state().time,
-                                     (std::filesystem::path(result.directory) / "checkpoint.fdc").string());
+        result.message =
+            fmt::format("interrupted at t = {} s; resume with --resume {}", d.state().time, d.checkpoint_path());
         break;
       }
     }
