@@ -131,6 +131,18 @@ inline bool transits(const Vec3& d, double d2, double R, const Vec3& D) {
   return a > 0.0 && a < DD && (d2 - R * R) * DD < a * a;
 }
 
+/// A candidate pair apart at the step's start, closer than R + near at its end (separation d,
+/// d2 = |d|^2): a begin when it overlaps, or when its chord (ch: displacements over dt) passes
+/// within R inside the step.
+[[gnu::noinline]] inline void near_pair(const neighbor::Box& box, detail::Block& out, std::int32_t i, std::int32_t j,
+                                        const Vec3& d, double d2, double R, const Vec3* ch, const Vec3& xi,
+                                        const Vec3& xj, double dt) {
+  if (d2 < R * R)
+    out.begins.push_back({i, j});
+  else if (transits(d, d2, R, box.relative_velocity(xi, xj, ch[j] - ch[i]) * dt))
+    out.begins.push_back({i, j, true});
+}
+
 /// Particle i's walls in the fused pass (at x, rate velocity v, friction's velocity u, angular
 /// velocity w): their end states (and new contacts) into out, friction through `tangential`.
 /// Returns the force of i's wall contacts on their walls.
@@ -240,13 +252,10 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
         const double R = ri + radius[j];
         const std::int32_t k = slot_contact[s];
         if (k < 0) {
-          const double d2 = dot(d, d);
-          if (d2 < R * R) [[unlikely]] {
-            out.begins.push_back({static_cast<std::int32_t>(i), j});
-          } else if (d2 < (R + near) * (R + near)) [[unlikely]] {
-            if (transits(d, d2, R, box.relative_velocity(xi, x[j], ch[j] - ch[i]) * pr.dt))
-              out.begins.push_back({static_cast<std::int32_t>(i), j, true});
-          }
+          // (most candidate slots end here: what is rare is kept out of line, so that this loop
+          // keeps its values in registers)
+          if (const double d2 = dot(d, d); d2 < (R + near) * (R + near)) [[unlikely]]
+            near_pair(box, out, static_cast<std::int32_t>(i), j, d, d2, R, ch, xi, x[j], pr.dt);
           continue;
         }
         if constexpr (L::kMemory)
@@ -259,7 +268,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
                      pair_partners(ri, radius[j], g.overlap, box.relative_velocity(xi, x[j], u[j] - u[i]),
                                    Rot ? w1[i] : Vec3{}, Rot ? w1[j] : Vec3{}));
       }
-      if (i < owned)  // (a ghost's walls are its owner's)
+      if (nw > 0 && i < owned)  // (a ghost's walls are its owner's)
         own -= wall_row<L, Rot>(m, st, sc, F, wall_contact + i * nw, i, xi, vi, u[i], Rot ? w1[i] : Vec3{}, pr,
                                 trapezoid, out, tangential);
       sc.own[i] = own;
