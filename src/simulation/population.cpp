@@ -311,6 +311,19 @@ void remove_due(const Model& m, State& st, detail::Cache& c) {
 void check_outside(const Model& m, const State& st) {
   if (!fenced(m) || m.domain.outside != Outside::Stop) return;
   const Particles& P = st.particles;
+  // every step: first whether any particle is outside, in one pass without branches (periodic
+  // axes get an infinite extent; a non-finite coordinate counts as outside)
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    const bool fence = k < m.dim && !m.domain.periodic[k];
+    lo[k] = fence ? m.domain.lower[k] : -HUGE_VAL, hi[k] = fence ? m.domain.upper[k] : HUGE_VAL;
+  }
+  int any = 0;
+  const Vec3* x = P.x.data();
+  for (std::size_t i = 0; i < st.owned(); ++i)
+    any |= !((x[i].x >= lo[0]) & (x[i].x <= hi[0]) & (x[i].y >= lo[1]) & (x[i].y <= hi[1]) & (x[i].z >= lo[2]) &
+             (x[i].z <= hi[2]));
+  if (!any) return;
   // the one named is the smallest id outside: where the particles sit in memory does not show
   std::int32_t out = -1;
   for (std::size_t i = 0; i < st.owned(); ++i)

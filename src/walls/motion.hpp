@@ -17,7 +17,7 @@ struct Pose {
   Vec3 omega;   // angular velocity, rad/s
   double R[3][3] = {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};  // the rotation (wall frame to world)
 
-  Vec3 to_wall(const Vec3& x) const {
+  [[gnu::always_inline]] Vec3 to_wall(const Vec3& x) const {
     if (!turned) return x - shift;
     const Vec3 y = x - shift - centre;
     return Vec3{R[0][0] * y.x + R[1][0] * y.y + R[2][0] * y.z, R[0][1] * y.x + R[1][1] * y.y + R[2][1] * y.z,
