@@ -24,15 +24,19 @@ void parallel_for(std::size_t n, int threads, F&& body) {
   for (std::size_t i = 0; i < n; ++i) body(i);
 }
 
-/// A loop over blocks of unequal cost (rows of a pair pass): dynamically scheduled on `threads`
-/// OpenMP threads when there are two blocks or more. Each block writes its own output only.
+/// A loop over blocks (of rows of a pass over particles) on `threads` OpenMP threads when there
+/// are two blocks or more. Each block writes its own output only. Scheduled statically: every
+/// pass over the same blocks gives each thread the same run of them, so a thread's particles stay
+/// in its core's caches from pass to pass and step to step. (Blocks handed out dynamically moved
+/// between cores at every pass: on 2 threads a bed of 97 336 spheres ran 0.85x one thread, 1.64x
+/// now; the gas 1.40x, now 1.66x.)
 template <class F>
 void parallel_for_blocks(std::size_t blocks, int threads, F&& body) {
   if (threads <= 1 || blocks < 2) {
     for (std::size_t b = 0; b < blocks; ++b) body(b);
     return;
   }
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+#pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t b = 0; b < blocks; ++b) body(b);
 }
 
