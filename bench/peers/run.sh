@@ -5,10 +5,11 @@
 # at N = n^3 for n in SIZES, every code single-threaded and pinned to one CPU, the runs of one
 # case interleaved code by code so that the machine's drift hits all alike; the best of REPS runs
 # (particle-steps per second of the stepping loop: LAMMPS's and LIGGGHTS's 'Loop time', fracdem's
-# summary.json) and the peak memory of each run (/usr/bin/time). Then fracdem alone: the same gas
-# with the fractional law (a = 0.05, fast history), on two threads, and at n = BIG against n = 22
-# over the same BIG_STEPS steps; and both problems with friction (mu = 0.5) beside LAMMPS's
-# gran/hooke/history. Installs lammps and liggghts from Debian when they are missing (as root or via sudo).
+# summary.json) and the peak memory of each run (/usr/bin/time). Then the same gas with the
+# fractional law (a = 0.05, fast history) at n = 22 and 46, both problems on two threads at n = 46,
+# fracdem and LAMMPS at n = BIG against n = 22 over the same BIG_STEPS steps, and both problems
+# with friction (mu = 0.5) beside LAMMPS's gran/hooke/history. The table ends with the targets of
+# docs/performance.md, each measured and marked met or not. Installs lammps and liggghts from Debian when they are missing (as root or via sudo).
 #
 #   bench/peers/run.sh                          (all of it; REPS=3)
 #   REPS=1 SIZES="10 22" PROBLEMS=gas bench/peers/run.sh
@@ -81,12 +82,17 @@ for rep in $(seq "$REPS"); do
     done
   done
   if [ "$EXTRAS" = 1 ]; then
-    echo "#  rep $rep fracdem alone: fractional gas, two threads, n=$BIG" >&2
+    echo "#  rep $rep the fractional gas, two threads, n=$BIG beside LAMMPS" >&2
+    record fracdem gas 22 6000 1 fractional "$(ours gas 22 6000 1 --alpha 0.05)"
     record fracdem gas 46 1500 1 fractional "$(ours gas 46 1500 1 --alpha 0.05)"
-    record fracdem gas 46 1500 1 hooke "$(ours gas 46 1500 1)"
-    record fracdem gas 46 1500 2 hooke "$(ours gas 46 1500 2)"
+    for p in gas bed; do
+      record fracdem "$p" 46 1500 1 hooke "$(ours "$p" 46 1500 1)"
+      record fracdem "$p" 46 1500 2 hooke "$(ours "$p" 46 1500 2)"
+    done
     record fracdem gas 22 "$BIG_STEPS" 1 big-baseline "$(ours gas 22 "$BIG_STEPS" 1)"
+    record lammps gas 22 "$BIG_STEPS" 1 big-baseline "$(peer lammps gas 22 "$BIG_STEPS")"
     record fracdem gas "$BIG" "$BIG_STEPS" 1 big "$(ours gas "$BIG" "$BIG_STEPS" 1)"
+    record lammps gas "$BIG" "$BIG_STEPS" 1 big "$(peer lammps gas "$BIG" "$BIG_STEPS")"
     echo "#  rep $rep friction mu = 0.5: fracdem and LAMMPS gran/hooke/history, n=22" >&2
     for p in gas bed; do
       record fracdem "$p" 22 6000 1 friction "$(ours "$p" 22 6000 1 --friction 0.5)"
