@@ -11,6 +11,7 @@
 #include "contact/law.hpp"
 #include "contact/walls.hpp"
 #include "contact/workspace.hpp"
+#include "core/capacity.hpp"
 #include "core/parallel.hpp"
 
 namespace fracdem::contact {
@@ -192,11 +193,11 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
   const std::size_t n = ps.size(), nw = m.walls.size(), owned = st.owned();
   const std::size_t nb = block_count(n);
   if (sc.blocks.size() < nb) sc.blocks.resize(nb);
-  if (sc.F.size() < ct.capacity()) sc.F.resize(ct.capacity());
+  if (sc.F.size() < ct.capacity()) core::grow(sc.F, ct.capacity());
   sc.own.resize(n), sc.row_work.resize(n), sc.row_external.resize(n);
   if constexpr (Rot) {
     sc.own_t.resize(n);
-    if (sc.tangent.size() < ct.capacity()) sc.tangent.resize(ct.capacity());
+    if (sc.tangent.size() < ct.capacity()) core::grow(sc.tangent, ct.capacity());
   }
   const Params pr = Params::of(m, ct, in.t0, in.trapezoid);
   const int q = 1 - pr.p;

@@ -10,6 +10,7 @@
 #include "contact/rebuild.hpp"
 #include "contact/state_geometry.hpp"
 #include "contact/table.hpp"
+#include "core/capacity.hpp"
 #include "core/parallel.hpp"
 #include "fractional/caputo.hpp"
 
@@ -175,6 +176,8 @@ void commit_particles(const Model& m, State& st, StepEnd& end, const Scratch& sc
 }  // namespace
 
 void commit(const Model& m, State& st, Workspace& c) {
+  // (the log grows by what this step begins and ends: room for it, without doubling)
+  core::reserve_more(st.events, c.pass.events.size() + c.pass.removals.size());
   commit_events(m, st, c);
   commit_histories(m, st, c);
   for (const auto& e : c.pass.events) c.pass.in_event[e.k] = 0;

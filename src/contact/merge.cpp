@@ -8,6 +8,7 @@
 #include "contact/memory.hpp"
 #include "contact/rebuild.hpp"
 #include "contact/table.hpp"
+#include "core/capacity.hpp"
 #include "core/parallel.hpp"
 #include "fractional/caputo.hpp"
 
@@ -25,8 +26,8 @@ void make_contacts(const Model& m, State& st, Workspace& c, std::size_t nb) {
   for (std::size_t b = 0; b < nb; ++b) sc.offsets[b + 1] = sc.offsets[b] + sc.blocks[b].begins.size();
   const std::size_t fresh = sc.offsets[nb], first = sc.events.size();
   Table(ct).take(fresh, sc.created);
-  if (sc.F.size() < ct.capacity()) sc.F.resize(ct.capacity());
-  if (m.rotation && sc.tangent.size() < ct.capacity()) sc.tangent.resize(ct.capacity());
+  if (sc.F.size() < ct.capacity()) core::grow(sc.F, ct.capacity());
+  if (m.rotation && sc.tangent.size() < ct.capacity()) core::grow(sc.tangent, ct.capacity());
   sc.events.resize(first + fresh);
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     const auto& begins = sc.blocks[b].begins;
@@ -76,8 +77,8 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
   std::sort(sc.events.begin(), sc.events.end(),
             [&](const detail::Event& a, const detail::Event& b) { return key(a.k) < key(b.k); });
   std::sort(sc.removals.begin(), sc.removals.end(), [&](std::int32_t a, std::int32_t b) { return key(a) < key(b); });
-  if (sc.in_event.size() < ct.capacity()) sc.in_event.resize(ct.capacity(), 0);
-  if (sc.event_of.size() < ct.capacity()) sc.event_of.resize(ct.capacity(), 0);
+  if (sc.in_event.size() < ct.capacity()) core::grow(sc.in_event, ct.capacity(), std::uint8_t{0});
+  if (sc.event_of.size() < ct.capacity()) core::grow(sc.event_of, ct.capacity(), std::int32_t{0});
   for (std::size_t q = 0; q < sc.events.size(); ++q) {
     const auto& e = sc.events[q];
     sc.in_event[e.k] = e.fresh() ? 2 : 1;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "core/capacity.hpp"
 #include "fractional/caputo.hpp"
 #include "laws/list.hpp"
 
@@ -44,10 +45,10 @@ void Table::lay_out(const Model& m) {
 void Table::reserve(std::size_t n) {
   const std::size_t had = c_.capacity();
   if (n <= had) return;
-  c_.rec.resize(n);
-  c_.i.resize(n, 0), c_.j.resize(n, 0);
-  c_.t_begin.resize(n, 0.0), c_.t_end.resize(n, 0.0);
-  c_.law_state.resize(n * static_cast<std::size_t>(c_.state_size), 0.0);
+  core::grow(c_.rec, n);
+  core::grow(c_.i, n, 0), core::grow(c_.j, n, 0);
+  core::grow(c_.t_begin, n, 0.0), core::grow(c_.t_end, n, 0.0);
+  core::grow(c_.law_state, n * static_cast<std::size_t>(c_.state_size), 0.0);
   // new slots are taken lowest first
   c_.free_slots_.reserve(n);
   for (std::size_t k = n; k-- > had;) c_.free_slots_.push_back(static_cast<std::int32_t>(k));

@@ -68,28 +68,30 @@ double kick_drift(const Model& m, State& st, contact::Workspace& c, VerletScratc
 // (Verlet gives dt/2 (P0 e0 + P1 e1), the event its impulse instead). Adds the events' work to
 // their contacts' lower ids' rows.
 template <class L, bool Rot>
-void correct_events(const Model& m, State& st, contact::Workspace& c, VerletScratch& s, const std::vector<Vec3>& vr) {
+void correct_events(const Model& m, State& st, contact::Workspace& c, const std::vector<Vec3>& vr) {
   const Particles& ps = st.particles;
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
   contact::Scratch& sc = c.pass;
   contact::StepEnd& end = c.end;
   const QuadraticPath path{ps.x, ps.v, ps.f, ps.inv_mass};
   contact::resolve_events<L>(m, st, c, sc.events, path, t0);
-  s.start.resize(sc.events.size());
-  core::parallel_for(sc.events.size(), m.threads,
-                     [&](std::size_t q) { s.start[q] = start_force(m, st, c, sc.events[q], t0); });
-  for (std::size_t q = 0; q < sc.events.size(); ++q) {
-    const auto& e = sc.events[q];
-    if (e.kind == detail::Event::Tension) continue;  // a no-tension release changes velocities only
-    contact::push(st, end.x1, e.k, e.moment - s.start[q] * (0.5 * dt * dt));
-  }
+  // (what each event pushes is formed in parallel, each in its own event; the pushes, in order)
+  core::parallel_for(sc.events.size(), m.threads, [&](std::size_t q) {
+    detail::Event& e = sc.events[q];
+    e.moment = e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt);
+  });
+  for (const auto& e : sc.events)
+    if (e.kind != detail::Event::Tension) contact::push(st, end.x1, e.k, e.moment);  // (a release: velocities only)
   if (c.split.corrected) c.split.corrected(end.x1);
   contact::refresh<L, Rot>(m, st, c, end.x1, vr, t0, true, &end.v1);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
-  for (std::size_t q = 0; q < sc.events.size(); ++q) {  // (in the order of their pairs' ids)
-    const auto& e = sc.events[q];
-    contact::push(st, end.v1, e.k, e.impulse - (s.start[q] + e.end_normal) * (0.5 * dt));
+  core::parallel_for(sc.events.size(), m.threads, [&](std::size_t q) {
+    detail::Event& e = sc.events[q];
+    e.impulse = e.impulse - (start_force(m, st, c, e, t0) + e.end_normal) * (0.5 * dt);
+  });
+  for (const auto& e : sc.events) {  // (in the order of their pairs' ids)
+    contact::push(st, end.v1, e.k, e.impulse);
     const std::int32_t i = st.contacts.i[e.k];
     sc.row_work[i] += e.work, sc.row_external[i] += e.wall_work;
   }
@@ -204,7 +206,7 @@ void step(const Model& m, State& st, contact::Workspace& c, VerletScratch& s) {
     if (const detail::Block& blk = c.pass.blocks[b]; blk.unstable >= 0)
       contact::fail_overlap(m, st, c, blk.unstable, blk.unstable_overlap, t1);
 
-  correct_events<L, Rot>(m, st, c, s, vr);
+  correct_events<L, Rot>(m, st, c, vr);
   closing_kick<Rot>(m, st, c, s, t_next);
 
   // nothing can fail any more

@@ -22,7 +22,6 @@ struct VerletScratch {
   std::vector<Vec3> predicted;             // with damping: the velocity predicted at the step's end
   std::vector<Vec3> external0, external1;  // external forces at the step's start and end (listed body forces)
   std::vector<KickBlock> kicks;
-  std::vector<Vec3> start;  // per event of the step: its contact's normal force at the step's start
 };
 
 void verlet_step(const Model& m, State& st, contact::Workspace& c, VerletScratch& s);

@@ -1,0 +1,36 @@
+#pragma once
+// The capacity of arrays whose size follows the run: grown to exactly what a policy of their own
+// asks (the contact slab's 1.5x, a count of slots), and given back after a spike. std::vector
+// would round a growth up to twice the old size, and keep forever the high-water mark of a step
+// in which every touching pair of a lattice begins: at 10^5 particles, tens of megabytes.
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace fracdem::core {
+
+/// v resized to n (new elements `fill`) with capacity exactly n when it must grow.
+template <class T>
+void grow(std::vector<T>& v, std::size_t n, const T& fill = T{}) {
+  if (n > v.capacity()) v.reserve(n);
+  v.resize(n, fill);
+}
+
+/// Room for `more` elements after v's, growing by half its capacity at least (not doubling).
+template <class T>
+void reserve_more(std::vector<T>& v, std::size_t more) {
+  if (v.size() + more > v.capacity()) v.reserve(std::max(v.size() + more, v.capacity() + v.capacity() / 2));
+}
+
+/// v's memory given back when it holds over a mebibyte for more than eight times its elements
+/// (twice its size kept): arrays of a step's findings after a step that found far more than is usual.
+template <class T>
+void trim(std::vector<T>& v) {
+  if (v.capacity() * sizeof(T) <= (std::size_t{1} << 20) || v.capacity() <= 8 * v.size()) return;
+  std::vector<T> kept;
+  kept.reserve(2 * v.size());
+  kept.assign(v.begin(), v.end());
+  v.swap(kept);
+}
+
+}  // namespace fracdem::core
