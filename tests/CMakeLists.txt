@@ -32,6 +32,7 @@ fracdem_discover(test_fractional)
 
 fracdem_test(test_simulation
   simulation/test_impact.cpp
+  simulation/test_history_tolerance.cpp
   simulation/test_classical_laws.cpp
   simulation/test_events.cpp
   simulation/test_external.cpp

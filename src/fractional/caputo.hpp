@@ -22,6 +22,11 @@ namespace fracdem::fractional {
 std::string_view to_string(Scheme s);
 std::optional<Scheme> parse_scheme(std::string_view name);  // "direct-l1" | "direct-linear" | "fast"
 
+/// A scenario's default bound on the fast history's kernel error (`history_tolerance`): the
+/// loosest decade whose effect on every exact-solution case's error at dt = t_c / 100 stays below
+/// 1% of that error (tests/simulation/test_history_tolerance.cpp, docs/performance.md).
+constexpr double kDefaultHistoryTolerance = 1e-5;
+
 /// Parameters of the fast scheme.
 struct FastOptions {
   double step = 0.0;               // the integrator's step, s: the shortest interval merged

@@ -35,11 +35,11 @@ double dot(const double* a, const double* b, std::size_t n) {
 
 namespace detail {
 std::int64_t default_switch_after(std::size_t /*kernel_nodes*/) {
-  // measured (bench/bench_fractional.cpp, docs/performance.md): with tabulated weights the direct
-  // sum costs about a multiply-add per interval, the compressed step two per exponential (~90), so
-  // the direct phase would pay up to ~150 intervals; 64 keeps a young contact's slot (67 doubles)
-  // below the compressed form's size, and binary contacts at a fiftieth of their duration end within it
-  return 64;
+  // measured on a dense fractional gas (docs/performance.md, "The Caputo history"): a window of
+  // 2 to 8 intervals runs 1.10x one of 64 (the young sums grow with the window, and promotion folds
+  // every interval of it), 16 1.05x; 8 keeps a young slot at 11 doubles. The compressed form's
+  // error is the kernel's bound from the ninth interval on (its effect: test_history_tolerance.cpp).
+  return 8;
 }
 }  // namespace detail
 

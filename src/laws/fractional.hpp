@@ -87,14 +87,15 @@ struct Fractional {
              " (a restitution of 1 gives c = 0)");
     }
     in.overlap = ls.overlap.value_or(Overlap::Normal);
-    const double tol = ls.history_tolerance.value_or(1e-9);
+    const double tol = ls.history_tolerance.value_or(fractional::kDefaultHistoryTolerance);
     if (!(tol >= 1e-13 && tol <= 1e-3))
       ck.bad(where + ".history_tolerance", fmt::format("history_tolerance must be in [1e-13, 1e-3], got {}", tol));
   }
 
   /// The interaction's Caputo operator (its kernel depends on a and the step).
   static void prepare(Interaction& in, const LawSpec& ls, double dt) {
-    const fractional::FastOptions fo{.step = dt, .tolerance = ls.history_tolerance.value_or(1e-9)};
+    const fractional::FastOptions fo{.step = dt,
+                                     .tolerance = ls.history_tolerance.value_or(fractional::kDefaultHistoryTolerance)};
     in.caputo = std::make_shared<const fractional::Caputo>(in.alpha, ls.history.value_or(fractional::Scheme::Fast), fo);
   }
 };

@@ -2,7 +2,8 @@
 name: fig2-short
 dimension: 1
 time: {end: 0.15, step: 2.0e-6}
-contact: {law: fractional, alpha: 0.1, contact_time: 1.0e-4, restitution: 0.9}
+# (recorded at the history tolerance of its time, tighter than the default: pinned)
+contact: {law: fractional, alpha: 0.1, contact_time: 1.0e-4, restitution: 0.9, history_tolerance: 1.0e-9}
 walls:
   - {name: plate, point: [0.0], normal: [1.0]}
 particles:
