@@ -44,11 +44,12 @@ void BM_DirectLinear(benchmark::State& state) { run(state, Caputo(0.5, Scheme::D
 void BM_Fast(benchmark::State& state) { run(state, Caputo(0.5, Scheme::Fast, FastOptions{.step = kStep})); }
 
 // The engine's young contacts: eq. 8 with tabulated weights in a contiguous slot (what a contact
-// costs while it is at most switch_after() = 64 intervals old), against the same lengths summed
-// with computed weights (BM_DirectL1) and compressed (BM_FastCompressed).
+// costs while it is at most switch_after() intervals old: 8 by default, a window of 64 here so
+// that the cost's growth with the length shows), against the same lengths summed with computed
+// weights (BM_DirectL1) and compressed (BM_FastCompressed).
 void BM_FastYoung(benchmark::State& state) {
   const std::int64_t m = state.range(0);
-  const Caputo op(0.5, Scheme::Fast, FastOptions{.step = kStep});
+  const Caputo op(0.5, Scheme::Fast, FastOptions{.step = kStep, .switch_after = 64});
   std::vector<double> prefilled(op.young_stride());
   op.young_begin(prefilled.data(), 0.0);
   op.young_commit(prefilled.data(), 0.37 * kStep, sample(0));

@@ -95,11 +95,12 @@ struct IdOrder {
     std::sort(by_id.begin(), by_id.end(), [&](std::int32_t a, std::int32_t b) { return P.id[a] < P.id[b]; });
     for (std::size_t q = 0; q < by_id.size(); ++q) rank[by_id[q]] = static_cast<std::int32_t>(q);
   }
-  template <class T>
-  std::vector<T> of(const std::vector<T>& a) const {
-    std::vector<T> out(by_id.size());
-    for (std::size_t q = 0; q < by_id.size(); ++q) out[q] = a[by_id[q]];
-    return out;
+  /// Per-particle array a in id order, as W::vec writes an array (its length, then its elements),
+  /// without a copy of it.
+  template <class T, class W>
+  void put(W& w, const std::vector<T>& a) const {
+    w.template put<std::uint64_t>(by_id.size());
+    for (const std::int32_t i : by_id) w.put(a[i]);
   }
 };
 
@@ -112,11 +113,11 @@ void encode_body(const Model& m, const State& st, const OutputRecord& o, double 
   const IdOrder ids(P);
   w.put(model_fingerprint(m));
   w.put(st.step), w.put(st.time), w.put(st.next_id);
-  w.vec(ids.of(P.x)), w.vec(ids.of(P.v)), w.vec(ids.of(P.f)), w.vec(ids.of(P.radius)), w.vec(ids.of(P.mass));
-  w.vec(ids.of(P.inv_mass)), w.vec(ids.of(P.material)), w.vec(ids.of(P.id));
-  w.vec(ids.of(P.contact_work)), w.vec(ids.of(P.external_work));
-  if (m.rotation) w.vec(ids.of(P.w)), w.vec(ids.of(P.torque)), w.vec(ids.of(P.inv_inertia));
-  if (m.integrator == IntegratorKind::EventDriven) w.vec(ids.of(P.collided));
+  ids.put(w, P.x), ids.put(w, P.v), ids.put(w, P.f), ids.put(w, P.radius), ids.put(w, P.mass);
+  ids.put(w, P.inv_mass), ids.put(w, P.material), ids.put(w, P.id);
+  ids.put(w, P.contact_work), ids.put(w, P.external_work);
+  if (m.rotation) ids.put(w, P.w), ids.put(w, P.torque), ids.put(w, P.inv_inertia);
+  if (m.integrator == IntegratorKind::EventDriven) ids.put(w, P.collided);
   w.put(st.contact_work), w.put(st.external_work), w.put(st.initial_kinetic), w.put(st.removed_kinetic),
       w.put(st.inserted_kinetic);
   w.put(st.contacts_begun), w.put(st.contacts_ended), w.put(st.particles_removed);

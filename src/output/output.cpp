@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/capacity.hpp"
 #include "fmt/format.h"
 #include "fracdem/simulation.hpp"
 #include "output/forces.hpp"
@@ -237,6 +238,7 @@ void Outputs::write_events(const Model& m, State& st) {
     contacts_.append(rows);
     rec_.contacts = contacts_.size();
   }
+  core::trim(st.events);  // (what a step that began every contact of a lattice left it)
   st.events.clear();
 }
 

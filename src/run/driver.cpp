@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "checkpoint/checkpoint.hpp"
+#include "core/capacity.hpp"
 
 namespace fracdem::io {
 
@@ -41,6 +42,7 @@ void Driver::step(std::vector<ContactEvent>* events) {
       throw rec_->failure(e);
     }
   } else {
+    core::trim(st.events);  // (what a step that began every contact of a lattice left it)
     st.events.clear();
     // the checkpoints' schedule goes on as the files' would, for a checkpoint saved from here
     if (st.time >= start_.next_checkpoint - 0.5 * model().dt)

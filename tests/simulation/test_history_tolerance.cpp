@@ -19,13 +19,8 @@
 namespace fracdem {
 namespace {
 
-constexpr double kMass = 1.35e-5, kRadius = 1.4e-3, kSpeed = 0.21, kTc = 1e-4, kE = 0.9;
-
-double stiffness() {
-  const double le = std::log(kE), pi = std::numbers::pi;
-  return kMass * (pi * pi + le * le) / (kTc * kTc);
-}
-double damping() { return -2.0 * kMass * std::log(kE) / kTc; }
+using testing::kMass, testing::kRadius, testing::kSpeed, testing::kTc, testing::kE;
+using testing::stiffness, testing::damping;
 
 // the errors a case's test checks: of the overlap (max over the contact, relative to its peak),
 // and, for a contact that ends, of its duration and restitution

@@ -16,13 +16,8 @@
 namespace fracdem {
 namespace {
 
-constexpr double kMass = 1.35e-5, kRadius = 1.4e-3, kSpeed = 0.21, kTc = 1e-4, kE = 0.9;
-
-double stiffness() {
-  const double le = std::log(kE), pi = std::numbers::pi;
-  return kMass * (pi * pi + le * le) / (kTc * kTc);
-}
-double damping() { return -2.0 * kMass * std::log(kE) / kTc; }
+using testing::kMass, testing::kRadius, testing::kSpeed, testing::kTc, testing::kE;
+using testing::stiffness, testing::damping;
 
 struct Outcome {
   double t_begin = 0, t_end = 0;  // located events

@@ -3,12 +3,22 @@
 // exact solution of docs/model.md, "The exact solution":
 //   delta(tau) = v0 tau E_{2-a,2}(-lambda tau^(2-a)),  delta'(tau) = v0 E_{2-a,1}(-lambda tau^(2-a)).
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 #include "fracdem/simulation.hpp"
 #include "fractional/mittag_leffler.hpp"
 
 namespace fracdem::testing {
+
+/// The paper's Fig. 2 grains and impact: mass, radius, approach speed, and the contact time and
+/// restitution from which the spring-dashpot's k and c follow.
+constexpr double kMass = 1.35e-5, kRadius = 1.4e-3, kSpeed = 0.21, kTc = 1e-4, kE = 0.9;
+inline double stiffness() {
+  const double le = std::log(kE), pi = std::numbers::pi;
+  return kMass * (pi * pi + le * le) / (kTc * kTc);
+}
+inline double damping() { return -2.0 * kMass * std::log(kE) / kTc; }
 
 /// A one-dimensional binary contact: one particle (radius r, mass m) moving at v0 onto a plate
 /// at x = 0, or (`pair`) two of them approaching at v0/2 each (m_eff = m/2). The contact begins
