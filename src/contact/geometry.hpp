@@ -47,11 +47,9 @@ inline WallContact wall_contact(const Wall& w, const walls::Pose& p, double ri, 
   return c;
 }
 
-/// The overlap of particle radius ri at x with wall w at pose p (no rate, no normal).
+/// The overlap of particle radius ri at x with wall w at pose p (no rate, no normal). Asked of
+/// every particle and wall every step: in line, with the shape's dispatch.
 [[gnu::always_inline]] inline double wall_overlap(const Wall& w, const walls::Pose& p, double ri, const Vec3& x) {
-  // (asked of every particle and wall every step: a plane's gap, the common case, in line)
-  if (w.kind == WallKind::Plane) [[likely]]
-    return ri - walls::plane(w, p.to_wall(x)).gap;
   return ri - walls::nearest(w, p.to_wall(x)).gap;
 }
 

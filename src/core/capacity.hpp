@@ -22,14 +22,33 @@ void reserve_more(std::vector<T>& v, std::size_t more) {
   if (v.size() + more > v.capacity()) v.reserve(std::max(v.size() + more, v.capacity() + v.capacity() / 2));
 }
 
-/// v's memory given back when it holds over a mebibyte for more than eight times its elements
-/// (twice its size kept): arrays of a step's findings after a step that found far more than is usual.
+/// Whether v holds over a mebibyte for more than eight times its elements: the arrays of a step's
+/// findings after a step that found far more than is usual.
+template <class T>
+bool oversized(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T) > (std::size_t{1} << 20) && v.capacity() > 8 * v.size();
+}
+
+/// v's memory given back when it is oversized (room kept for twice its elements).
 template <class T>
 void trim(std::vector<T>& v) {
-  if (v.capacity() * sizeof(T) <= (std::size_t{1} << 20) || v.capacity() <= 8 * v.size()) return;
+  if (!oversized(v)) return;
   std::vector<T> kept;
   kept.reserve(2 * v.size());
   kept.assign(v.begin(), v.end());
+  v.swap(kept);
+}
+
+/// v emptied, as a sink that has taken its elements does; its memory given back when it is oversized
+/// (room kept for twice the elements it held), without copying what is thrown away.
+template <class T>
+void drain(std::vector<T>& v) {
+  if (!oversized(v)) {
+    v.clear();
+    return;
+  }
+  std::vector<T> kept;
+  kept.reserve(2 * v.size());
   v.swap(kept);
 }
 

@@ -238,8 +238,7 @@ void Outputs::write_events(const Model& m, State& st) {
     contacts_.append(rows);
     rec_.contacts = contacts_.size();
   }
-  core::trim(st.events);  // (what a step that began every contact of a lattice left it)
-  st.events.clear();
+  core::drain(st.events);  // (giving back what a step that began every contact of a lattice left it)
 }
 
 void Outputs::write_open_contacts(const Model& m, const State& st) {

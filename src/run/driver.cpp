@@ -42,8 +42,7 @@ void Driver::step(std::vector<ContactEvent>* events) {
       throw rec_->failure(e);
     }
   } else {
-    core::trim(st.events);  // (what a step that began every contact of a lattice left it)
-    st.events.clear();
+    core::drain(st.events);  // (giving back what a step that began every contact of a lattice left it)
     // the checkpoints' schedule goes on as the files' would, for a checkpoint saved from here
     if (st.time >= start_.next_checkpoint - 0.5 * model().dt)
       start_.next_checkpoint += scenario().output.checkpoint_every;

@@ -84,7 +84,7 @@ inline Surface revolved(const Wall& w, const Vec3& x) {
 /// A mesh facet's (walls/mesh.cpp).
 Surface mesh_nearest(const Wall& w, const Vec3& x);
 
-inline Surface nearest(const Wall& w, const Vec3& x) {
+[[gnu::always_inline]] inline Surface nearest(const Wall& w, const Vec3& x) {
   switch (w.kind) {
     case WallKind::Mesh:
       return mesh_nearest(w, x);

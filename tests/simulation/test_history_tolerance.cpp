@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <utility>
 #include <vector>
 
@@ -19,7 +18,7 @@
 namespace fracdem {
 namespace {
 
-using testing::kMass, testing::kRadius, testing::kSpeed, testing::kTc, testing::kE;
+using testing::kMass, testing::kRadius, testing::kSpeed, testing::kTc;
 using testing::stiffness, testing::damping;
 
 // the errors a case's test checks: of the overlap (max over the contact, relative to its peak),
@@ -50,7 +49,7 @@ Errors simulate(const Case& cs, fractional::Scheme scheme, double tolerance, dou
   const double K = std::pow(damping(), cs.a) * std::pow(stiffness(), 1.0 - cs.a);
   const testing::ExactImpact exact{cs.a, K / m_eff, kSpeed};
   const auto duration = exact.duration(cs.run_for);
-  const double t_star = kSpeed * dt * 10.37 / kSpeed;
+  const double t_star = 10.37 * dt;  // (binary_contact: the contact begins 0.37 dt into the 11th step)
   State st = c.state;
   double worst = 0, peak = 0, t_begin = 0, t_end = -1;
   while (st.time < t_star + cs.run_for) {

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 #include "fractional/calibrate.hpp"
 #include "fractional/caputo.hpp"
@@ -16,7 +15,7 @@
 namespace fracdem {
 namespace {
 
-using testing::kMass, testing::kRadius, testing::kSpeed, testing::kTc, testing::kE;
+using testing::kMass, testing::kRadius, testing::kSpeed, testing::kTc;
 using testing::stiffness, testing::damping;
 
 struct Outcome {
