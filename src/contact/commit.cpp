@@ -35,25 +35,23 @@ void log_begin(State& st, std::size_t k) {
   ++st.contacts_begun;
 }
 
-// the events' new states, and the begin log
+// the events' new states (each its own contact's, in parallel), then in order the begin log and
+// the transits that did not touch on the path, released
 void commit_events(const Model& m, State& st, Workspace& c) {
   Contacts& ct = st.contacts;
+  const Scratch& sc = c.pass;
   const double dt = m.dt, t0 = st.time;
-  for (const auto& e : c.pass.events) {
+  const auto missed = [](const detail::Event& e) { return e.kind == detail::Event::Transit && !(e.to > e.from); };
+  core::parallel_for(sc.events.size(), m.threads, [&](std::size_t q) {
+    const detail::Event& e = sc.events[q];
     const std::size_t k = static_cast<std::size_t>(e.k);
     switch (e.kind) {
       case detail::Event::Begin:
         ct.t_begin[k] = t0 + e.h0();
-        log_begin(st, k);
         break;
       case detail::Event::Transit:
-        if (!(e.to > e.from)) {  // the chord touched, the path did not: no contact
-          point_slots(m, st, c, static_cast<std::int32_t>(k), -1);
-          Table(ct).release(static_cast<std::int32_t>(k));
-          break;
-        }
+        if (missed(e)) break;  // the chord touched, the path did not: no contact
         ct.t_begin[k] = t0 + e.from;
-        log_begin(st, k);
         ct.rec[k].status = ContactStatus::Overlap;  // released: its end is confirmed once the pair is apart by eps
         ct.t_end[k] = t0 + e.to;
         ct.rec[k].max_overlap = e.peak;
@@ -71,9 +69,18 @@ void commit_events(const Model& m, State& st, Workspace& c) {
         ct.t_end[k] = t0 + e.to;
         break;
     }
-    if (e.cut) {  // released by the no-tension rule at the step's end
+    if (e.cut && !missed(e)) {  // released by the no-tension rule at the step's end
       ct.rec[k].status = ContactStatus::Tension;
       ct.t_end[k] = t0 + dt;
+    }
+  });
+  for (const auto& e : sc.events) {
+    if (!e.fresh()) continue;
+    if (missed(e)) {
+      point_slots(m, st, c, e.k, -1);
+      Table(ct).release(e.k);
+    } else {
+      log_begin(st, static_cast<std::size_t>(e.k));
     }
   }
 }
@@ -180,7 +187,7 @@ void commit(const Model& m, State& st, Workspace& c) {
   core::reserve_more(st.events, c.pass.events.size() + c.pass.removals.size());
   commit_events(m, st, c);
   commit_histories(m, st, c);
-  for (const auto& e : c.pass.events) c.pass.in_event[e.k] = 0;
+  core::parallel_for(c.pass.events.size(), m.threads, [&](std::size_t q) { c.pass.in_event[c.pass.events[q].k] = 0; });
   st.contacts.parity = next(st.contacts);
   commit_ends(m, st, c);
   c.pass.created.clear();

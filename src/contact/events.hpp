@@ -189,5 +189,14 @@ inline void push(const State& st, std::vector<Vec3>& y, std::int32_t k, const Ve
   y[i] -= d * ps.inv_mass[i];
   if (j >= 0) y[j] += d * ps.inv_mass[j];
 }
+/// push's part onto the partners with index in [lo, hi) (core::parallel_ranges).
+inline void push(const State& st, std::vector<Vec3>& y, std::int32_t k, const Vec3& d, std::size_t lo, std::size_t hi) {
+  const auto& ps = st.particles;
+  const auto in = [&](std::int32_t p) {
+    return p >= 0 && static_cast<std::size_t>(p) >= lo && static_cast<std::size_t>(p) < hi;
+  };
+  if (const std::int32_t i = st.contacts.i[k]; in(i)) y[i] -= d * ps.inv_mass[i];
+  if (const std::int32_t j = st.contacts.j[k]; in(j)) y[j] += d * ps.inv_mass[j];
+}
 
 }  // namespace fracdem::contact

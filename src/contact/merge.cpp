@@ -10,6 +10,7 @@
 #include "contact/table.hpp"
 #include "core/capacity.hpp"
 #include "core/parallel.hpp"
+#include "core/permute.hpp"
 #include "fractional/caputo.hpp"
 
 namespace fracdem::contact {
@@ -56,12 +57,21 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
   Contacts& ct = st.contacts;
   Scratch& sc = c.pass;
   const std::size_t nb = block_count(st.particles.size());
-  sc.events.clear(), sc.removals.clear(), sc.created.clear();
+  // the blocks' findings in block order, each block's copied on its own
+  sc.created.clear();
+  auto &eo = sc.event_offsets, &ro = sc.removal_offsets;
+  eo.resize(nb + 1), ro.resize(nb + 1);
+  eo[0] = ro[0] = 0;
   for (std::size_t b = 0; b < nb; ++b) {
-    const auto& blk = sc.blocks[b];
-    sc.events.insert(sc.events.end(), blk.events.begin(), blk.events.end());
-    sc.removals.insert(sc.removals.end(), blk.removals.begin(), blk.removals.end());
+    eo[b + 1] = eo[b] + sc.blocks[b].events.size();
+    ro[b + 1] = ro[b] + sc.blocks[b].removals.size();
   }
+  sc.events.resize(eo[nb]), sc.removals.resize(ro[nb]);
+  core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
+    const auto& blk = sc.blocks[b];
+    std::copy(blk.events.begin(), blk.events.end(), sc.events.begin() + static_cast<std::ptrdiff_t>(eo[b]));
+    std::copy(blk.removals.begin(), blk.removals.end(), sc.removals.begin() + static_cast<std::ptrdiff_t>(ro[b]));
+  });
   make_contacts(m, st, c, nb);
   // the fractional ones' histories (a pool shared by all: in order)
   for (const auto k : sc.created) {
@@ -70,20 +80,23 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
   }
   // events and ends by their pairs' ids: what they push onto each particle, and the log, in an
   // order that does not depend on where the particles are in memory
+  // (each key read once: a comparison that looked them up cost 1.5% of a gas's step, on one thread)
   const auto key = [&](std::int32_t k) {
     const std::int64_t a = st.particles.id[ct.i[k]];
-    return std::pair<std::int64_t, std::int64_t>{a, ct.j[k] < 0 ? ct.j[k] : st.particles.id[ct.j[k]]};
+    return core::PairKey{a, ct.j[k] < 0 ? ct.j[k] : st.particles.id[ct.j[k]], 0};
   };
-  std::sort(sc.events.begin(), sc.events.end(),
-            [&](const detail::Event& a, const detail::Event& b) { return key(a.k) < key(b.k); });
-  std::sort(sc.removals.begin(), sc.removals.end(), [&](std::int32_t a, std::int32_t b) { return key(a) < key(b); });
+  // (keys for a usual step's findings; a spike's, as in a lattice's first step with 1.5 begins per
+  // particle, would add 30 bytes per particle to the run's peak memory)
+  const std::size_t most = st.particles.size() / 8;
+  core::sort_by_key(sc.events, sc.sorting, most, m.threads, [&](const detail::Event& e) { return key(e.k); });
+  core::sort_by_key(sc.removals, sc.sorting, most, m.threads, key);
   if (sc.in_event.size() < ct.capacity()) core::grow(sc.in_event, ct.capacity(), std::uint8_t{0});
   if (sc.event_of.size() < ct.capacity()) core::grow(sc.event_of, ct.capacity(), std::int32_t{0});
-  for (std::size_t q = 0; q < sc.events.size(); ++q) {
+  core::parallel_for(sc.events.size(), m.threads, [&](std::size_t q) {  // (one event per contact)
     const auto& e = sc.events[q];
     sc.in_event[e.k] = e.fresh() ? 2 : 1;
     sc.event_of[e.k] = static_cast<std::int32_t>(q);
-  }
+  });
 }
 
 void rollback(State& st, Workspace& c) {

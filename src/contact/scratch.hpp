@@ -8,6 +8,7 @@
 
 #include "contact/table.hpp"
 #include "core/exact_sum.hpp"
+#include "core/permute.hpp"
 #include "fracdem/history.hpp"
 #include "fracdem/model.hpp"
 #include "walls/motion.hpp"
@@ -93,13 +94,15 @@ struct Scratch {
   // work on it (the integrators add their events' and the external forces'; commit adds both to
   // the particle's shares)
   std::vector<double> row_work, row_external;
-  std::vector<std::uint8_t> row_mark;              // per particle: its own sum is to be formed again
-  std::vector<std::int32_t> rows;                  // the rows so marked
-  std::vector<detail::Block> blocks;               // what classify found, per block of rows
-  std::vector<detail::Event> events;               // the step's events, in block order, the new contacts' last
-  std::vector<std::int32_t> removals;              // confirmed ends, in row order
-  std::vector<std::int32_t> created;               // the new contacts' slots
-  std::vector<std::size_t> offsets;                // per block: where its new contacts start
+  std::vector<std::uint8_t> row_mark;                       // per particle: its own sum is to be formed again
+  std::vector<std::int32_t> rows;                           // the rows so marked
+  std::vector<detail::Block> blocks;                        // what classify found, per block of rows
+  std::vector<detail::Event> events;                        // the step's events, in block order, the new contacts' last
+  std::vector<std::int32_t> removals;                       // confirmed ends, in row order
+  std::vector<std::int32_t> created;                        // the new contacts' slots
+  std::vector<std::size_t> offsets;                         // per block: where its new contacts start
+  std::vector<std::size_t> event_offsets, removal_offsets;  // per block: where its events, its removals start
+  core::SortScratch sorting;                                // the events and removals sorted by their pairs' ids
   std::vector<std::uint8_t> in_event;              // per contact slot: 1 while it is an event of this step (2: a begin)
   std::vector<std::int32_t> event_of;              // per contact slot: its event's index in `events` while in_event
   std::vector<std::vector<std::int32_t>> promote;  // per block of slots: histories to move to another pool

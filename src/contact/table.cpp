@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/capacity.hpp"
+#include "core/permute.hpp"
 #include "fractional/caputo.hpp"
 #include "laws/list.hpp"
 
@@ -152,30 +153,6 @@ double* Table::attach_old(std::int32_t k) {
   return c_.old_of(static_cast<std::size_t>(k));
 }
 
-namespace {
-// Apply a permutation in place, cycle by cycle: position q takes what was at from[q] (q < count).
-// move(to, src) moves one element; index `count` stands for a value set aside.
-template <class Move>
-void permute(const std::vector<std::int32_t>& from, std::vector<std::uint8_t>& done, std::size_t count, Move&& move) {
-  done.assign(count, 0);
-  for (std::size_t s0 = 0; s0 < count; ++s0) {
-    if (done[s0] || static_cast<std::size_t>(from[s0]) == s0) continue;
-    move(count, s0);  // s0's value aside
-    std::size_t at = s0;
-    for (;;) {
-      done[at] = 1;
-      const auto src = static_cast<std::size_t>(from[at]);
-      if (src == s0) {
-        move(at, count);  // the value set aside
-        break;
-      }
-      move(at, src);
-      at = src;
-    }
-  }
-}
-}  // namespace
-
 void Table::compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed,
                     CompactScratch& scratch) {
   auto& from = scratch.from;
@@ -193,7 +170,7 @@ void Table::compact(const std::vector<std::int32_t>& order, std::vector<std::int
   std::int32_t i_aside = 0, j_aside = 0;
   double tb_aside = 0.0, te_aside = 0.0;
   double ls_aside[laws::kMaxStateSize];
-  permute(from, done, cap, [&](std::size_t to, std::size_t src) {  // index cap: the value set aside
+  core::permute(from, done, cap, [&](std::size_t to, std::size_t src) {  // index cap: the value set aside
     (to == cap ? r_aside : c_.rec[to]) = src == cap ? r_aside : c_.rec[src];
     (to == cap ? i_aside : c_.i[to]) = src == cap ? i_aside : c_.i[src];
     (to == cap ? j_aside : c_.j[to]) = src == cap ? j_aside : c_.j[src];
@@ -231,7 +208,7 @@ void Table::compact_pool(Memory kind, std::vector<double>& pool, std::size_t str
   for (std::size_t q = 0, at = n; q < slots; ++q)
     if (!done[q]) from[at++] = static_cast<std::int32_t>(q);
   aside.resize(stride);
-  permute(from, done, slots, [&](std::size_t to, std::size_t src) {
+  core::permute(from, done, slots, [&](std::size_t to, std::size_t src) {
     const double* a = src == slots ? aside.data() : pool.data() + src * stride;
     std::copy_n(a, stride, to == slots ? aside.data() : pool.data() + to * stride);
   });

@@ -3,6 +3,8 @@
 // threads when asked and worth it, as a plain loop otherwise (no runtime call at all). Anything
 // whose order matters (sums, table edits) stays outside, in a fixed order: results are the same
 // bits for every thread count.
+#include <omp.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <vector>
@@ -58,6 +60,23 @@ double parallel_sum(std::size_t n, int threads, F&& term) {
     total += part;
   }
   return total.value();
+}
+
+/// body(lo, hi) for `threads` consecutive ranges of [0, n), one per thread, when `work` (the
+/// items each body goes through) is worth it, else body(0, n): for a serial list of updates
+/// that each thread applies in the list's order to what lies in its range only (every element
+/// then takes its updates in the same order, whatever the thread count).
+template <class F>
+void parallel_ranges(std::size_t n, std::size_t work, int threads, F&& body) {
+  if (threads <= 1 || work < kParallelMin) {
+    body(std::size_t{0}, n);
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num()), nt = static_cast<std::size_t>(omp_get_num_threads());
+    body(n * t / nt, n * (t + 1) / nt);
+  }
 }
 
 }  // namespace fracdem::core

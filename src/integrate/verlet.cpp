@@ -80,8 +80,13 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
     detail::Event& e = sc.events[q];
     e.moment = e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt);
   });
-  for (const auto& e : sc.events)
-    if (e.kind != detail::Event::Tension) contact::push(st, end.x1, e.k, e.moment);  // (a release: velocities only)
+  // (the pushes in the events' order, each thread those onto its own range of particles)
+  const std::size_t n = ps.size(), ne = sc.events.size();
+  core::parallel_ranges(n, ne, m.threads, [&](std::size_t lo, std::size_t hi) {
+    for (const auto& e : sc.events)
+      if (e.kind != detail::Event::Tension)
+        contact::push(st, end.x1, e.k, e.moment, lo, hi);  // (a release: velocities only)
+  });
   if (c.split.corrected) c.split.corrected(end.x1);
   contact::refresh<L, Rot>(m, st, c, end.x1, vr, t0, true, &end.v1);
   double over = 0.0;
@@ -90,11 +95,13 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
     detail::Event& e = sc.events[q];
     e.impulse = e.impulse - (start_force(m, st, c, e, t0) + e.end_normal) * (0.5 * dt);
   });
-  for (const auto& e : sc.events) {  // (in the order of their pairs' ids)
-    contact::push(st, end.v1, e.k, e.impulse);
-    const std::int32_t i = st.contacts.i[e.k];
-    sc.row_work[i] += e.work, sc.row_external[i] += e.wall_work;
-  }
+  core::parallel_ranges(n, ne, m.threads, [&](std::size_t lo, std::size_t hi) {
+    for (const auto& e : sc.events) {  // (in the order of their pairs' ids)
+      contact::push(st, end.v1, e.k, e.impulse, lo, hi);
+      if (const auto i = static_cast<std::size_t>(st.contacts.i[e.k]); i >= lo && i < hi)
+        sc.row_work[i] += e.work, sc.row_external[i] += e.wall_work;
+    }
+  });
   contact::resum_own(m, st, c);
 }
 
