@@ -40,6 +40,19 @@ struct Particles {
     const double e = 0.5 * mass[i] * dot(v[i], v[i]);
     return rotating && inv_inertia[i] > 0.0 ? e + 0.5 * dot(w[i], w[i]) / inv_inertia[i] : e;
   }
+  /// apply(array) for every per-particle array in use (the rotation's and the hard spheres' where
+  /// the run has them).
+  template <class F>
+  void each_array(F&& apply) {
+    apply(x), apply(v), apply(f), apply(radius), apply(mass), apply(inv_mass), apply(material), apply(id);
+    apply(contact_work), apply(external_work);
+    if (rotating) apply(w), apply(torque), apply(inv_inertia);
+    if (hard) apply(collided);
+  }
+  /// Room for n particles in every array (appending up to n then does not reallocate).
+  void reserve(std::size_t n) {
+    each_array([n](auto& a) { a.reserve(n); });
+  }
   /// Append one particle (every field); returns its index.
   std::int32_t push_back(const Vec3& position, const Vec3& velocity, double r, double m, std::int32_t mat,
                          std::int64_t particle_id) {

@@ -45,6 +45,10 @@ struct State {
   std::int64_t next_id = 0;  // the id the next inserted particle takes
   Contacts contacts;
   std::vector<ContactEvent> events;  // since the sink last drained them
+  // whether step() logs the contacts' begins besides their ends (and removals): a sink that takes
+  // the ends only, as the output files do, turns it off (a lattice's first step begins 1.5 contacts
+  // per particle). Not part of a checkpoint: a State read back logs both.
+  bool log_begins = true;
   // running integrals since the start (diagnostics), besides what the particles alive hold
   // (Particles::contact_work, external_work): the removed particles' shares, the shear's work
   // through the Lees-Edwards faces, the event-driven integrator's; Diagnostics gives the totals

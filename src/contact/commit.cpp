@@ -30,9 +30,10 @@ std::pair<std::int64_t, std::int64_t> ids(const State& st, std::size_t k) {
 void log_begin(State& st, std::size_t k) {
   const Contacts& ct = st.contacts;
   if (!st.owns(ct.i[k])) return;  // (a pair split between processes: its lower id's logs it)
+  ++st.contacts_begun;
+  if (!st.log_begins) return;
   const auto [a, b] = ids(st, k);
   st.events.push_back({ContactEvent::Type::Begin, a, b, ct.t_begin[k], 0.0, ct.t_begin[k]});
-  ++st.contacts_begun;
 }
 
 // the events' new states (each its own contact's, in parallel), then in order the begin log and
@@ -184,7 +185,7 @@ void commit_particles(const Model& m, State& st, StepEnd& end, const Scratch& sc
 
 void commit(const Model& m, State& st, Workspace& c) {
   // (the log grows by what this step begins and ends: room for it, without doubling)
-  core::reserve_more(st.events, c.pass.events.size() + c.pass.removals.size());
+  core::reserve_more(st.events, (st.log_begins ? c.pass.events.size() : 0) + c.pass.removals.size());
   commit_events(m, st, c);
   commit_histories(m, st, c);
   core::parallel_for(c.pass.events.size(), m.threads, [&](std::size_t q) { c.pass.in_event[c.pass.events[q].k] = 0; });

@@ -143,7 +143,9 @@ inline double off_normal_power(const Vec3& F, double P, const Geometry& g, const
 }
 /// The work it takes over h, trapezoidal beside the committed part off the normal o0 (each
 /// normal to the normal of its own moment), at p's velocities.
-inline double off_normal_work(const Vec3& F, double P, const Vec3& o0, const Geometry& g, const Partners& p, double h) {
+// (always in line: a call left in the fused pass's loop, even on its rare path, made it spill: 0.93x)
+[[gnu::always_inline]] inline double off_normal_work(const Vec3& F, double P, const Vec3& o0, const Geometry& g,
+                                                     const Partners& p, double h) {
   return -0.5 * h * dot(o0 + F - g.e * P, contact_velocity(p, g.e));
 }
 

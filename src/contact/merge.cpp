@@ -16,6 +16,9 @@
 namespace fracdem::contact {
 namespace {
 
+// the step's findings beyond which they are a spike, among n particles
+std::size_t spike_above(std::size_t n) { return n / 4; }
+
 // new contacts (the paper's eq. 12, 14), in row order: each particle's pairs, then its walls. Their slots are
 // taken at once, block by block (slot numbers never change results), then each is set up on its own
 void make_contacts(const Model& m, State& st, Workspace& c, std::size_t nb) {
@@ -59,6 +62,7 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
   const std::size_t nb = block_count(st.particles.size());
   // the blocks' findings in block order, each block's copied on its own
   sc.created.clear();
+  core::trim(sc.created);  // (what a spike left it given back: below)
   auto &eo = sc.event_offsets, &ro = sc.removal_offsets;
   eo.resize(nb + 1), ro.resize(nb + 1);
   eo[0] = ro[0] = 0;
@@ -66,13 +70,19 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
     eo[b + 1] = eo[b] + sc.blocks[b].events.size();
     ro[b + 1] = ro[b] + sc.blocks[b].removals.size();
   }
-  sc.events.resize(eo[nb]), sc.removals.resize(ro[nb]);
+  core::fit(sc.events, eo[nb]), core::fit(sc.removals, ro[nb]);
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     const auto& blk = sc.blocks[b];
     std::copy(blk.events.begin(), blk.events.end(), sc.events.begin() + static_cast<std::ptrdiff_t>(eo[b]));
     std::copy(blk.removals.begin(), blk.removals.end(), sc.removals.begin() + static_cast<std::ptrdiff_t>(ro[b]));
   });
   make_contacts(m, st, c, nb);
+  // A spike of findings, as in a lattice's first step, which begins 1.5 contacts per particle,
+  // gives back the blocks' memory once they are consumed, and the step's own arrays' at the next
+  // step (core::fit): kept, they would add to the run's peak, in the step that grows the slab
+  const bool spike = sc.events.size() + sc.removals.size() > spike_above(st.particles.size());
+  if (spike)
+    for (auto& b : sc.blocks) b = detail::Block{};
   // the fractional ones' histories (a pool shared by all: in order)
   for (const auto k : sc.created) {
     const Interaction& in = m.interactions[ct.rec[k].law];
@@ -85,9 +95,8 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
     const std::int64_t a = st.particles.id[ct.i[k]];
     return core::PairKey{a, ct.j[k] < 0 ? ct.j[k] : st.particles.id[ct.j[k]], 0};
   };
-  // (keys for a usual step's findings; a spike's, as in a lattice's first step with 1.5 begins per
-  // particle, would add 30 bytes per particle to the run's peak memory)
-  const std::size_t most = st.particles.size() / 8;
+  // (keys for a usual step's findings; a spike's would add 36 bytes per particle to the peak)
+  const std::size_t most = spike_above(st.particles.size());
   core::sort_by_key(sc.events, sc.sorting, most, m.threads, [&](const detail::Event& e) { return key(e.k); });
   core::sort_by_key(sc.removals, sc.sorting, most, m.threads, key);
   if (sc.in_event.size() < ct.capacity()) core::grow(sc.in_event, ct.capacity(), std::uint8_t{0});

@@ -56,10 +56,7 @@ void renumber(const Model& m, State& st, Workspace& c) {
   for (auto& k : c.wall_contact)
     if (k >= 0) k = r.renamed[k];
   c.renumber_due = false;
-  // (and the last step's findings give back what a spike of begins left them)
-  Scratch& sc = c.pass;
-  core::trim(sc.events), core::trim(sc.removals), core::trim(sc.created), core::trim(r.order);
-  for (auto& b : sc.blocks) core::trim(b.begins), core::trim(b.events), core::trim(b.removals);
+  core::trim(r.order);  // (and what a spike of contacts left it given back)
 }
 
 void prepare(const Model& m, State& st, Workspace& c) {

@@ -10,6 +10,11 @@
 
 namespace fracdem::contact {
 
+/// Whether an event of this kind leaves its contact acting at the step's end (unless refresh cuts it).
+inline bool acts_at_end(detail::Event::Kind kind) {
+  return kind == detail::Event::Begin || kind == detail::Event::Retouch || kind == detail::Event::Engage;
+}
+
 /// The end state of the event contacts at the corrected positions x1 (rate velocities vr): their
 /// overlap, and their force (zero once released; a begin or re-touch whose force is not positive
 /// under the no-tension rule is released at the step's end). The other contacts of the particles
@@ -31,9 +36,7 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
     ct.rec[k].overlap[q] = g.overlap;
     ct.rec[k].force[q] = 0.0;
     sc.F[k] = Vec3{};
-    ev.end_normal = Vec3{};
-    const bool on =
-        ev.kind == detail::Event::Begin || ev.kind == detail::Event::Retouch || ev.kind == detail::Event::Engage;
+    const bool on = acts_at_end(ev.kind);
     if (on) {
       const Force f = L::force(m, ct, k, g, dt - ev.h0());
       if (f.P <= 0.0 && ct.rec[k].no_tension) {
@@ -41,7 +44,6 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
       } else {
         ct.rec[k].force[q] = f.P;
         sc.F[k] = f.F;
-        ev.end_normal = g.e * f.P;
       }
     }
     // the vector overlap's part off the normal is sampled at the step's ends, as friction is: its
@@ -82,6 +84,24 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
       ev.wall_work -= 0.5 * h * wall_power(state_wall_contact(m, st, x1, vr, t1, k), f);
     }
   });
+}
+
+/// P e at the step's end of event ev's contact as refresh formed it at x1 (rate velocities vr;
+/// zero where it does not act): the force refresh wrote for a central law (F = P e), the vector
+/// overlap's normal part formed again (the same bits: nothing it reads has changed).
+[[gnu::noinline]] inline Vec3 refreshed_vector_normal(const Model& m, const State& st, const Workspace& c,
+                                                      const std::vector<Vec3>& x1, const std::vector<Vec3>& vr,
+                                                      double t1, const detail::Event& ev) {
+  if (!acts_at_end(ev.kind) || ev.cut) return Vec3{};
+  const auto k = static_cast<std::size_t>(ev.k);
+  return state_geometry(m, st, c, x1, vr, t1, k).e * st.contacts.rec[k].force[next(st.contacts)];
+}
+inline Vec3 refreshed_normal(const Model& m, const State& st, const Workspace& c, const std::vector<Vec3>& x1,
+                             const std::vector<Vec3>& vr, double t1, const detail::Event& ev) {
+  const auto k = static_cast<std::size_t>(ev.k);
+  if (m.vector_offset < 0 || m.interactions[st.contacts.rec[k].law].overlap != Overlap::Vector) [[likely]]
+    return c.pass.F[k];
+  return refreshed_vector_normal(m, st, c, x1, vr, t1, ev);  // (out of line: rare)
 }
 
 }  // namespace fracdem::contact

@@ -29,7 +29,6 @@ struct Event {
                                 // the no-tension rule: released at the step's end
   double from = 0.0, to = 0.0;  // s: where its force acts in the step
   Vec3 impulse, moment;         // int P e ds and int (dt - s) P e ds over [from, to]
-  Vec3 end_normal;              // P e at the step's end (refresh), the sample the impulse replaces
   double work = 0.0;            // int P d(overlap); before the quadrature (Tension): the trial force at dt
   double wall_work = 0.0;       // int P n.u ds for a moving wall (external work)
   double peak = 0.0;            // Transit: the largest overlap on the path, m

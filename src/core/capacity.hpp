@@ -22,34 +22,40 @@ void reserve_more(std::vector<T>& v, std::size_t more) {
   if (v.size() + more > v.capacity()) v.reserve(std::max(v.size() + more, v.capacity() + v.capacity() / 2));
 }
 
-/// Whether v holds over a mebibyte for more than eight times its elements: the arrays of a step's
-/// findings after a step that found far more than is usual.
+/// Whether v holds over `floor` bytes (a mebibyte) for more than eight times its elements: the
+/// arrays of a step's findings after a step that found far more than is usual.
 template <class T>
-bool oversized(const std::vector<T>& v) {
-  return v.capacity() * sizeof(T) > (std::size_t{1} << 20) && v.capacity() > 8 * v.size();
+bool oversized(const std::vector<T>& v, std::size_t floor = std::size_t{1} << 20) {
+  return v.capacity() * sizeof(T) > floor && v.capacity() > 8 * v.size();
 }
 
 /// v's memory given back when it is oversized (room kept for twice its elements).
 template <class T>
-void trim(std::vector<T>& v) {
-  if (!oversized(v)) return;
+void trim(std::vector<T>& v, std::size_t floor = std::size_t{1} << 20) {
+  if (!oversized(v, floor)) return;
   std::vector<T> kept;
   kept.reserve(2 * v.size());
   kept.assign(v.begin(), v.end());
   v.swap(kept);
 }
 
-/// v emptied, as a sink that has taken its elements does; its memory given back when it is oversized
-/// (room kept for twice the elements it held), without copying what is thrown away.
+/// v resized to n elements that are to be overwritten: when it holds over a mebibyte for more than
+/// eight times n, a fresh array of n in place of its memory (nothing copied).
 template <class T>
-void drain(std::vector<T>& v) {
-  if (!oversized(v)) {
+void fit(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() * sizeof(T) > (std::size_t{1} << 20) && v.capacity() > 8 * n) std::vector<T>().swap(v);
+  v.resize(n);
+}
+
+/// v emptied, as a sink that has taken its elements does; its memory given back, without copying
+/// what is thrown away, when it has room for more than `most` elements (what a spike left it).
+template <class T>
+void drain(std::vector<T>& v, std::size_t most) {
+  if (v.capacity() <= most) {
     v.clear();
     return;
   }
-  std::vector<T> kept;
-  kept.reserve(2 * v.size());
-  v.swap(kept);
+  std::vector<T>().swap(v);
 }
 
 }  // namespace fracdem::core

@@ -93,7 +93,9 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
   core::parallel_for(sc.events.size(), m.threads, [&](std::size_t q) {
     detail::Event& e = sc.events[q];
-    e.impulse = e.impulse - (start_force(m, st, c, e, t0) + e.end_normal) * (0.5 * dt);
+    const Vec3 end_normal =
+        contact::refreshed_normal(m, st, c, end.x1, vr, t1, e);  // (the sample the impulse replaces)
+    e.impulse = e.impulse - (start_force(m, st, c, e, t0) + end_normal) * (0.5 * dt);
   });
   core::parallel_ranges(n, ne, m.threads, [&](std::size_t lo, std::size_t hi) {
     for (const auto& e : sc.events) {  // (in the order of their pairs' ids)

@@ -161,9 +161,7 @@ std::int32_t Builder::material_of(const std::string& name, const std::string& wh
 
 void Builder::particles() {
   np = spec.particles.size();
-  for (auto* v : {&ps.x, &ps.v, &ps.f}) v->reserve(np);
-  for (auto* v : {&ps.radius, &ps.mass, &ps.inv_mass}) v->reserve(np);
-  ps.material.reserve(np), ps.id.reserve(np);
+  ps.reserve(np);
   for (std::size_t i = 0; i < np; ++i) {
     const auto& p = spec.particles[i];
     const std::string where = fmt::format("particles[{}]", i);

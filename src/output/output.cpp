@@ -238,7 +238,9 @@ void Outputs::write_events(const Model& m, State& st) {
     contacts_.append(rows);
     rec_.contacts = contacts_.size();
   }
-  core::drain(st.events);  // (giving back what a step that began every contact of a lattice left it)
+  // (giving back what a spike left it, as a lattice's first step, which begins 1.5 contacts per
+  // particle: more than a quarter of the particles' count is one)
+  core::drain(st.events, st.particles.size() / 4);
 }
 
 void Outputs::write_open_contacts(const Model& m, const State& st) {

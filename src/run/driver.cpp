@@ -21,6 +21,8 @@ Driver::Driver(Loaded loaded, const RunOptions& opt, bool write) : l_(std::move(
 void Driver::step(std::vector<ContactEvent>* events) {
   if (finished_) throw std::logic_error("the run is finished: it takes no more steps");
   State& st = start_.state;
+  // (the files take the log's ends only: begins are logged for a caller who reads them)
+  st.log_begins = events != nullptr;
   try {
     fracdem::step(model(), st);
   } catch (const UnstableError& e) {
@@ -42,7 +44,9 @@ void Driver::step(std::vector<ContactEvent>* events) {
       throw rec_->failure(e);
     }
   } else {
-    core::drain(st.events);  // (giving back what a step that began every contact of a lattice left it)
+    // (giving back what a spike left it, as a lattice's first step, which begins 1.5 contacts per
+    // particle: more than a quarter of the particles' count is one)
+    core::drain(st.events, st.particles.size() / 4);
     // the checkpoints' schedule goes on as the files' would, for a checkpoint saved from here
     if (st.time >= start_.next_checkpoint - 0.5 * model().dt)
       start_.next_checkpoint += scenario().output.checkpoint_every;

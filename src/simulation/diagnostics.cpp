@@ -13,21 +13,42 @@
 #include "simulation/pair_force.hpp"
 
 namespace fracdem {
-std::vector<std::vector<std::int64_t>> clusters(const Model& /*model*/, const State& state) {
-  // union-find over particle-particle contacts that touch now
-  const Particles& P = state.particles;
-  const Contacts& ct = state.contacts;
-  std::vector<std::int32_t> parent(P.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto root = [&](std::int32_t a) {
+namespace {
+// union-find over particle-particle contacts that touch now: parent[i] leads to i's cluster's root
+struct Union {
+  std::vector<std::int32_t> parent;
+  explicit Union(const State& state) : parent(state.particles.size()) {
+    const Contacts& ct = state.contacts;
+    std::iota(parent.begin(), parent.end(), 0);
+    for (std::size_t k = 0; k < ct.capacity(); ++k) {
+      if (!ct.is_live(k) || ct.j[k] < 0 || !ct.touching(k)) continue;
+      const std::int32_t a = root(ct.i[k]), b = root(ct.j[k]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::int32_t root(std::int32_t a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
-  };
-  for (std::size_t k = 0; k < ct.capacity(); ++k) {
-    if (!ct.is_live(k) || ct.j[k] < 0 || !ct.touching(k)) continue;
-    const std::int32_t a = root(ct.i[k]), b = root(ct.j[k]);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
   }
+};
+
+// how many clusters (two particles or more) there are, without listing them (a summary of 10^5
+// particles: 5 bytes per particle, where the lists take 45)
+std::int64_t cluster_count(const State& state) {
+  Union u(state);
+  std::vector<std::uint8_t> shared(u.parent.size(), 0);  // per root: another particle leads to it
+  std::int64_t count = 0;
+  for (std::size_t i = 0; i < u.parent.size(); ++i)
+    if (const std::int32_t r = u.root(static_cast<std::int32_t>(i)); r != static_cast<std::int32_t>(i) && !shared[r])
+      shared[r] = 1, ++count;
+  return count;
+}
+}  // namespace
+
+std::vector<std::vector<std::int64_t>> clusters(const Model& /*model*/, const State& state) {
+  const Particles& P = state.particles;
+  Union u(state);
+  const auto root = [&](std::int32_t a) { return u.root(a); };
   std::vector<std::vector<std::int64_t>> groups(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) groups[root(static_cast<std::int32_t>(i))].push_back(P.id[i]);
   std::vector<std::vector<std::int64_t>> out;
@@ -92,7 +113,7 @@ Diagnostics diagnostics(const Model& model, const State& state) {
                           k[1][2].value(), k[0][2].value(), k[0][1].value()};
     }
   }
-  d.clusters = static_cast<std::int64_t>(clusters(model, state).size());
+  d.clusters = cluster_count(state);
   return d;
 }
 

@@ -9,6 +9,7 @@
 #include "contact/geometry.hpp"
 #include "contact/state_geometry.hpp"
 #include "core/exact_sum.hpp"
+#include "core/permute.hpp"
 #include "fmt/core.h"
 #include "fracdem/simulation.hpp"
 #include "model/build.hpp"
@@ -29,25 +30,24 @@ double uniform(std::uint64_t seed, std::uint64_t key, std::uint64_t u) {
 
 namespace {
 
-// every per-particle array of the State in the order `from` (from[k]: the old index of place k)
+// every per-particle array of the State in the order `from` (from[k]: the old index of place k):
+// a permutation of all of them in place, cycle by cycle, or (fewer places) the particles kept, in
+// their order (no second copy of any array: it would stay as scratch, 44 bytes per particle)
 void permute(State& st, Scratch& s, const std::vector<std::int32_t>& from) {
   Particles& P = st.particles;
-  Particles::permute(P.x, from, s.permuted_vec3);
-  Particles::permute(P.v, from, s.permuted_vec3);
-  Particles::permute(P.f, from, s.permuted_vec3);
-  Particles::permute(P.radius, from, s.permuted_double);
-  Particles::permute(P.mass, from, s.permuted_double);
-  Particles::permute(P.inv_mass, from, s.permuted_double);
-  Particles::permute(P.material, from, s.permuted_int);
-  Particles::permute(P.id, from, s.permuted_id);
-  Particles::permute(P.contact_work, from, s.permuted_double);
-  Particles::permute(P.external_work, from, s.permuted_double);
-  if (P.rotating) {
-    Particles::permute(P.w, from, s.permuted_vec3);
-    Particles::permute(P.torque, from, s.permuted_vec3);
-    Particles::permute(P.inv_inertia, from, s.permuted_double);
+  const std::size_t n = from.size();
+  if (n < P.size()) {
+    P.each_array([&](auto& a) {
+      for (std::size_t k = 0; k < n; ++k) a[k] = a[from[k]];  // (from rises: nothing is read once overwritten)
+      a.resize(n);
+    });
+    return;
   }
-  if (P.hard) Particles::permute(P.collided, from, s.permuted_double);
+  P.each_array([&](auto& a) {
+    typename std::remove_reference_t<decltype(a)>::value_type aside{};
+    core::permute(from, s.done, n,
+                  [&](std::size_t to, std::size_t src) { (to == n ? aside : a[to]) = src == n ? aside : a[src]; });
+  });
 }
 
 // contacts follow their particles: where[old] is the new index (a pair stays oriented by id)

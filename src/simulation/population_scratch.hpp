@@ -1,6 +1,6 @@
 #pragma once
 // What the particle set's changes (simulation/population.cpp) work in: the re-sort's cells and
-// keys, the permutation and its inverse, the arrays a permutation leaves behind, the removal flags.
+// keys, the permutation and its inverse, the places a permutation has filled, the removal flags.
 // Arrays grow but never shrink.
 #include <cstdint>
 #include <functional>
@@ -33,12 +33,8 @@ struct Scratch {
   std::vector<std::pair<std::uint64_t, std::int32_t>> keys;  // the re-sort's curve keys
   std::vector<std::int32_t> from;                            // the new order: from[k] the old index of place k
   std::vector<std::int32_t> where;                           // its inverse: where[old] the new index, or -1 (removed)
-  // where Particles::permute builds an array in the new order (then holding the old one), per element type
-  std::vector<Vec3> permuted_vec3;
-  std::vector<double> permuted_double;
-  std::vector<std::int32_t> permuted_int;
-  std::vector<std::int64_t> permuted_id;
-  std::vector<std::uint8_t> removed;  // per particle: 1 if it leaves now
+  std::vector<std::uint8_t> done;                            // the places a permutation in place has filled
+  std::vector<std::uint8_t> removed;                         // per particle: 1 if it leaves now
   // a split run's insertion: per try of the particles due, what is known (0 nothing, 1 free, 2 on
   // a particle), the tries asked about, and the answers
   std::vector<std::uint8_t> tries;

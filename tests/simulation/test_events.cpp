@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <random>
 
@@ -198,6 +199,68 @@ TEST(Events, ClustersAreConnectedComponents) {
   ASSERT_EQ(groups.size(), 2u);
   EXPECT_EQ(groups[0], (std::vector<std::int64_t>{0, 2, 4}));
   EXPECT_EQ(groups[1], (std::vector<std::int64_t>{1, 5}));
+  EXPECT_EQ(diagnostics(m, st).clusters, 2);  // (counted without listing them)
+}
+
+// A State that leaves the begins out of its log (as the output files do) steps to the same bits,
+// logs the same ends in the same order, and counts the same begins; the cluster count follows the
+// clusters listed all along.
+TEST(Events, BeginsLeftOutOfTheLogChangeNothingElse) {
+  Spec s;
+  s.dimension = 3;
+  s.step = 2e-6;
+  s.contact.kind = laws::Kind::SpringDashpot;
+  s.contact.stiffness = 6669.0;
+  s.contact.damping = 0.01422;
+  const int n = 6;
+  const double d = 0.0028, L = n * d;  // a touching lattice: 1.5 contacts per particle begin at once
+  s.domain = DomainSpec{{0, 0, 0}, {L, L, L}, {true, true, true}};
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c)
+        s.particles.push_back({0.5 * d,
+                               1.35e-5,
+                               "grain",
+                               {(a + 0.5) * d, (b + 0.5) * d, (c + 0.5) * d},
+                               {u(rng), u(rng), u(rng)},
+                               {},
+                               std::nullopt});
+  const Compiled c = compile(s);
+  ASSERT_TRUE(c.ok()) << c.problems[0].what;
+  State all = c.state, ends = c.state;
+  ends.log_begins = false;
+  std::int64_t begins = 0, ended = 0;
+  for (int k = 0; k < 3000; ++k) {
+    step(c.model, all);
+    step(c.model, ends);
+    std::vector<ContactEvent> all_ends;
+    for (const auto& e : all.events)
+      if (e.type == ContactEvent::Type::Begin)
+        ++begins;
+      else
+        all_ends.push_back(e);
+    for (const auto& e : ends.events) ASSERT_EQ(e.type, ContactEvent::Type::End) << "step " << k;
+    ASSERT_EQ(all_ends.size(), ends.events.size()) << "step " << k;
+    for (std::size_t q = 0; q < all_ends.size(); ++q) {
+      EXPECT_EQ(all_ends[q].i, ends.events[q].i);
+      EXPECT_EQ(all_ends[q].j, ends.events[q].j);
+      EXPECT_EQ(all_ends[q].time, ends.events[q].time);
+    }
+    ended += static_cast<std::int64_t>(all_ends.size());
+    all.events.clear(), ends.events.clear();
+    if (k % 500 == 0) {
+      EXPECT_EQ(diagnostics(c.model, all).clusters, static_cast<std::int64_t>(clusters(c.model, all).size()));
+    }
+  }
+  EXPECT_GT(begins, 300);  // the lattice's first step, and collisions after it
+  EXPECT_GT(ended, 100);
+  EXPECT_EQ(all.contacts_begun, begins);
+  EXPECT_EQ(ends.contacts_begun, begins);
+  const std::size_t np = all.particles.size();
+  EXPECT_EQ(0, std::memcmp(all.particles.x.data(), ends.particles.x.data(), np * sizeof(Vec3)));
+  EXPECT_EQ(0, std::memcmp(all.particles.v.data(), ends.particles.v.data(), np * sizeof(Vec3)));
 }
 
 // A grazing pass that touches only inside one step (apart at both ends of it): the contact is
