@@ -38,21 +38,20 @@ void List::build(const Box& box, const std::vector<Vec3>& x, const std::vector<d
         if (dot(d, d) < r * r) take(j);
       }
   };
-  count_.resize(n);
+  upper_.resize(n);  // (the rows' counts first, in the array their upper bounds then take)
   core::parallel_for(n, threads, [&](std::size_t i) {
     std::int32_t k = 0;
     scan(i, [&](std::int32_t) { ++k; });
-    count_[i] = k;
+    upper_[i] = k;
   });
   start_.resize(n + 1);
   start_[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) start_[i + 1] = start_[i] + count_[i];
+  for (std::size_t i = 0; i < n; ++i) start_[i + 1] = start_[i] + upper_[i];
   const std::size_t total = static_cast<std::size_t>(start_[n]);
   if (partner.capacity() < total) partner.reserve(total + total / 5);  // headroom: rebuilds rarely allocate
   if (contact.capacity() < total) contact.reserve(total + total / 5);
   partner.resize(total);
   contact.assign(total, -1);
-  upper_.resize(n);
   core::parallel_for(n, threads, [&](std::size_t i) {
     std::int32_t* row = partner.data() + start_[i];
     std::int32_t k = 0;

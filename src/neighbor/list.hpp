@@ -44,6 +44,10 @@ class List {
   /// The slot of partner j in row i, or -1.
   std::int32_t slot(std::int32_t i, std::int32_t j) const;
 
+  /// The cells a build bins the particles into. Nothing a later use of the list reads is in them,
+  /// so other binnings between builds (the re-sort, insertions) work in them too.
+  Grid& cells() { return grid_; }
+
   std::vector<std::int32_t> partner;  // per slot
   std::vector<std::int32_t> contact;  // per slot: the pair's contact, or -1
 
@@ -55,7 +59,7 @@ class List {
 
  private:
   std::int64_t key(std::int32_t j) const { return id_.empty() ? j : id_[j]; }
-  std::vector<std::int32_t> start_, upper_, count_;
+  std::vector<std::int32_t> start_, upper_;
   std::vector<std::int64_t> id_;  // the ids at the build (empty: rows by index)
   std::vector<Vec3> wrapped_;     // (Lees-Edwards) the positions wrapped into the box, for binning
   Grid grid_;

@@ -157,7 +157,7 @@ void sort(const Model& m, State& st, detail::Cache& c) {
   for (double r : P.radius) rmax = std::max(rmax, r);
   const neighbor::Box box = neighbor::Box::of(m);
   Scratch& s = c.population;
-  neighbor::spatial_order(box, P.x, 2.0 * rmax + m.skin, s.grid, s.keys, s.from);
+  neighbor::spatial_order(box, P.x, 2.0 * rmax + m.skin, c.contact.list.cells(), s.keys, s.from);
   reorder(st, c, s.from);
 }
 
@@ -222,8 +222,9 @@ void insert_round(const Model& m, State& st, detail::Cache& c, std::size_t r) {
   double rmax = in.radius_max;
   for (double rr : P.radius) rmax = std::max(rmax, rr);
   const neighbor::Box box = neighbor::Box::of(m).at(st.time);
-  s.grid.build(box, P.x, 2.0 * rmax);
-  Placement place{m, st, box, &s.grid, {}};
+  neighbor::Grid& grid = c.contact.list.cells();
+  grid.build(box, P.x, 2.0 * rmax);
+  Placement place{m, st, box, &grid, {}};
   std::int64_t last = done;  // the particles due now: [done, last)
   while (last < in.count && in.due(last) <= st.time + tol) ++last;
   const auto radius_of = [&](std::int64_t k) {

@@ -1,7 +1,7 @@
 #pragma once
-// What the particle set's changes (simulation/population.cpp) work in: the re-sort's cells and
-// keys, the permutation and its inverse, the places a permutation has filled, the removal flags.
-// Arrays grow but never shrink.
+// What the particle set's changes (simulation/population.cpp) work in besides the neighbour list's
+// cells, which they bin into: the re-sort's keys, the permutation and its inverse, the places a
+// permutation has filled, the removal flags. Arrays grow but never shrink.
 #include <cstdint>
 #include <functional>
 #include <utility>
@@ -9,7 +9,6 @@
 
 #include "core/exact_sum.hpp"
 #include "fracdem/vec.hpp"
-#include "neighbor/grid.hpp"
 
 namespace fracdem::population {
 
@@ -29,7 +28,6 @@ struct SplitHooks {
 };
 
 struct Scratch {
-  neighbor::Grid grid;  // cells over the particles (the re-sort, and placing inserted ones)
   std::vector<std::pair<std::uint64_t, std::int32_t>> keys;  // the re-sort's curve keys
   std::vector<std::int32_t> from;                            // the new order: from[k] the old index of place k
   std::vector<std::int32_t> where;                           // its inverse: where[old] the new index, or -1 (removed)
