@@ -184,7 +184,7 @@ struct Stepper {
     if (e.j >= 0) ++c.version[e.j], P.collided[e.j] = t, b = P.id[e.j];
     if (b >= 0 && b < a) std::swap(a, b);
     st.contact_work += lost;
-    st.events.push_back({ContactEvent::Type::Begin, a, b, t, 0.0, t});
+    if (st.log_begins) st.events.push_back({ContactEvent::Type::Begin, a, b, t, 0.0, t});
     st.events.push_back({ContactEvent::Type::End, a, b, t, 0.0, t});
     ++st.contacts_begun, ++st.contacts_ended, ++collisions;
     predict(e.i, e.s);
