@@ -6,9 +6,9 @@
 #include <atomic>
 #include <cstdlib>
 #include <new>
-#include <random>
 
 #include "fracdem/simulation.hpp"
+#include "support/lattice.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -44,32 +44,12 @@ namespace {
 // A periodic gas of 1000 spheres in steady state: contacts begin and end every step, the list is
 // rebuilt now and then, the particles are re-sorted every 500 steps.
 Spec gas(laws::Kind law, bool friction = false) {
-  Spec s;
+  Spec s = testing::lattice_gas(10, 1.2, 0.3, 9, law);
   // mild friction: a stronger one cools the gas into clusters whose growing neighbour lists reach
   // new sizes long after any warm-up (a gas that is not in a steady state)
   if (friction) s.contact.friction = 0.2, s.contact.rolling_friction = 0.01;
-  s.dimension = 3;
-  s.step = 2e-6;
-  s.contact.kind = law;
   if (law == laws::Kind::Fractional) s.contact.alpha = 0.05;
-  s.contact.stiffness = 6669.0;
-  s.contact.damping = 0.01422;
   s.sort_every = 500;
-  const int n = 10;
-  const double d = 0.0028, L = 1.2 * n * d;
-  s.domain = DomainSpec{{0, 0, 0}, {L, L, L}, {true, true, true}};
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> u(-0.3, 0.3);
-  for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b)
-      for (int c = 0; c < n; ++c)
-        s.particles.push_back({0.5 * d,
-                               1.35e-5,
-                               "grain",
-                               {(a + 0.5) * 1.2 * d, (b + 0.5) * 1.2 * d, (c + 0.5) * 1.2 * d},
-                               {u(rng), u(rng), u(rng)},
-                               {},
-                               std::nullopt});
   return s;
 }
 

@@ -9,6 +9,7 @@
 
 #include "contact/table.hpp"
 #include "fracdem/simulation.hpp"
+#include "support/lattice.hpp"
 
 namespace fracdem {
 namespace {
@@ -206,27 +207,7 @@ TEST(Events, ClustersAreConnectedComponents) {
 // logs the same ends in the same order, and counts the same begins; the cluster count follows the
 // clusters listed all along.
 TEST(Events, BeginsLeftOutOfTheLogChangeNothingElse) {
-  Spec s;
-  s.dimension = 3;
-  s.step = 2e-6;
-  s.contact.kind = laws::Kind::SpringDashpot;
-  s.contact.stiffness = 6669.0;
-  s.contact.damping = 0.01422;
-  const int n = 6;
-  const double d = 0.0028, L = n * d;  // a touching lattice: 1.5 contacts per particle begin at once
-  s.domain = DomainSpec{{0, 0, 0}, {L, L, L}, {true, true, true}};
-  std::mt19937_64 rng(21);
-  std::uniform_real_distribution<double> u(-0.1, 0.1);
-  for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b)
-      for (int c = 0; c < n; ++c)
-        s.particles.push_back({0.5 * d,
-                               1.35e-5,
-                               "grain",
-                               {(a + 0.5) * d, (b + 0.5) * d, (c + 0.5) * d},
-                               {u(rng), u(rng), u(rng)},
-                               {},
-                               std::nullopt});
+  const Spec s = testing::lattice_gas(6, 1.0, 0.1, 21);
   const Compiled c = compile(s);
   ASSERT_TRUE(c.ok()) << c.problems[0].what;
   State all = c.state, ends = c.state;

@@ -3,10 +3,9 @@
 // value, and with contacts beginning and ending in it.
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "checkpoint/checkpoint.hpp"
 #include "fracdem/simulation.hpp"
+#include "support/lattice.hpp"
 
 namespace fracdem {
 namespace {
@@ -14,29 +13,9 @@ namespace {
 // A dense periodic gas of 216 spheres far too fast for its soft law: overlaps pass half a radius
 // within the first collisions, while new contacts begin in every step.
 Spec runaway(laws::Kind law, IntegratorKind integ) {
-  Spec s;
-  s.dimension = 3;
-  s.step = 2e-6;
+  Spec s = testing::lattice_gas(6, 1.0, 30.0, 3, law);
   s.integrator = integ;
-  s.contact.kind = law;
   if (law == laws::Kind::Fractional) s.contact.alpha = 0.2;
-  s.contact.stiffness = 6669.0;
-  s.contact.damping = 0.01422;
-  const int n = 6;
-  const double d = 0.0028;
-  s.domain = DomainSpec{{0, 0, 0}, {n * d, n * d, n * d}, {true, true, true}};
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-30.0, 30.0);
-  for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b)
-      for (int c = 0; c < n; ++c)
-        s.particles.push_back({0.5 * d,
-                               1.35e-5,
-                               "grain",
-                               {(a + 0.5) * d, (b + 0.5) * d, (c + 0.5) * d},
-                               {u(rng), u(rng), u(rng)},
-                               {},
-                               std::nullopt});
   return s;
 }
 
