@@ -142,8 +142,8 @@ inline double off_normal_power(const Vec3& F, double P, const Geometry& g, const
   return -dot(F - g.e * P, contact_velocity(p, g.e));
 }
 /// The work it takes over h, trapezoidal beside the committed part off the normal o0 (each
-/// normal to the normal of its own moment), at p's velocities.
-// (always in line: a call left in the fused pass's loop, even on its rare path, made it spill: 0.93x)
+/// normal to the normal of its own moment), at p's velocities. (Always in line: a call left in the
+/// fused pass's loop, even on its rare path, made the loop spill: the gas 0.93x.)
 [[gnu::always_inline]] inline double off_normal_work(const Vec3& F, double P, const Vec3& o0, const Geometry& g,
                                                      const Partners& p, double h) {
   return -0.5 * h * dot(o0 + F - g.e * P, contact_velocity(p, g.e));

@@ -86,9 +86,7 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
   });
 }
 
-/// P e at the step's end of event ev's contact as refresh formed it at x1 (rate velocities vr;
-/// zero where it does not act): the force refresh wrote for a central law (F = P e), the vector
-/// overlap's normal part formed again (the same bits: nothing it reads has changed).
+/// refreshed_normal's vector overlap: the normal part of its force formed again.
 [[gnu::noinline]] inline Vec3 refreshed_vector_normal(const Model& m, const State& st, const Workspace& c,
                                                       const std::vector<Vec3>& x1, const std::vector<Vec3>& vr,
                                                       double t1, const detail::Event& ev) {
@@ -96,6 +94,9 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
   const auto k = static_cast<std::size_t>(ev.k);
   return state_geometry(m, st, c, x1, vr, t1, k).e * st.contacts.rec[k].force[next(st.contacts)];
 }
+/// P e at the step's end of event ev's contact as refresh formed it at x1 (rate velocities vr;
+/// zero where it does not act): the force refresh wrote for a central law (F = P e), the vector
+/// overlap's normal part formed again (the same bits: nothing it reads has changed).
 inline Vec3 refreshed_normal(const Model& m, const State& st, const Workspace& c, const std::vector<Vec3>& x1,
                              const std::vector<Vec3>& vr, double t1, const detail::Event& ev) {
   const auto k = static_cast<std::size_t>(ev.k);
