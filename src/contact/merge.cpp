@@ -16,9 +16,6 @@
 namespace fracdem::contact {
 namespace {
 
-// the step's findings beyond which they are a spike, among n particles
-std::size_t spike_above(std::size_t n) { return n / 4; }
-
 // new contacts (the paper's eq. 12, 14), in row order: each particle's pairs, then its walls. Their slots are
 // taken at once, block by block (slot numbers never change results), then each is set up on its own
 void make_contacts(const Model& m, State& st, Workspace& c, std::size_t nb) {
@@ -80,7 +77,7 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
   // A spike of findings, as in a lattice's first step, which begins 1.5 contacts per particle,
   // gives back the blocks' memory once they are consumed, and the step's own arrays' at the next
   // step (core::fit): kept, they would add to the run's peak, in the step that grows the slab
-  const bool spike = sc.events.size() + sc.removals.size() > spike_above(st.particles.size());
+  const bool spike = sc.events.size() + sc.removals.size() > core::spike_above(st.particles.size());
   if (spike)
     for (auto& b : sc.blocks) b = detail::Block{};
   // the fractional ones' histories (a pool shared by all: in order)
@@ -96,7 +93,7 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
     return core::PairKey{a, ct.j[k] < 0 ? ct.j[k] : st.particles.id[ct.j[k]], 0};
   };
   // (keys for a usual step's findings; a spike's would add 36 bytes per particle to the peak)
-  const std::size_t most = spike_above(st.particles.size());
+  const std::size_t most = core::spike_above(st.particles.size());
   core::sort_by_key(sc.events, sc.sorting, most, m.threads, [&](const detail::Event& e) { return key(e.k); });
   core::sort_by_key(sc.removals, sc.sorting, most, m.threads, key);
   if (sc.in_event.size() < ct.capacity()) core::grow(sc.in_event, ct.capacity(), std::uint8_t{0});

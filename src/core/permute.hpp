@@ -32,6 +32,15 @@ void permute(const std::vector<std::int32_t>& from, std::vector<std::uint8_t>& d
   }
 }
 
+/// The vector v permuted in place: v[q] takes what was at from[q] (from: a permutation of v's places).
+template <class T>
+void permute(std::vector<T>& v, const std::vector<std::int32_t>& from, std::vector<std::uint8_t>& done) {
+  const std::size_t n = from.size();
+  T aside{};
+  permute(from, done, n,
+          [&](std::size_t to, std::size_t src) { (to == n ? aside : v[to]) = src == n ? aside : v[src]; });
+}
+
 /// A key of two integers and the element's place, for sorting elements whose key is costly to
 /// read (a comparison that looks the key up reads four arrays at random).
 struct PairKey {
@@ -66,9 +75,7 @@ void sort_by_key(std::vector<T>& v, SortScratch& s, std::size_t most, int thread
   std::sort(s.keys.begin(), s.keys.end());
   s.from.resize(n);
   for (std::size_t q = 0; q < n; ++q) s.from[q] = s.keys[q].at;
-  T aside{};
-  permute(s.from, s.done, n,
-          [&](std::size_t to, std::size_t src) { (to == n ? aside : v[to]) = src == n ? aside : v[src]; });
+  permute(v, s.from, s.done);
 }
 
 }  // namespace fracdem::core

@@ -238,9 +238,7 @@ void Outputs::write_events(const Model& m, State& st) {
     contacts_.append(rows);
     rec_.contacts = contacts_.size();
   }
-  // (giving back what a spike left it, as a lattice's first step, which begins 1.5 contacts per
-  // particle: more than a quarter of the particles' count is one)
-  core::drain(st.events, st.particles.size() / 4);
+  core::drain(st.events, core::spike_above(st.particles.size()));  // (what a spike left it given back)
 }
 
 void Outputs::write_open_contacts(const Model& m, const State& st) {

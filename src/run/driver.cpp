@@ -44,9 +44,7 @@ void Driver::step(std::vector<ContactEvent>* events) {
       throw rec_->failure(e);
     }
   } else {
-    // (giving back what a spike left it, as a lattice's first step, which begins 1.5 contacts per
-    // particle: more than a quarter of the particles' count is one)
-    core::drain(st.events, st.particles.size() / 4);
+    core::drain(st.events, core::spike_above(st.particles.size()));  // (what a spike left it given back)
     // the checkpoints' schedule goes on as the files' would, for a checkpoint saved from here
     if (st.time >= start_.next_checkpoint - 0.5 * model().dt)
       start_.next_checkpoint += scenario().output.checkpoint_every;

@@ -43,11 +43,7 @@ void permute(State& st, Scratch& s, const std::vector<std::int32_t>& from) {
     });
     return;
   }
-  P.each_array([&](auto& a) {
-    typename std::remove_reference_t<decltype(a)>::value_type aside{};
-    core::permute(from, s.done, n,
-                  [&](std::size_t to, std::size_t src) { (to == n ? aside : a[to]) = src == n ? aside : a[src]; });
-  });
+  P.each_array([&](auto& a) { core::permute(a, from, s.done); });
 }
 
 // contacts follow their particles: where[old] is the new index (a pair stays oriented by id)
