@@ -18,8 +18,8 @@ struct History {
   double f0 = 0.0;        // f(t*), the value when the contact began
   std::vector<double> h;  // lengths of the committed intervals not folded into `soe`, s
   std::vector<double> f;  // f at the right end of each of those intervals
-  // Fast scheme: whether some interval after the first is not one step long (then the direct
-  // phase sums with computed weights instead of tabulated ones).
+  // Fast scheme: whether some interval after the first is not one step long, or the first is
+  // longer than one (then the direct phase sums with computed weights instead of tabulated ones).
   bool irregular = false;
   // Fast scheme, once compressed: intervals folded into a sum of exponentials.
   bool compressed = false;

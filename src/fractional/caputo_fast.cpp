@@ -78,7 +78,8 @@ double Caputo::young_evaluate(const double* y, double h, double f) const {
 
 bool Caputo::young_commit(double* y, double h, double f) const {
   const auto m = static_cast<std::int64_t>(y[0]);
-  if (m >= young_.intervals() || (m > 0 && h != kernel_->step())) return false;
+  // (the tables take a first interval of at most one step, one step after it)
+  if (m >= young_.intervals() || (m > 0 ? h != kernel_->step() : h > kernel_->step())) return false;
   if (m == 0) y[1] = h;
   y[3 + m] = f;
   y[0] = static_cast<double>(m + 1);
@@ -161,7 +162,9 @@ bool Caputo::old_commit(double* y, double h, double f) const {
 }
 
 void Caputo::commit_fast(History& hist, double h, double f) const {
-  if (!hist.h.empty() || hist.merged > 0) hist.irregular = hist.irregular || h != kernel_->step();
+  // (a first interval longer than a step is irregular too: the young tables take at most one)
+  const bool first = hist.h.empty() && hist.merged == 0;
+  hist.irregular = hist.irregular || (first ? h > kernel_->step() : h != kernel_->step());
   hist.h.push_back(h);
   hist.f.push_back(f);
   if (!hist.compressed) {

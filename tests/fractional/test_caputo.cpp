@@ -202,6 +202,29 @@ TEST(Caputo, OldSlotsAreTheCompressedHistoryToTheBit) {
   }
 }
 
+// A first interval longer than the step is irregular: the young tables take at most one.
+TEST(Caputo, AFirstIntervalLongerThanTheStepIsIrregular) {
+  const double dt = 1e-3;
+  const Caputo op(0.5, Scheme::Fast, FastOptions{.step = dt}), l1(0.5, Scheme::DirectL1);
+  History hist, ref;
+  op.begin(hist, 0.0), l1.begin(ref, 0.0);
+  std::vector<double> y(op.young_stride());
+  op.young_begin(y.data(), 0.0);
+  EXPECT_FALSE(op.young_commit(y.data(), 1.5 * dt, 1e-3));
+  EXPECT_TRUE(op.young_commit(y.data(), dt, 1e-3));
+  op.commit(hist, 1.5 * dt, 1e-3), l1.commit(ref, 1.5 * dt, 1e-3);
+  EXPECT_TRUE(hist.irregular);
+  for (int m = 0; m < 40; ++m) {
+    const double f = 1e-3 + 1e-4 * m;
+    op.commit(hist, dt, f), l1.commit(ref, dt, f);
+    for (double trial : {dt, 0.5 * dt, 0.3 * dt})
+      ASSERT_NEAR(op.evaluate(hist, trial, f + 1e-4), l1.evaluate(ref, trial, f + 1e-4),
+                  op.kernel()->max_relative_error() * std::abs(l1.evaluate(ref, trial, f + 1e-4)) + 1e-12)
+          << "interval " << m;
+  }
+  EXPECT_FALSE(op.packable(hist));
+}
+
 TEST(Caputo, SchemeNamesRoundTrip) {
   for (Scheme s : kSchemes) EXPECT_EQ(parse_scheme(to_string(s)), s);
   EXPECT_FALSE(parse_scheme("direct").has_value());
