@@ -77,9 +77,11 @@ class Caputo {
   // (a second pool of the contact table):
   //   [0] intervals folded, [1] f(t*), [2] f at the end of the folded part, [3] f one step later
   //   (the unfolded window), [4] the exponentials' tail for a trial of one step (formed by the
-  //   commit, so the step's evaluation reads five numbers), [5 + j] the exponential states.
+  //   commit, so the step's evaluation reads five numbers), [5 + j] the exponential states
+  //   (SoeKernel::padded_size() of them: zeros beyond the kernel's nodes, so the sums run in
+  //   whole vectors, in the same lanes as on a History).
   // The same sums, to the bit, as evaluate() and commit() on the History they were packed from.
-  std::size_t old_stride() const { return kernel_ ? kernel_->size() + 5 : 0; }
+  std::size_t old_stride() const { return kernel_ ? kernel_->padded_size() + 5 : 0; }
   /// Whether a History can live in an old slot (compressed, regular, a window of one step).
   bool packable(const History& hist) const;
   /// Slot y = the packable History hist.

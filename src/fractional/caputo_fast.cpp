@@ -23,12 +23,22 @@ constexpr double kFoldSlack = 1e-12;  // relative slack on "one step old" agains
 // the same bits on every run and thread count, and the lanes fit one vector register
 constexpr std::size_t kLanes = 8;
 double combine(const double* s) { return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7])); }
-double dot(const double* a, const double* b, std::size_t n) {
+// (out of line: in line, its remainder made the History path's evaluation 1.4x slower)
+[[gnu::noinline]] double dot(const double* a, const double* b, std::size_t n) {
   double s[kLanes] = {};
   std::size_t j = 0;
   for (; j + kLanes <= n; j += kLanes)
     for (std::size_t l = 0; l < kLanes; ++l) s[l] += a[j + l] * b[j + l];
   for (std::size_t l = 0; j < n; ++j, ++l) s[l] += a[j] * b[j];
+  return combine(s);
+}
+// dot() over a whole number of lanes (padded arrays): the same sums, with no remainder to keep
+// the partial sums out of registers
+double dot_padded(const double* a, const double* b, std::size_t n) {
+  static_assert(SoeKernel::kPadding == kLanes);
+  double s[kLanes] = {};
+  for (std::size_t j = 0; j < n; j += kLanes)
+    for (std::size_t l = 0; l < kLanes; ++l) s[l] += a[j + l] * b[j + l];
   return combine(s);
 }
 }  // namespace
@@ -102,7 +112,8 @@ void Caputo::old_pack(const History& hist, double* y) const {
   const SoeKernel& k = *kernel_;
   y[0] = static_cast<double>(hist.merged), y[1] = hist.f0, y[2] = hist.f_merged, y[3] = hist.f[0];
   std::copy(hist.soe.begin(), hist.soe.end(), y + 5);
-  y[4] = dot(y + 5, k.decay_table(k.step(), k.step()), k.size());
+  std::fill(y + 5 + k.size(), y + 5 + k.padded_size(), 0.0);
+  y[4] = dot_padded(y + 5, k.decay_table(k.step(), k.step()), k.padded_size());
 }
 
 void Caputo::old_unpack(const double* y, History& out) const {
@@ -127,7 +138,7 @@ double Caputo::old_evaluate(const double* y, double h, double f) const {
   if (h == step) {
     tail += y[4];
   } else if (const double* table = k.decay_table(step, h)) {
-    tail += dot(y + 5, table, n);
+    tail += dot_padded(y + 5, table, k.padded_size());
   } else {
     const double span = h + step;
     for (std::size_t j = 0; j < n; ++j) tail += y[5 + j] * std::exp(-k.node(j) * span);
@@ -142,19 +153,24 @@ double Caputo::old_evaluate(const double* y, double h, double f) const {
   return rg2_ * near + rg1_ * tail;
 }
 
-// fold_old_intervals for the one interval the window holds, and the next tail (dot() fused in,
-// the same partial sums)
+// fold_old_intervals for the one interval the window holds, and the next tail (dot_padded() fused
+// in, the same partial sums; the padding stays zero)
 bool Caputo::old_commit(double* y, double h, double f) const {
   const SoeKernel& k = *kernel_;
   if (h != k.step()) return false;
-  const std::size_t n = k.size();
+  const std::size_t n = k.padded_size();
   const double df = y[3] - y[2];
   const double* e = k.decay_step();
   const double* g = k.gain_step();
   const double* d = k.decay_table(h, h);
   double* v = y + 5;
-  for (std::size_t j = 0; j < n; ++j) v[j] = e[j] * v[j] + g[j] * df;
-  y[4] = dot(v, d, n);
+  double s[kLanes] = {};
+  for (std::size_t j = 0; j < n; j += kLanes)
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      v[j + l] = e[j + l] * v[j + l] + g[j + l] * df;
+      s[l] += v[j + l] * d[j + l];
+    }
+  y[4] = combine(s);
   y[0] += 1.0;
   y[2] = y[3];
   y[3] = f;

@@ -101,6 +101,7 @@ SoeKernel::SoeKernel(double alpha, double step, double tolerance, double horizon
     decay_2_.push_back(std::exp(-2.0 * sd));
     decay_15_.push_back(std::exp(-1.5 * sd));
   }
+  for (auto* t : {&decay_1_, &gain_1_, &decay_2_, &decay_15_}) t->resize(padded_size(), 0.0);
 }
 
 double SoeKernel::evaluate(double t) const {

@@ -29,7 +29,13 @@ class SoeKernel {
   /// The approximation itself, for tests: w_c + sum_j w_j exp(-s_j t).
   double evaluate(double t) const;
 
-  // Tables for the nominal step, so a regular step costs one multiply-add per node.
+  /// size() rounded up to a whole number of kPadding: the tables below hold zeros beyond size(),
+  /// so that a sum over them runs in whole vectors.
+  static constexpr std::size_t kPadding = 8;
+  std::size_t padded_size() const { return (size() + kPadding - 1) / kPadding * kPadding; }
+
+  // Tables for the nominal step, so a regular step costs one multiply-add per node (padded_size()
+  // long, zeros beyond size()).
   const double* decay_step() const { return decay_1_.data(); }  // exp(-s_j step)
   const double* gain_step() const { return gain_1_.data(); }    // w_j (1 - exp(-s_j step)) / (s_j step)
   /// exp(-s_j (window + trial)) when it is tabulated (window == step, trial == step or step/2,
