@@ -79,18 +79,18 @@ void BM_FastOld(benchmark::State& state) {
   op.commit(hist, 0.37 * kStep, sample(0));
   std::int64_t i = 1;
   while (!op.packable(hist)) op.commit(hist, kStep, sample(i++));
-  const std::size_t stride = op.old_stride();
-  std::vector<double> pool(slots * stride);
-  for (std::size_t q = 0; q < slots; ++q) op.old_pack(hist, pool.data() + q * stride);
+  const std::size_t stride = op.old_states(), head = Caputo::kOldHead;
+  std::vector<double> pool(slots * stride), heads(slots * head);  // (as the contact table keeps them)
+  for (std::size_t q = 0; q < slots; ++q) op.old_pack(hist, heads.data() + q * head, pool.data() + q * stride);
   std::size_t q = 0;
   for (auto _ : state) {
-    double* y = pool.data() + q * stride;
+    double *y = heads.data() + q * head, *v = pool.data() + q * stride;
     const double f = sample(i++);
-    benchmark::DoNotOptimize(op.old_evaluate(y, kStep, f));
-    op.old_commit(y, kStep, f);
+    benchmark::DoNotOptimize(op.old_evaluate(y, v, kStep, f));
+    op.old_commit(y, v, kStep, f);
     if (++q == slots) q = 0;
   }
-  state.counters["bytes"] = static_cast<double>(sizeof(double) * stride);
+  state.counters["bytes"] = static_cast<double>(sizeof(double) * (stride + head));
   state.counters["nodes"] = static_cast<double>(op.kernel()->size());
 }
 

@@ -94,9 +94,14 @@ class Contacts {
   }
   double* young_of(std::size_t k) { return young_.data() + memory_slot(k) * young_stride_; }
   const double* young_of(std::size_t k) const { return young_.data() + memory_slot(k) * young_stride_; }
+  // an old slot is a head (old_head_of) and its exponential states (old_of), in two pools at the
+  // same slot: the heads, which the force's evaluation reads, lie dense
   double* old_of(std::size_t k) { return old_.data() + memory_slot(k) * old_stride_; }
   const double* old_of(std::size_t k) const { return old_.data() + memory_slot(k) * old_stride_; }
+  double* old_head_of(std::size_t k) { return old_heads_.data() + memory_slot(k) * old_head_stride_; }
+  const double* old_head_of(std::size_t k) const { return old_heads_.data() + memory_slot(k) * old_head_stride_; }
   std::size_t old_stride() const { return old_stride_; }
+  std::size_t old_head_stride() const { return old_head_stride_; }
   std::size_t young_stride() const { return young_stride_; }
 
  private:
@@ -109,8 +114,10 @@ class Contacts {
   std::vector<double> young_;  // young slots, young_stride_ doubles each
   std::size_t young_stride_ = 0;
   std::vector<std::int32_t> free_young_;
-  std::vector<double> old_;  // old slots, old_stride_ doubles each
+  std::vector<double> old_;  // old slots' states, old_stride_ doubles each
   std::size_t old_stride_ = 0;
+  std::vector<double> old_heads_;  // old slots' heads, old_head_stride_ doubles each
+  std::size_t old_head_stride_ = 0;
   std::vector<std::int32_t> free_old_;
 };
 

@@ -55,8 +55,9 @@ void read_history(ByteReader& r, const Model& m, Contacts& ct, std::int32_t k, s
     if (op.packable(ct.history_of(static_cast<std::size_t>(k), 0))) {  // where the engine keeps it (the same sums)
       std::array<fractional::History, contact::kMaxComponents> hs;
       for (int c = 0; c < in.components; ++c) hs[c] = ct.history_of(static_cast<std::size_t>(k), c);
-      double* y = contact::Table(ct).exchange_history_for_old(k);
-      for (int c = 0; c < in.components; ++c) op.old_pack(hs[c], y + c * op.old_stride());
+      double* v = contact::Table(ct).exchange_history_for_old(k);
+      double* y = ct.old_head_of(static_cast<std::size_t>(k));
+      for (int c = 0; c < in.components; ++c) op.old_pack(hs[c], y + c * op.kOldHead, v + c * op.old_states());
     }
   }
 }

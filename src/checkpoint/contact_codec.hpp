@@ -75,7 +75,9 @@ void put_contact(const Model& m, const Contacts& ct, std::size_t k, W& w) {
       for (std::size_t q = 0; q < 3 + mi; ++q) w.put(y[q]);
       continue;
     }
-    if (where == Memory::Old) in.caputo->old_unpack(ct.old_of(k) + c * in.caputo->old_stride(), unpacked);
+    if (where == Memory::Old)
+      in.caputo->old_unpack(ct.old_head_of(k) + c * in.caputo->kOldHead, ct.old_of(k) + c * in.caputo->old_states(),
+                            unpacked);
     const auto& h = where == Memory::Old ? unpacked : ct.history_of(k, c);
     w.put(h.f0), w.vec(h.h), w.vec(h.f), w.template put<std::uint8_t>(h.compressed),
         w.template put<std::uint8_t>(h.irregular), w.put(h.merged), w.put(h.f_merged), w.vec(h.soe);

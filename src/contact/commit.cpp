@@ -134,7 +134,7 @@ void commit_histories(const Model& m, State& st, Workspace& c) {
     sc.promote[b].clear();
     const std::size_t end = std::min(ct.capacity(), (b + 1) * kSlots);
     for (std::size_t k = b * kSlots; k < end; ++k) {
-      if (k + kAhead < end) prefetch_memory(ct, k + kAhead);
+      if (k + kAhead < end) prefetch_commit(ct, k + kAhead);
       if (ct.memory_kind(k) == Memory::None || !ct.is_live(k)) continue;
       const Interaction& in = m.interactions[ct.rec[k].law];
       const Vec3 e = end_normal(m, st, c, in, k);

@@ -79,21 +79,32 @@ struct AnyLaw {
 /// How many contact slots ahead a pass over contacts in slot order asks for a history.
 constexpr std::size_t kAhead = 4;
 
-/// Ask the cache for the head of contact k's young or old slot (an old slot whole: its commit
-/// streams it). The pools are not in contact order, so the hardware cannot guess the next slot.
+/// Ask the cache for the head of contact k's young or old slot: what the evaluation of its force
+/// reads. The pools are not in contact order between renumberings, so the hardware cannot always
+/// guess the next slot.
 inline void prefetch_memory(const Contacts& ct, std::size_t k) {
   switch (ct.memory_kind(k)) {
     case Memory::Young:
       __builtin_prefetch(ct.young_of(k));
       break;
     case Memory::Old: {
-      const char* p = reinterpret_cast<const char*>(ct.old_of(k));
-      for (std::size_t b = 0; b < ct.old_stride() * sizeof(double); b += 64) __builtin_prefetch(p + b);
+      const double* y = ct.old_head_of(k);
+      __builtin_prefetch(y), __builtin_prefetch(y + ct.old_head_stride() - 1);
       break;
     }
     default:
       break;
   }
+}
+
+/// Ask the cache for what the commit of contact k's memory streams: an old slot's states besides.
+inline void prefetch_commit(const Contacts& ct, std::size_t k) {
+  prefetch_memory(ct, k);
+  if (ct.memory_kind(k) != Memory::Old) return;
+  const char* p = reinterpret_cast<const char*>(ct.old_of(k));
+  const std::size_t bytes = ct.old_stride() * sizeof(double);
+  for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(p + b);
+  __builtin_prefetch(p + bytes - 1);
 }
 
 /// Call f.template operator()<L>() with L = Law<the law every interaction of the model follows>, or AnyLaw.

@@ -23,7 +23,7 @@ inline double memory_evaluate(const fractional::Caputo& op, const Contacts& ct, 
     case Memory::Young:
       return op.young_evaluate(ct.young_of(k) + c * op.young_stride(), h, f);
     case Memory::Old:
-      return op.old_evaluate(ct.old_of(k) + c * op.old_stride(), h, f);
+      return op.old_evaluate(ct.old_head_of(k) + c * op.kOldHead, ct.old_of(k) + c * op.old_states(), h, f);
     default:
       return op.evaluate(ct.history_of(k, c), h, f);
   }
@@ -53,9 +53,9 @@ inline bool memory_commit(const Interaction& in, Contacts& ct, std::size_t k, do
       return true;
     }
     case Memory::Old: {
-      double* y = ct.old_of(k);
-      if (!op.old_commit(y, h, f[0])) return false;
-      for (int c = 1; c < in.components; ++c) op.old_commit(y + c * op.old_stride(), h, f[c]);
+      double *y = ct.old_head_of(k), *v = ct.old_of(k);
+      if (!op.old_commit(y, v, h, f[0])) return false;
+      for (int c = 1; c < in.components; ++c) op.old_commit(y + c * op.kOldHead, v + c * op.old_states(), h, f[c]);
       return true;
     }
     default:
@@ -74,14 +74,15 @@ inline void memory_promote(const Interaction& in, Contacts& ct, std::int32_t k, 
     if (ct.has_young(kk)) {
       op.young_promote(ct.young_of(kk) + c * op.young_stride(), h, f[c], scratch[c]);
     } else {
-      op.old_unpack(ct.old_of(kk) + c * op.old_stride(), scratch[c]);
+      op.old_unpack(ct.old_head_of(kk) + c * op.kOldHead, ct.old_of(kk) + c * op.old_states(), scratch[c]);
       op.commit(scratch[c], h, f[c]);
     }
   }
   Table(ct).detach_memory(k);
   if (op.packable(scratch[0])) {
-    double* y = Table(ct).attach_old(k);
-    for (int c = 0; c < in.components; ++c) op.old_pack(scratch[c], y + c * op.old_stride());
+    double* v = Table(ct).attach_old(k);
+    double* y = ct.old_head_of(kk);
+    for (int c = 0; c < in.components; ++c) op.old_pack(scratch[c], y + c * op.kOldHead, v + c * op.old_states());
   } else {
     Table(ct).attach_history(k);
     for (int c = 0; c < in.components; ++c) std::swap(ct.history_of(kk, c), scratch[c]);

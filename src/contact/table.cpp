@@ -38,7 +38,8 @@ void Table::lay_out(const Model& m) {
     if (in.caputo) {
       const auto n = static_cast<std::size_t>(in.components);  // (the vector overlap's, side by side)
       c_.young_stride_ = std::max(c_.young_stride_, n * in.caputo->young_stride());
-      c_.old_stride_ = std::max(c_.old_stride_, n * in.caputo->old_stride());
+      c_.old_stride_ = std::max(c_.old_stride_, n * in.caputo->old_states());
+      c_.old_head_stride_ = std::max(c_.old_head_stride_, n * fractional::Caputo::kOldHead);
       c_.history_group_ = std::max(c_.history_group_, n);
     }
 }
@@ -149,7 +150,11 @@ double* Table::exchange_history_for_old(std::int32_t k) {
 }
 
 double* Table::attach_old(std::int32_t k) {
-  c_.rec[k].memory = tag(take_slot(c_.old_, c_.old_stride_, c_.free_old_), Memory::Old);
+  // (the heads count the slots: a kernel without exponentials, a = 0, has states of none)
+  const std::int32_t q = take_slot(c_.old_heads_, c_.old_head_stride_, c_.free_old_);
+  const std::size_t slots = c_.old_heads_.size() / c_.old_head_stride_;
+  if (c_.old_.size() < slots * c_.old_stride_) c_.old_.resize(slots * c_.old_stride_);
+  c_.rec[k].memory = tag(q, Memory::Old);
   return c_.old_of(static_cast<std::size_t>(k));
 }
 
@@ -183,17 +188,18 @@ void Table::compact(const std::vector<std::int32_t>& order, std::vector<std::int
   for (std::size_t k = cap; k-- > n;) c_.free_slots_.push_back(static_cast<std::int32_t>(k));
   c_.live_ = n;
   // the history pools in the same order, so that the passes stream through them too
-  compact_pool(Memory::Young, c_.young_, c_.young_stride_, c_.free_young_, scratch);
-  compact_pool(Memory::Old, c_.old_, c_.old_stride_, c_.free_old_, scratch);
+  compact_pool(Memory::Young, {{&c_.young_, c_.young_stride_}}, c_.free_young_, scratch);
+  compact_pool(Memory::Old, {{&c_.old_heads_, c_.old_head_stride_}, {&c_.old_, c_.old_stride_}}, c_.free_old_, scratch);
 }
 
-void Table::compact_pool(Memory kind, std::vector<double>& pool, std::size_t stride, std::vector<std::int32_t>& free,
+void Table::compact_pool(Memory kind, std::initializer_list<Pool> pools, std::vector<std::int32_t>& free,
                          CompactScratch& scratch) {
   auto& from = scratch.from;
   auto& done = scratch.done;
   auto& aside = scratch.aside;
-  if (stride == 0 || pool.empty()) return;
-  const std::size_t slots = pool.size() / stride;
+  const Pool& first = *pools.begin();
+  if (first.stride == 0 || first.data->empty()) return;
+  const std::size_t slots = first.data->size() / first.stride;
   // the used slots in contact order, then the free ones as they were
   from.resize(slots);
   done.assign(slots, 0);
@@ -207,11 +213,16 @@ void Table::compact_pool(Memory kind, std::vector<double>& pool, std::size_t str
     }
   for (std::size_t q = 0, at = n; q < slots; ++q)
     if (!done[q]) from[at++] = static_cast<std::int32_t>(q);
-  aside.resize(stride);
-  core::permute(from, done, slots, [&](std::size_t to, std::size_t src) {
-    const double* a = src == slots ? aside.data() : pool.data() + src * stride;
-    std::copy_n(a, stride, to == slots ? aside.data() : pool.data() + to * stride);
-  });
+  for (const Pool& pool : pools) {
+    const std::size_t stride = pool.stride;
+    if (stride == 0) continue;
+    double* d = pool.data->data();
+    aside.resize(stride);
+    core::permute(from, done, slots, [&](std::size_t to, std::size_t src) {
+      const double* a = src == slots ? aside.data() : d + src * stride;
+      std::copy_n(a, stride, to == slots ? aside.data() : d + to * stride);
+    });
+  }
   free.clear();
   for (std::size_t q = slots; q-- > n;) free.push_back(static_cast<std::int32_t>(q));
 }

@@ -4,6 +4,7 @@
 // renumbered. Arrays grow with headroom and never shrink, so a run in steady state does not
 // allocate.
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "fracdem/contacts.hpp"
@@ -28,7 +29,7 @@ class Table {
   void lay_out(const Model& m);
   std::size_t young_stride() const { return c_.young_stride_; }
   /// Whether no contact has had a history yet (the pools are empty).
-  bool no_memory() const { return c_.histories_.empty() && c_.young_.empty() && c_.old_.empty(); }
+  bool no_memory() const { return c_.histories_.empty() && c_.young_.empty() && c_.old_heads_.empty(); }
 
   /// Capacity for n slots at least (never shrinks).
   void reserve(std::size_t n);
@@ -60,7 +61,12 @@ class Table {
   void compact(const std::vector<std::int32_t>& order, std::vector<std::int32_t>& renamed, CompactScratch& scratch);
 
  private:
-  void compact_pool(Memory kind, std::vector<double>& pool, std::size_t stride, std::vector<std::int32_t>& free,
+  struct Pool {
+    std::vector<double>* data;
+    std::size_t stride;
+  };
+  // one pool's slots (a young pool, or an old slot's states and heads, in step) in contact order
+  void compact_pool(Memory kind, std::initializer_list<Pool> pools, std::vector<std::int32_t>& free,
                     CompactScratch& scratch);
   Contacts& c_;
 };

@@ -75,7 +75,7 @@ std::vector<std::int64_t> loads(const Model& m, const State& st) {
     if (!ct.is_live(k)) continue;
     std::int64_t w = kContact + memory_doubles(ct, k, components);
     if (ct.has_young(k)) w += static_cast<std::int64_t>(ct.young_stride());
-    if (ct.has_old(k)) w += static_cast<std::int64_t>(ct.old_stride());
+    if (ct.has_old(k)) w += static_cast<std::int64_t>(ct.old_stride() + ct.old_head_stride());
     if (st.owns(ct.i[k])) load[static_cast<std::size_t>(ct.i[k])] += w;
     if (ct.j[k] >= 0 && st.owns(ct.j[k])) load[static_cast<std::size_t>(ct.j[k])] += w;
   }

@@ -73,25 +73,28 @@ class Caputo {
   void young_promote(const double* y, double h, double f, History& out) const;
 
   // The fast scheme's old histories: compressed ones whose every interval after the first is one
-  // step long (all of them in a run at a fixed step), in contiguous slots of old_stride() doubles
-  // (a second pool of the contact table):
-  //   [0] intervals folded, [1] f(t*), [2] f at the end of the folded part, [3] f one step later
-  //   (the unfolded window), [4] the exponentials' tail for a trial of one step (formed by the
-  //   commit, so the step's evaluation reads five numbers), [5 + j] the exponential states
-  //   (SoeKernel::padded_size() of them: zeros beyond the kernel's nodes, so the sums run in
-  //   whole vectors, in the same lanes as on a History).
+  // step long (all of them in a run at a fixed step). Each is a head of kOldHead doubles and
+  // old_states() exponential states, held in two pools of the contact table: the pass that
+  // evaluates the force reads the heads only, so they lie dense; the commit streams both.
+  //   head: [0] intervals folded, [1] f(t*), [2] f at the end of the folded part, [3] f one step
+  //   later (the unfolded window), [4] the exponentials' tail for a trial of one step (formed by
+  //   the commit, so the step's evaluation reads five numbers);
+  //   states: V_j, SoeKernel::padded_size() of them (zeros beyond the kernel's nodes, so the sums
+  //   run in whole vectors, in the same lanes as on a History).
   // The same sums, to the bit, as evaluate() and commit() on the History they were packed from.
-  std::size_t old_stride() const { return kernel_ ? kernel_->padded_size() + 5 : 0; }
+  static constexpr std::size_t kOldHead = 5;
+  std::size_t old_states() const { return kernel_ ? kernel_->padded_size() : 0; }
   /// Whether a History can live in an old slot (compressed, regular, a window of one step).
   bool packable(const History& hist) const;
-  /// Slot y = the packable History hist.
-  void old_pack(const History& hist, double* y) const;
-  /// `out` = the History of old slot y.
-  void old_unpack(const double* y, History& out) const;
-  double old_evaluate(const double* y, double h, double f) const;
+  /// Old slot (head, v) = the packable History hist.
+  void old_pack(const History& hist, double* head, double* v) const;
+  /// `out` = the History of old slot (head, v).
+  void old_unpack(const double* head, const double* v, History& out) const;
+  /// D^a at h after the slot's newest sample, trial value f (a whole step: the head alone).
+  double old_evaluate(const double* head, const double* v, double h, double f) const;
   /// Fold the window and take the sample f at one step after it; false (nothing changed) when h
   /// is not one step: then old_unpack() and commit() on the History.
-  bool old_commit(double* y, double h, double f) const;
+  bool old_commit(double* head, double* v, double h, double f) const;
 
  private:
   double alpha_;

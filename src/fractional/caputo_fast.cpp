@@ -108,15 +108,15 @@ bool Caputo::packable(const History& hist) const {
          hist.soe.size() == kernel_->size();
 }
 
-void Caputo::old_pack(const History& hist, double* y) const {
+void Caputo::old_pack(const History& hist, double* y, double* v) const {
   const SoeKernel& k = *kernel_;
   y[0] = static_cast<double>(hist.merged), y[1] = hist.f0, y[2] = hist.f_merged, y[3] = hist.f[0];
-  std::copy(hist.soe.begin(), hist.soe.end(), y + 5);
-  std::fill(y + 5 + k.size(), y + 5 + k.padded_size(), 0.0);
-  y[4] = dot_padded(y + 5, k.decay_table(k.step(), k.step()), k.padded_size());
+  std::copy(hist.soe.begin(), hist.soe.end(), v);
+  std::fill(v + k.size(), v + k.padded_size(), 0.0);
+  y[4] = dot_padded(v, k.decay_table(k.step(), k.step()), k.padded_size());
 }
 
-void Caputo::old_unpack(const double* y, History& out) const {
+void Caputo::old_unpack(const double* y, const double* v, History& out) const {
   const SoeKernel& k = *kernel_;
   out.f0 = y[1];
   out.h.assign(1, k.step());
@@ -125,12 +125,12 @@ void Caputo::old_unpack(const double* y, History& out) const {
   out.compressed = true;
   out.merged = static_cast<std::int64_t>(y[0]);
   out.f_merged = y[2];
-  out.soe.assign(y + 5, y + 5 + k.size());
+  out.soe.assign(v, v + k.size());
 }
 
 // evaluate_fast's compressed branch for a window of one step, the tail of a one-step trial
-// ready-made
-double Caputo::old_evaluate(const double* y, double h, double f) const {
+// ready-made (y: the head, v: the states)
+double Caputo::old_evaluate(const double* y, const double* v, double h, double f) const {
   const SoeKernel& k = *kernel_;
   const std::size_t n = k.size();
   const double step = k.step();
@@ -138,10 +138,10 @@ double Caputo::old_evaluate(const double* y, double h, double f) const {
   if (h == step) {
     tail += y[4];
   } else if (const double* table = k.decay_table(step, h)) {
-    tail += dot_padded(y + 5, table, k.padded_size());
+    tail += dot_padded(v, table, k.padded_size());
   } else {
     const double span = h + step;
-    for (std::size_t j = 0; j < n; ++j) tail += y[5 + j] * std::exp(-k.node(j) * span);
+    for (std::size_t j = 0; j < n; ++j) tail += v[j] * std::exp(-k.node(j) * span);
   }
   double near = 0.0;
   if (const double* w = k.window_weights(step, h)) {
@@ -155,7 +155,7 @@ double Caputo::old_evaluate(const double* y, double h, double f) const {
 
 // fold_old_intervals for the one interval the window holds, and the next tail (dot_padded() fused
 // in, the same partial sums; the padding stays zero)
-bool Caputo::old_commit(double* y, double h, double f) const {
+bool Caputo::old_commit(double* y, double* v, double h, double f) const {
   const SoeKernel& k = *kernel_;
   if (h != k.step()) return false;
   const std::size_t n = k.padded_size();
@@ -163,7 +163,6 @@ bool Caputo::old_commit(double* y, double h, double f) const {
   const double* e = k.decay_step();
   const double* g = k.gain_step();
   const double* d = k.decay_table(h, h);
-  double* v = y + 5;
   double s[kLanes] = {};
   for (std::size_t j = 0; j < n; j += kLanes)
     for (std::size_t l = 0; l < kLanes; ++l) {

@@ -173,23 +173,23 @@ TEST(Caputo, OldSlotsAreTheCompressedHistoryToTheBit) {
       op.commit(hist, m == 0 ? 0.41 * dt : dt, f);
     }
     ASSERT_TRUE(op.packable(hist)) << "a = " << a;
-    std::vector<double> y(op.old_stride());
-    op.old_pack(hist, y.data());
+    std::vector<double> y(Caputo::kOldHead), v(op.old_states());  // (a head and its states)
+    op.old_pack(hist, y.data(), v.data());
     for (int n = 0; n < 3000; ++n) {
       for (double trial : {dt, 0.5 * dt, 0.37 * dt, 1e-5 * dt}) {
         const double ft = f + u(rng) * trial;
-        ASSERT_EQ(op.old_evaluate(y.data(), trial, ft), op.evaluate(hist, trial, ft))
+        ASSERT_EQ(op.old_evaluate(y.data(), v.data(), trial, ft), op.evaluate(hist, trial, ft))
             << "a = " << a << " step " << n << " trial " << trial / dt << " dt";
       }
       f += u(rng) * dt;
-      ASSERT_TRUE(op.old_commit(y.data(), dt, f));
+      ASSERT_TRUE(op.old_commit(y.data(), v.data(), dt, f));
       op.commit(hist, dt, f);
     }
-    const std::vector<double> before = y;
-    EXPECT_FALSE(op.old_commit(y.data(), 0.5 * dt, f));
-    EXPECT_TRUE(y == before);
+    const std::vector<double> before = y, before_v = v;
+    EXPECT_FALSE(op.old_commit(y.data(), v.data(), 0.5 * dt, f));
+    EXPECT_TRUE(y == before && v == before_v);
     History back;
-    op.old_unpack(y.data(), back);
+    op.old_unpack(y.data(), v.data(), back);
     EXPECT_EQ(back.f0, hist.f0);
     EXPECT_EQ(back.h, hist.h);
     EXPECT_EQ(back.f, hist.f);
