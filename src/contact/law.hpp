@@ -100,9 +100,9 @@ inline void prefetch_memory(const Contacts& ct, std::size_t k) {
 /// Ask the cache for what the commit of contact k's memory streams: an old slot's states besides.
 inline void prefetch_commit(const Contacts& ct, std::size_t k) {
   prefetch_memory(ct, k);
-  if (ct.memory_kind(k) != Memory::Old) return;
+  const std::size_t bytes = ct.old_stride() * sizeof(double);  // (none where the kernel has no exponentials)
+  if (ct.memory_kind(k) != Memory::Old || bytes == 0) return;
   const char* p = reinterpret_cast<const char*>(ct.old_of(k));
-  const std::size_t bytes = ct.old_stride() * sizeof(double);
   for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(p + b);
   __builtin_prefetch(p + bytes - 1);
 }
