@@ -3,6 +3,7 @@
 # the layers").
 add_library(fracdem STATIC
   fractional/mittag_leffler.cpp
+  fractional/gauss_rule.cpp
   fractional/soe_kernel.cpp
   fractional/caputo.cpp
   fractional/caputo_direct.cpp

@@ -23,6 +23,7 @@ endfunction()
 
 fracdem_test(test_fractional
   fractional/test_mittag_leffler.cpp
+  fractional/test_gauss_rule.cpp
   fractional/test_soe_kernel.cpp
   fractional/test_caputo.cpp
   fractional/test_caputo_convergence.cpp

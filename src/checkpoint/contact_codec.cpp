@@ -45,8 +45,13 @@ void read_history(ByteReader& r, const Model& m, Contacts& ct, std::int32_t k, s
       h.irregular = r.get<std::uint8_t>() != 0;
       h.merged = r.get<std::int64_t>(), h.f_merged = r.get<double>(), h.soe = r.vec<double>();
       if (h.h.size() != h.f.size()) r.fail("a history's intervals and values differ in number");
+      // (a kernel's nodes follow the model and the fracdem that built it: one whose kernel had
+      // another count of nodes wrote it)
       if (h.compressed && (!op.kernel() || h.soe.size() != op.kernel()->size()))
-        r.fail("a fast history does not fit this model's kernel");
+        r.fail(
+            fmt::format("a fast history of {} exponentials does not fit this model's kernel of {} (written by a "
+                        "fracdem whose kernel differs: resume with that version)",
+                        h.soe.size(), op.kernel() ? op.kernel()->size() : 0));
       const fractional::History& h0 = ct.history_of(static_cast<std::size_t>(k), 0);
       if (c > 0 &&
           (h.h != h0.h || h.merged != h0.merged || h.compressed != h0.compressed || h.irregular != h0.irregular))

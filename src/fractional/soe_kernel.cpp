@@ -4,6 +4,7 @@
 // The nodes below x_lo have s_j t << 1 for every t <= T and are lumped into the constant w_c
 // (their exact geometric sum); the nodes above x_hi have decayed below the tolerance at t = delta.
 // Step h and both cut-offs come from error estimates and are then verified on a dense grid.
+// The slowest nodes and the constant are then replaced by a few Gauss nodes (reduce(), below).
 #include "fractional/soe_kernel.hpp"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "fractional/gauss_rule.hpp"
 #include "fractional/mittag_leffler.hpp"
 
 namespace fracdem::fractional {
@@ -25,6 +27,18 @@ struct Build {
   std::vector<double> xi, w;  // log(s delta) and weights in units of delta^(-a)
   double wc = 0.0, max_rel_err = 0.0;
 };
+
+// The check grid: tau = t / delta in [1, H], 16 points per period (h) of the trapezoidal error in log tau.
+std::vector<double> check_points(double H, double h) {
+  std::vector<double> out;
+  const double ymax = std::log(H), dy = h / 16.0;
+  for (double y = 0.0;; y += dy) {
+    y = std::min(y, ymax);
+    out.push_back(std::exp(y));
+    if (y >= ymax) break;
+  }
+  return out;
+}
 
 // Everything in units of delta: tau = t / delta in [1, H].
 Build build(double a, double eps, double H, double h) {
@@ -50,18 +64,79 @@ Build build(double a, double eps, double H, double h) {
   }
   b.wc = x_over_expm1(a * h) * std::exp(a * xi_lo) / g1;
   // verify on a grid 16 points per period of the trapezoidal error in log t
-  const double ymax = std::log(H);
-  const double dy = h / 16.0;
-  for (double y = 0.0;; y += dy) {
-    y = std::min(y, ymax);
-    const double tau = std::exp(y);
+  for (const double tau : check_points(H, h)) {
     double approx = b.wc;
     for (std::size_t j = 0; j < n; ++j) approx += b.w[j] * std::exp(-std::exp(b.xi[j]) * tau);
     const double exact = std::pow(tau, -a);
     b.max_rel_err = std::max(b.max_rel_err, std::abs(approx - exact) / exact);
-    if (y >= ymax) break;
   }
   return b;
+}
+
+// The largest relative error of b against tau^(-a) at the points taus (exact: their tau^(-a)).
+double max_error(const Build& b, const std::vector<double>& taus, const std::vector<double>& exact) {
+  double err = 0.0;
+  for (std::size_t p = 0; p < taus.size(); ++p) {
+    double approx = b.wc;
+    for (std::size_t j = 0; j < b.xi.size(); ++j) approx += b.w[j] * std::exp(-std::exp(b.xi[j]) * taus[p]);
+    err = std::max(err, std::abs(approx - exact[p]) / exact[p]);
+  }
+  return err;
+}
+
+// The nodes with s <= sigma / H (s tau <= sigma over the whole horizon) and the constant form a
+// measure on [0, sigma / H] whose exponentials are smooth functions of s there: its Gauss rule of
+// n points integrates each exp(-s tau) to about (sigma / 4)^(2n) / (2n)! of the measure's mass, so
+// a few nodes replace the slowest ones and the constant (Beylkin & Monzon, ACHA 28, 2010, reduce
+// the same range by a Prony-type method). A rule is kept only where it changes the kernel by at
+// most kReducedShare eps of t^(-a) on the check grid and the whole stays within eps; of the sigmas
+// tried, the one with the fewest nodes in all. Then the fastest nodes go while the whole stays
+// within eps (the upper cut-off's estimate is one node generous).
+constexpr double kReducedShare = 0.25;
+Build reduce(const Build& full, double a, double eps, double H, double h) {
+  const std::vector<double> taus = check_points(H, h);
+  std::vector<double> exact(taus.size()), approx(taus.size());
+  for (std::size_t p = 0; p < taus.size(); ++p) {
+    exact[p] = std::pow(taus[p], -a);
+    approx[p] = full.wc;
+    for (std::size_t j = 0; j < full.xi.size(); ++j) approx[p] += full.w[j] * std::exp(-std::exp(full.xi[j]) * taus[p]);
+  }
+  Build best = full;
+  for (const double sigma : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0}) {
+    const double S = sigma / H;  // (in units of 1/delta)
+    std::vector<double> points, mass;
+    if (full.wc > 0.0) points.push_back(0.0), mass.push_back(full.wc);
+    std::size_t slow = 0;  // the nodes replaced: full.xi[0 .. slow)
+    for (; slow < full.xi.size() && std::exp(full.xi[slow]) <= S; ++slow)
+      points.push_back(std::exp(full.xi[slow]) / S), mass.push_back(full.w[slow]);
+    for (std::size_t n = 1; n < points.size() && n + full.xi.size() - slow < best.xi.size(); ++n) {
+      const GaussRule rule = gauss_rule(points, mass, n);
+      double change = 0.0, err = 0.0;
+      for (std::size_t p = 0; p < taus.size() && change <= kReducedShare * eps && err <= eps; ++p) {
+        double d = 0.0;
+        for (std::size_t i = 0; i < points.size(); ++i) d -= mass[i] * std::exp(-points[i] * S * taus[p]);
+        for (std::size_t k = 0; k < n; ++k) d += rule.weights[k] * std::exp(-rule.nodes[k] * S * taus[p]);
+        change = std::max(change, std::abs(d) / exact[p]);
+        err = std::max(err, std::abs(approx[p] + d - exact[p]) / exact[p]);
+      }
+      if (change > kReducedShare * eps || err > eps) continue;
+      Build b;
+      for (std::size_t k = 0; k < n; ++k) b.xi.push_back(std::log(rule.nodes[k] * S)), b.w.push_back(rule.weights[k]);
+      b.xi.insert(b.xi.end(), full.xi.begin() + static_cast<std::ptrdiff_t>(slow), full.xi.end());
+      b.w.insert(b.w.end(), full.w.begin() + static_cast<std::ptrdiff_t>(slow), full.w.end());
+      b.max_rel_err = err;
+      best = b;
+      break;
+    }
+  }
+  while (best.xi.size() > 1) {
+    Build fewer = best;
+    fewer.xi.pop_back(), fewer.w.pop_back();
+    fewer.max_rel_err = max_error(fewer, taus, exact);
+    if (fewer.max_rel_err > eps) break;
+    best = fewer;
+  }
+  return best;
 }
 
 }  // namespace
@@ -84,6 +159,7 @@ SoeKernel::SoeKernel(double alpha, double step, double tolerance, double horizon
     if (attempt == 40) throw std::runtime_error("SoeKernel: could not reach the tolerance");
     h *= 0.93;
   }
+  if (alpha > 0.0) b = reduce(b, alpha, tolerance, horizon_steps, h);
   max_rel_err_ = b.max_rel_err;
   const double p = 1.0 - alpha;
   weights_1_[0] = std::pow(step, p);

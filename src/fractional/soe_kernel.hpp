@@ -25,7 +25,9 @@ class SoeKernel {
 
   double node(std::size_t j) const { return s_[j]; }    // s_j, 1/s
   double weight(std::size_t j) const { return w_[j]; }  // w_j, s^(-a)
-  double constant() const { return wc_; }               // w_c, s^(-a): the nodes below s_0, lumped
+  /// w_c, s^(-a): the trapezoidal rule's nodes below its lower cut-off, lumped (zero where the slowest
+  /// nodes became a Gauss rule, soe_kernel.cpp; 1 at a = 0, which has no nodes)
+  double constant() const { return wc_; }
   /// The approximation itself, for tests: w_c + sum_j w_j exp(-s_j t).
   double evaluate(double t) const;
 
