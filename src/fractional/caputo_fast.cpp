@@ -45,11 +45,12 @@ double dot_padded(const double* a, const double* b, std::size_t n) {
 
 namespace detail {
 std::int64_t default_switch_after(std::size_t /*kernel_nodes*/) {
-  // measured on a dense fractional gas (docs/performance.md, "The Caputo history"): a window of
-  // 2 to 8 intervals runs 1.10x one of 64 (the young sums grow with the window, and promotion folds
-  // every interval of it), 16 1.05x; 8 keeps a young slot at 11 doubles. The compressed form's
-  // error is the kernel's bound from the ninth interval on (its effect: test_history_tolerance.cpp).
-  return 8;
+  // measured on a dense fractional gas (docs/performance.md, "The Caputo history"): with the
+  // reduced kernel a window of 2 to 4 intervals runs 1.02x to 1.05x one of 8 and 1.07x to 1.12x one
+  // of 16 (the young sums grow with the window, and promotion folds every interval of it); 4 keeps a
+  // young slot at 7 doubles. The compressed form's error is the kernel's bound from the fifth
+  // interval on (its effect, the same to two digits at 2, 4 and 8: test_history_tolerance.cpp).
+  return 4;
 }
 }  // namespace detail
 

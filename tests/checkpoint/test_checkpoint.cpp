@@ -60,14 +60,14 @@ TEST(Checkpoint, RoundTripIsExactAndResumesBitForBit) {
 
 TEST(Checkpoint, VectorOverlapHistoriesResumeBitForBit) {
   // one history per component of zeta, in each of the three places a history lives (the floor
-  // contact begins in step 11: at step 14 it is young, inside the fast scheme's window of 8)
+  // contact begins in step 11: at step 13 it is young, inside the fast scheme's window of 4)
   struct Case {
     fractional::Scheme scheme;
     int steps;
     Memory where;
   };
   for (const Case& cs :
-       {Case{fractional::Scheme::Fast, 3000, Memory::Old}, Case{fractional::Scheme::Fast, 14, Memory::Young},
+       {Case{fractional::Scheme::Fast, 3000, Memory::Old}, Case{fractional::Scheme::Fast, 13, Memory::Young},
         Case{fractional::Scheme::DirectL1, 300, Memory::General}}) {
     const Compiled c = cohesive_pair(Overlap::Vector, cs.scheme);
     ASSERT_TRUE(c.ok());
