@@ -31,9 +31,13 @@ void read_history(ByteReader& r, const Model& m, Contacts& ct, std::int32_t k, s
     for (int c = 0; c < in.components; ++c) {
       double* y = y0 + c * stride;
       y[0] = r.get<double>(), y[1] = r.get<double>(), y[2] = r.get<double>();
-      if (!(y[0] >= 0.0 && y[0] + 3.0 <= static_cast<double>(stride) && y[0] == std::floor(y[0])) ||
-          (c > 0 && (y[0] != y0[0] || y[1] != y0[1])))
+      if (!(y[0] >= 0.0 && y[0] == std::floor(y[0])) || (c > 0 && (y[0] != y0[0] || y[1] != y0[1])))
         r.fail("a young history's length is out of range");
+      if (y[0] + 3.0 > static_cast<double>(stride))  // (the window follows the fracdem that wrote it)
+        r.fail(
+            fmt::format("a young history of {} intervals does not fit this model's window of {} (written by a "
+                        "fracdem whose window differs: resume with that version)",
+                        y[0], stride - 3));
       for (std::size_t s = 0; s < static_cast<std::size_t>(y[0]); ++s) y[3 + s] = r.get<double>();
     }
   } else if (history_kind == 1) {
@@ -45,13 +49,14 @@ void read_history(ByteReader& r, const Model& m, Contacts& ct, std::int32_t k, s
       h.irregular = r.get<std::uint8_t>() != 0;
       h.merged = r.get<std::int64_t>(), h.f_merged = r.get<double>(), h.soe = r.vec<double>();
       if (h.h.size() != h.f.size()) r.fail("a history's intervals and values differ in number");
+      if (h.compressed && !op.kernel()) r.fail("a fast history does not fit this model's kernel");
       // (a kernel's nodes follow the model and the fracdem that built it: one whose kernel had
       // another count of nodes wrote it)
-      if (h.compressed && (!op.kernel() || h.soe.size() != op.kernel()->size()))
+      if (h.compressed && h.soe.size() != op.kernel()->size())
         r.fail(
             fmt::format("a fast history of {} exponentials does not fit this model's kernel of {} (written by a "
                         "fracdem whose kernel differs: resume with that version)",
-                        h.soe.size(), op.kernel() ? op.kernel()->size() : 0));
+                        h.soe.size(), op.kernel()->size()));
       const fractional::History& h0 = ct.history_of(static_cast<std::size_t>(k), 0);
       if (c > 0 &&
           (h.h != h0.h || h.merged != h0.merged || h.compressed != h0.compressed || h.irregular != h0.irregular))

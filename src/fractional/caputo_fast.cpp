@@ -222,10 +222,10 @@ void Caputo::fold_old_intervals(History& hist) const {
       for (std::size_t j = 0; j < n; ++j) v[j] = e[j] * v[j] + g[j] * df;
     } else if (i == 0 && hist.merged == 0 && std::all_of(v, v + n, [](double x) { return x == 0.0; })) {
       // (a history's first fold, its first interval irregular as a located begin makes it: states
-      // all zero, so no decays to form; 0 + gain df as below, the same bits)
+      // all zero, so no decays to form; v + gain df is what the general path gives, the same bits)
       for (std::size_t j = 0; j < n; ++j) {
         const double sh = k.node(j) * hl;
-        v[j] = 0.0 + k.weight(j) * (-std::expm1(-sh) / sh) * df;
+        v[j] = v[j] + k.weight(j) * (-std::expm1(-sh) / sh) * df;
       }
     } else {
       for (std::size_t j = 0; j < n; ++j) {

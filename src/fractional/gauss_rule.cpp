@@ -28,13 +28,14 @@ GaussRule gauss_rule(const std::vector<double>& points, const std::vector<double
   const std::size_t m = points.size();
   if (mass.size() != m || n < 1 || n > m) throw std::invalid_argument("gauss_rule: need 1 <= n <= points");
   for (std::size_t i = 0; i < m; ++i)
-    if (!(points[i] >= 0.0 && points[i] <= 1.0 && mass[i] > 0.0))
-      throw std::invalid_argument("gauss_rule: points in [0, 1] with positive masses");
+    if (!(points[i] >= 0.0 && points[i] <= 1.0 && mass[i] > 0.0 && std::isfinite(mass[i])))
+      throw std::invalid_argument("gauss_rule: points in [0, 1] with positive finite masses");
   std::vector<double> sorted = points;
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
     throw std::invalid_argument("gauss_rule: the points are not distinct");
   const double total = std::accumulate(mass.begin(), mass.end(), 0.0);
+  if (!std::isfinite(total)) throw std::invalid_argument("gauss_rule: the masses' sum overflows");
   // Lanczos: q_0 = sqrt(mass) / |.|; the Jacobi matrix of the measure in (a, b)
   std::vector<std::vector<double>> q(n, std::vector<double>(m));
   std::vector<double> a(n, 0.0), b(n, 0.0), z(m);

@@ -129,6 +129,7 @@ Build reduce(const Build& full, double a, double eps, double H, double h) {
       break;
     }
   }
+  best.max_rel_err = max_error(best, taus, exact);  // (as evaluate() sums it)
   while (best.xi.size() > 1) {
     Build fewer = best;
     fewer.xi.pop_back(), fewer.w.pop_back();

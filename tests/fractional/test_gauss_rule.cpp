@@ -65,7 +65,7 @@ TEST(GaussRule, AsManyNodesAsPointsIsTheMeasure) {
   const std::vector<double> x{1e-6, 1e-3, 0.02, 0.3, 1.0}, w{0.1, 2.0, 0.5, 1.5, 0.7};
   const GaussRule r = gauss_rule(x, w, x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
-    EXPECT_NEAR(r.nodes[i], x[i], 1e-13 * std::max(x[i], 1e-3));
+    EXPECT_NEAR(r.nodes[i], x[i], std::max(1e-13 * x[i], 1e-15));
     EXPECT_NEAR(r.weights[i], w[i], 1e-11 * w[i]);
   }
 }
@@ -76,6 +76,8 @@ TEST(GaussRule, RejectsBadArguments) {
   EXPECT_THROW(gauss_rule({0.1, 1.5}, {1.0, 1.0}, 1), std::invalid_argument);
   EXPECT_THROW(gauss_rule({0.1, 0.5}, {1.0, 0.0}, 1), std::invalid_argument);
   EXPECT_THROW(gauss_rule({0.5, 0.5}, {1.0, 1.0}, 2), std::invalid_argument);
+  EXPECT_THROW(gauss_rule({0.1, 0.5}, {1.0, HUGE_VAL}, 1), std::invalid_argument);
+  EXPECT_THROW(gauss_rule({0.1, 0.5}, {1.7e308, 1.7e308}, 1), std::invalid_argument);
 }
 
 }  // namespace

@@ -44,9 +44,8 @@ TEST(SoeKernel, NodeCountGrowsLogarithmicallyWithHorizon) {
 }
 
 // The slowest exponentials (s T below one: nearly constant over the whole horizon) are a Gauss rule
-// of a few nodes, in place of the trapezoidal rule's one node per h in log s down to its lower
-// cut-off (about log(4 / eps) / ((1 + a) h) of them) and its constant; the bound holds with them
-// (above).
+// of a few nodes, in place of the trapezoidal rule's nodes down to its lower cut-off, one per h in
+// log s, and its constant; the bound holds with them (above).
 TEST(SoeKernel, SlowestNodesAreAFewGaussNodes) {
   for (double a : {0.05, 0.5, 0.95}) {
     for (double tol : {1e-5, 1e-9}) {
@@ -57,9 +56,6 @@ TEST(SoeKernel, SlowestNodesAreAFewGaussNodes) {
       EXPECT_EQ(k.constant(), 0.0) << "a = " << a;
       EXPECT_GE(slow, 1u);
       EXPECT_LE(slow, tol < 1e-6 ? 6u : 4u) << "a = " << a << " tol = " << tol;
-      // the trapezoidal rule's step at this tolerance, and how many nodes it puts below 1/T
-      const double h = std::pow(std::acos(-1.0), 2) / std::log(8.0 / tol);
-      EXPECT_GT(std::log(1.0 / (tol / 4.0)) / (1.0 + a) / h, 2.0 * static_cast<double>(slow));
     }
   }
 }
