@@ -40,6 +40,24 @@ std::vector<double> check_points(double H, double h) {
   return out;
 }
 
+// The largest relative error of b against tau^(-a) at the points taus (exact: their tau^(-a)).
+double max_error(const Build& b, const std::vector<double>& taus, const std::vector<double>& exact) {
+  double err = 0.0;
+  for (std::size_t p = 0; p < taus.size(); ++p) {
+    double approx = b.wc;
+    for (std::size_t j = 0; j < b.xi.size(); ++j) approx += b.w[j] * std::exp(-std::exp(b.xi[j]) * taus[p]);
+    err = std::max(err, std::abs(approx - exact[p]) / exact[p]);
+  }
+  return err;
+}
+
+// tau^(-a) at each of taus
+std::vector<double> powers(const std::vector<double>& taus, double a) {
+  std::vector<double> out;
+  for (const double tau : taus) out.push_back(std::pow(tau, -a));
+  return out;
+}
+
 // Everything in units of delta: tau = t / delta in [1, H].
 Build build(double a, double eps, double H, double h) {
   Build b;
@@ -64,24 +82,9 @@ Build build(double a, double eps, double H, double h) {
   }
   b.wc = x_over_expm1(a * h) * std::exp(a * xi_lo) / g1;
   // verify on a grid 16 points per period of the trapezoidal error in log t
-  for (const double tau : check_points(H, h)) {
-    double approx = b.wc;
-    for (std::size_t j = 0; j < n; ++j) approx += b.w[j] * std::exp(-std::exp(b.xi[j]) * tau);
-    const double exact = std::pow(tau, -a);
-    b.max_rel_err = std::max(b.max_rel_err, std::abs(approx - exact) / exact);
-  }
+  const std::vector<double> taus = check_points(H, h);
+  b.max_rel_err = max_error(b, taus, powers(taus, a));
   return b;
-}
-
-// The largest relative error of b against tau^(-a) at the points taus (exact: their tau^(-a)).
-double max_error(const Build& b, const std::vector<double>& taus, const std::vector<double>& exact) {
-  double err = 0.0;
-  for (std::size_t p = 0; p < taus.size(); ++p) {
-    double approx = b.wc;
-    for (std::size_t j = 0; j < b.xi.size(); ++j) approx += b.w[j] * std::exp(-std::exp(b.xi[j]) * taus[p]);
-    err = std::max(err, std::abs(approx - exact[p]) / exact[p]);
-  }
-  return err;
 }
 
 // The nodes with s <= sigma / H (s tau <= sigma over the whole horizon) and the constant form a
@@ -94,10 +97,9 @@ double max_error(const Build& b, const std::vector<double>& taus, const std::vec
 // within eps (the upper cut-off's estimate is one node generous).
 constexpr double kReducedShare = 0.25;
 Build reduce(const Build& full, double a, double eps, double H, double h) {
-  const std::vector<double> taus = check_points(H, h);
-  std::vector<double> exact(taus.size()), approx(taus.size());
+  const std::vector<double> taus = check_points(H, h), exact = powers(taus, a);
+  std::vector<double> approx(taus.size());
   for (std::size_t p = 0; p < taus.size(); ++p) {
-    exact[p] = std::pow(taus[p], -a);
     approx[p] = full.wc;
     for (std::size_t j = 0; j < full.xi.size(); ++j) approx[p] += full.w[j] * std::exp(-std::exp(full.xi[j]) * taus[p]);
   }
@@ -124,7 +126,6 @@ Build reduce(const Build& full, double a, double eps, double H, double h) {
       for (std::size_t k = 0; k < n; ++k) b.xi.push_back(std::log(rule.nodes[k] * S)), b.w.push_back(rule.weights[k]);
       b.xi.insert(b.xi.end(), full.xi.begin() + static_cast<std::ptrdiff_t>(slow), full.xi.end());
       b.w.insert(b.w.end(), full.w.begin() + static_cast<std::ptrdiff_t>(slow), full.w.end());
-      b.max_rel_err = err;
       best = b;
       break;
     }
