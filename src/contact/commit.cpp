@@ -154,7 +154,8 @@ void commit_histories(const Model& m, State& st, Workspace& c) {
 void commit_ends(const Model& m, State& st, Workspace& c) {
   Contacts& ct = st.contacts;
   const Scratch& sc = c.pass;
-  core::parallel_for(sc.removals.size(), m.threads, [&](std::size_t r) { point_slots(m, st, c, sc.removals[r], -1); });
+  core::parallel_for_events(sc.removals.size(), m.threads,
+                            [&](std::size_t r) { point_slots(m, st, c, sc.removals[r], -1); });
   for (const auto k : sc.removals) {
     if (st.owns(ct.i[k])) {  // (a pair split between processes: its lower id's logs it)
       const auto [a, b] = ids(st, k);

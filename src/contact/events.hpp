@@ -115,7 +115,7 @@ void resolve_events(const Model& m, const State& st, const Workspace& c, std::ve
                     const Path& p, double t0) {
   const Contacts& ct = st.contacts;
   const double dt = m.dt, eps = m.eps;
-  core::parallel_for(events.size(), m.threads, [&](std::size_t q) {
+  core::parallel_for_events(events.size(), m.threads, [&](std::size_t q) {
     detail::Event& e = events[q];
     const std::size_t k = static_cast<std::size_t>(e.k);
     const auto motion = motion_of(st, c, p, k);

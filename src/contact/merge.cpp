@@ -17,19 +17,16 @@ namespace fracdem::contact {
 namespace {
 
 // new contacts (the paper's eq. 12, 14), in row order: each particle's pairs, then its walls. Their slots are
-// taken at once, block by block (slot numbers never change results), then each is set up on its own
+// taken at once, block by block (slot numbers never change results), then each is set up on its own,
+// its event (a Begin or a Transit) in the room merge_blocks left for it at the end of the step's events
 void make_contacts(const Model& m, State& st, Workspace& c, std::size_t nb) {
   Contacts& ct = st.contacts;
   const Particles& ps = st.particles;
   Scratch& sc = c.pass;
-  sc.offsets.resize(nb + 1);
-  sc.offsets[0] = 0;
-  for (std::size_t b = 0; b < nb; ++b) sc.offsets[b + 1] = sc.offsets[b] + sc.blocks[b].begins.size();
-  const std::size_t fresh = sc.offsets[nb], first = sc.events.size();
+  const std::size_t fresh = sc.offsets[nb], first = sc.events.size() - fresh;  // (their events: the last)
   Table(ct).take(fresh, sc.created);
   if (sc.F.size() < ct.capacity()) core::grow(sc.F, ct.capacity());
   if (m.rotation && sc.tangent.size() < ct.capacity()) core::grow(sc.tangent, ct.capacity());
-  sc.events.resize(first + fresh);
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     const auto& begins = sc.blocks[b].begins;
     for (std::size_t q = 0; q < begins.size(); ++q) {
@@ -60,24 +57,30 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
   // the blocks' findings in block order, each block's copied on its own
   sc.created.clear();
   core::trim(sc.created);  // (what a spike left it given back: below)
-  auto &eo = sc.event_offsets, &ro = sc.removal_offsets;
-  eo.resize(nb + 1), ro.resize(nb + 1);
-  eo[0] = ro[0] = 0;
+  auto &eo = sc.event_offsets, &ro = sc.removal_offsets, &bo = sc.offsets;
+  eo.resize(nb + 1), ro.resize(nb + 1), bo.resize(nb + 1);
+  eo[0] = ro[0] = bo[0] = 0;
   for (std::size_t b = 0; b < nb; ++b) {
     eo[b + 1] = eo[b] + sc.blocks[b].events.size();
     ro[b + 1] = ro[b] + sc.blocks[b].removals.size();
+    bo[b + 1] = bo[b] + sc.blocks[b].begins.size();
   }
-  core::fit(sc.events, eo[nb]), core::fit(sc.removals, ro[nb]);
+  // (the events' array sized once, with room for the new contacts' events: grown after the copy,
+  // it would hold both its old and its new memory at the moment the slab may have grown)
+  core::fit(sc.events, eo[nb] + bo[nb]), core::fit(sc.removals, ro[nb]);
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     const auto& blk = sc.blocks[b];
     std::copy(blk.events.begin(), blk.events.end(), sc.events.begin() + static_cast<std::ptrdiff_t>(eo[b]));
     std::copy(blk.removals.begin(), blk.removals.end(), sc.removals.begin() + static_cast<std::ptrdiff_t>(ro[b]));
   });
-  make_contacts(m, st, c, nb);
   // A spike of findings, as in a lattice's first step, which begins 1.5 contacts per particle,
-  // gives back the blocks' memory once they are consumed, and the step's own arrays' at the next
+  // gives back the blocks' memory as soon as it is consumed (their events and ends before the
+  // slab grows for the new contacts, their begins after), and the step's own arrays' at the next
   // step (core::fit): kept, they would add to the run's peak, in the step that grows the slab
   const bool spike = sc.events.size() + sc.removals.size() > core::spike_above(st.particles.size());
+  if (spike)
+    for (auto& b : sc.blocks) std::vector<detail::Event>().swap(b.events), std::vector<std::int32_t>().swap(b.removals);
+  make_contacts(m, st, c, nb);
   if (spike)
     for (auto& b : sc.blocks) b = detail::Block{};
   // the fractional ones' histories (a pool shared by all: in order)

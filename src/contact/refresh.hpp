@@ -29,7 +29,7 @@ void refresh(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
   Scratch& sc = c.pass;
   const double dt = m.dt, t1 = t0 + dt;
   const int q = next(ct);
-  core::parallel_for(sc.events.size(), m.threads, [&](std::size_t e) {
+  core::parallel_for_events(sc.events.size(), m.threads, [&](std::size_t e) {
     detail::Event& ev = sc.events[e];
     const std::size_t k = static_cast<std::size_t>(ev.k);
     const Geometry g = state_geometry(m, st, c, x1, vr, t1, k);

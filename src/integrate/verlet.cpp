@@ -76,7 +76,7 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
   const QuadraticPath path{ps.x, ps.v, ps.f, ps.inv_mass};
   contact::resolve_events<L>(m, st, c, sc.events, path, t0);
   // (what each event pushes is formed in parallel, each in its own event; the pushes, in order)
-  core::parallel_for(sc.events.size(), m.threads, [&](std::size_t q) {
+  core::parallel_for_events(sc.events.size(), m.threads, [&](std::size_t q) {
     detail::Event& e = sc.events[q];
     e.moment = e.moment - start_force(m, st, c, e, t0) * (0.5 * dt * dt);
   });
@@ -91,7 +91,7 @@ void correct_events(const Model& m, State& st, contact::Workspace& c, const std:
   contact::refresh<L, Rot>(m, st, c, end.x1, vr, t0, true, &end.v1);
   double over = 0.0;
   if (const auto k = contact::refreshed_unstable(m, st, c, over); k >= 0) contact::fail_overlap(m, st, c, k, over, t1);
-  core::parallel_for(sc.events.size(), m.threads, [&](std::size_t q) {
+  core::parallel_for_events(sc.events.size(), m.threads, [&](std::size_t q) {
     detail::Event& e = sc.events[q];
     const Vec3 end_normal =
         contact::refreshed_normal(m, st, c, end.x1, vr, t1, e);  // (the sample the impulse replaces)
