@@ -130,6 +130,20 @@ double parallel_sum(std::size_t n, int threads, F&& term) {
   return total.value();
 }
 
+/// Whether pred(i) holds for some i < n (every i asked: pred is cheap and has no branches), on
+/// `threads` threads from kParallelMin on: the answer does not depend on the order.
+template <class F>
+bool parallel_any(std::size_t n, int threads, F&& pred) {
+  int any = 0;
+  if (threads <= 1 || n < kParallelMin) {
+    for (std::size_t i = 0; i < n; ++i) any |= pred(i);
+    return any != 0;
+  }
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(| : any)
+  for (std::size_t i = 0; i < n; ++i) any |= pred(i);
+  return any != 0;
+}
+
 /// body(lo, hi) for `threads` consecutive ranges of [0, n), one per thread, when `work` (the
 /// items each body goes through) is worth it, else body(0, n): for a serial list of updates
 /// that each thread applies in the list's order to what lies in its range only (every element

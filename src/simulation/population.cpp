@@ -9,6 +9,7 @@
 #include "contact/geometry.hpp"
 #include "contact/state_geometry.hpp"
 #include "core/exact_sum.hpp"
+#include "core/parallel.hpp"
 #include "core/permute.hpp"
 #include "fmt/core.h"
 #include "fracdem/simulation.hpp"
@@ -315,11 +316,11 @@ void check_outside(const Model& m, const State& st) {
     const bool fence = k < m.dim && !m.domain.periodic[k];
     lo[k] = fence ? m.domain.lower[k] : -HUGE_VAL, hi[k] = fence ? m.domain.upper[k] : HUGE_VAL;
   }
-  int any = 0;
   const Vec3* x = P.x.data();
-  for (std::size_t i = 0; i < st.owned(); ++i)
-    any |= !((x[i].x >= lo[0]) & (x[i].x <= hi[0]) & (x[i].y >= lo[1]) & (x[i].y <= hi[1]) & (x[i].z >= lo[2]) &
-             (x[i].z <= hi[2]));
+  const bool any = core::parallel_any(st.owned(), m.threads, [&](std::size_t i) {
+    return int{!((x[i].x >= lo[0]) & (x[i].x <= hi[0]) & (x[i].y >= lo[1]) & (x[i].y <= hi[1]) & (x[i].z >= lo[2]) &
+                 (x[i].z <= hi[2]))};
+  });
   if (!any) return;
   // the one named is the smallest id outside: where the particles sit in memory does not show
   std::int32_t out = -1;
