@@ -1,13 +1,18 @@
 // The array primitives the step's memory and order rest on: a permutation in place against a
 // gathered copy, the keyed sort against std::sort on both of its paths, a sink's drain and a
-// refill's fit giving a spike's memory back (and nothing else), and updates applied by ranges of
-// threads in a list's order giving the serial loop's bits.
+// refill's fit giving a spike's memory back (and nothing else), updates applied by ranges of
+// threads in a list's order giving the serial loop's bits, the blocks' schedule running each block
+// once (a slow thread's blocks taken by the others), and the threads' any against a serial scan.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <numeric>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "core/capacity.hpp"
@@ -111,6 +116,47 @@ TEST(Arrays, UpdatesByRangesKeepEachElementsOrder) {
         if (i >= lo && i < hi) ranged[i] += d;
     });
     EXPECT_EQ(0, std::memcmp(serial.data(), ranged.data(), n * sizeof(double))) << threads << " threads";
+  }
+}
+
+// every block runs exactly once, whatever the thread count, and a thread held up in its own run
+// has blocks taken from it by the others (the schedule's stealing), which never changes an output
+TEST(Arrays, EveryBlockRunsOnceAndASlowRunIsShared) {
+  for (int threads : {1, 2, 3, 4, 7}) {
+    for (std::size_t blocks : {0, 1, 2, 3, 5, 64, 1000}) {
+      std::vector<int> runs(blocks, 0), by(blocks, -1);
+      parallel_for_blocks(blocks, threads, [&](std::size_t b) {
+        // (the first run's blocks are slow: its thread is overtaken by the others)
+        if (threads > 1 && blocks <= 64 && b < blocks / static_cast<std::size_t>(threads))
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        ++runs[b];
+        by[b] = omp_get_thread_num();
+      });
+      for (std::size_t b = 0; b < blocks; ++b) ASSERT_EQ(1, runs[b]) << blocks << " blocks, " << threads << " threads";
+      // the first run's last block, slow, was taken by another thread where there were others
+      if (threads > 1 && blocks == 64) {
+        const std::size_t first_run = blocks / static_cast<std::size_t>(threads);
+        int stolen = 0;
+        for (std::size_t b = 0; b < first_run; ++b) stolen += by[b] != 0;
+        EXPECT_GT(stolen, 0) << blocks << " blocks, " << threads << " threads";
+      }
+    }
+  }
+}
+
+TEST(Arrays, AnyAgreesWithASerialScan) {
+  std::mt19937_64 rng(11);
+  for (std::size_t n : {0, 1, 255, 256, 10000}) {
+    for (int where : {-1, 0, 1, 2}) {  // none, the first, the last, somewhere
+      std::vector<int> flag(n, 0);
+      if (n > 0 && where == 0) flag[0] = 1;
+      if (n > 0 && where == 1) flag[n - 1] = 1;
+      if (n > 0 && where == 2) flag[rng() % n] = 1;
+      const bool serial = std::find(flag.begin(), flag.end(), 1) != flag.end();
+      for (int threads : {1, 2, 3})
+        EXPECT_EQ(serial, parallel_any(n, threads, [&](std::size_t i) { return flag[i]; }))
+            << n << " elements, " << threads << " threads";
+    }
   }
 }
 
