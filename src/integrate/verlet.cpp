@@ -12,6 +12,12 @@
 namespace fracdem::integrate {
 namespace {
 
+// Steps between renumberings of the contacts (besides every rebuild). New contacts take free
+// slots anywhere; renumbered, each thread's contacts lie together again, where two threads had
+// been writing records in the same cache lines: 8 rather than 32 ran the gas at N = 97 336 on two
+// threads 1.10x, on one 1.01x to 1.05x, at N = 10 648 0.98x to 0.99x (docs/performance.md).
+constexpr std::int64_t kRenumberEvery = 8;
+
 using contact::Geometry;
 
 // The contact's normal force vector at t0 as the previous step gathered it (P0 e0), zero if not
@@ -203,7 +209,7 @@ void step(const Model& m, State& st, contact::Workspace& c, VerletScratch& s) {
   if (moved) {
     if (const auto i = contact::first_nonfinite(end.x1, end.v1); i >= 0) contact::fail_nonfinite(m, st, c, i, t1);
     contact::rebuild(m, st, c, end.x1);
-  } else if (st.step % 32 == 0) {
+  } else if (st.step % kRenumberEvery == 0) {
     contact::renumber(m, st, c);
   }
 
