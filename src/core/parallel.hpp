@@ -64,7 +64,7 @@ struct alignas(64) BlockRun {
   }
 };
 
-/// The most threads a loop over blocks steals between (more are given runs of none).
+/// The most threads a loop over blocks runs on (a loop asked for more runs on this many).
 constexpr int kMaxRuns = 64;
 
 }  // namespace detail
