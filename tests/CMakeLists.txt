@@ -78,6 +78,7 @@ fracdem_test(test_alloc simulation/test_alloc.cpp)
 fracdem_discover(test_alloc THREADED "Alloc.*" PROCESSORS 2)
 
 fracdem_test(test_engine
+  contact/test_table.cpp
   core/test_arrays.cpp
   core/test_exact_sum.cpp
   model/test_compile.cpp

@@ -106,8 +106,13 @@ class Contacts {
 
  private:
   friend class contact::Table;
-  std::size_t live_ = 0;                        // slots in use
-  std::vector<std::int32_t> free_slots_;        // a stack
+  std::size_t live_ = 0;  // slots in use
+  // the free slots, a bit each (a new contact takes one just after the contact the passes visit
+  // before it: contact::Table::take), where a search for any free one starts, and how many
+  // contacts found none near their place since the last renumbering
+  std::vector<std::uint64_t> free_bits_;
+  std::size_t free_cursor_ = 0;
+  std::size_t displaced_ = 0;
   std::vector<fractional::History> histories_;  // history_group_ per General memory
   std::size_t history_group_ = 1;
   std::vector<std::int32_t> free_histories_;

@@ -136,12 +136,12 @@ inline bool transits(const Vec3& d, double d2, double R, const Vec3& D) {
 /// d2 = |d|^2): a begin when it overlaps, or when its chord (ch: displacements over dt) passes
 /// within R inside the step.
 [[gnu::noinline]] inline void near_pair(const neighbor::Box& box, detail::Block& out, std::int32_t i, std::int32_t j,
-                                        const Vec3& d, double d2, double R, const Vec3* ch, const Vec3& xi,
-                                        const Vec3& xj, double dt) {
+                                        std::int32_t at, const Vec3& d, double d2, double R, const Vec3* ch,
+                                        const Vec3& xi, const Vec3& xj, double dt) {
   if (d2 < R * R)
-    out.begins.push_back({i, j});
+    out.begins.push_back({i, j, at});
   else if (transits(d, d2, R, box.relative_velocity(xi, xj, ch[j] - ch[i]) * dt))
-    out.begins.push_back({i, j, true});
+    out.begins.push_back({i, j, at, true});
 }
 
 /// Particle i's walls in the fused pass (at x, rate velocity v, friction's velocity u, angular
@@ -256,7 +256,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
           // (most candidate slots end here: what is rare is kept out of line, so that this loop
           // keeps its values in registers)
           if (const double d2 = dot(d, d); d2 < (R + near) * (R + near)) [[unlikely]]
-            near_pair(box, out, static_cast<std::int32_t>(i), j, d, d2, R, ch, xi, x[j], pr.dt);
+            near_pair(box, out, static_cast<std::int32_t>(i), j, s, d, d2, R, ch, xi, x[j], pr.dt);
           continue;
         }
         if constexpr (L::kMemory)

@@ -16,15 +16,51 @@
 namespace fracdem::contact {
 namespace {
 
+// Rows looked back over for the contact visited before a new one.
+constexpr int kLookBack = 8;
+
+// the slot of the contact the passes visit just before a new one (the pair at list slot `at` of
+// row i, or i's wall w when at < 0), looking back over a few rows; -1 if there is none
+std::int32_t visited_before(const Workspace& c, std::size_t nw, std::int32_t i, std::int32_t at, std::size_t w) {
+  const auto& list = c.list;
+  auto row = static_cast<std::size_t>(i);
+  std::int32_t s = at;
+  if (at < 0) {  // a wall: i's walls before it, then its pairs
+    for (std::size_t v = w; v-- > 0;)
+      if (const auto k = c.wall_contact[row * nw + v]; k >= 0) return k;
+    s = list.row_end(row);
+  }
+  for (int back = 0;; ++back) {
+    for (std::int32_t q = s; q-- > list.row_upper(row);)
+      if (const auto k = list.contact[q]; k >= 0) return k;
+    if (row == 0 || back == kLookBack) return -1;
+    --row;
+    for (std::size_t v = nw; v-- > 0;)
+      if (const auto k = c.wall_contact[row * nw + v]; k >= 0) return k;
+    s = list.row_end(row);
+  }
+}
+
 // new contacts (the paper's eq. 12, 14), in row order: each particle's pairs, then its walls. Their slots are
-// taken at once, block by block (slot numbers never change results), then each is set up on its own,
+// taken at once, each just after the contact the passes visit before it where there is room (slot
+// numbers never change results: this keeps the passes streaming through the slab without a
+// renumbering), then each is set up on its own,
 // its event (a Begin or a Transit) in the room merge_blocks left for it at the end of the step's events
 void make_contacts(const Model& m, State& st, Workspace& c, std::size_t nb) {
   Contacts& ct = st.contacts;
   const Particles& ps = st.particles;
   Scratch& sc = c.pass;
+  const std::size_t nw = m.walls.size();
   const std::size_t fresh = sc.offsets[nb], first = sc.events.size() - fresh;  // (their events: the last)
-  Table(ct).take(fresh, sc.created);
+  sc.created.resize(fresh);
+  core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
+    const auto& begins = sc.blocks[b].begins;
+    for (std::size_t q = 0; q < begins.size(); ++q) {
+      const detail::Candidate& a = begins[q];
+      sc.created[sc.offsets[b] + q] = visited_before(c, nw, a.i, a.j < 0 ? -1 : a.at, a.j < 0 ? wall_of(a.j) : 0);
+    }
+  });
+  Table(ct).take(sc.created);
   if (sc.F.size() < ct.capacity()) core::grow(sc.F, ct.capacity());
   if (m.rotation && sc.tangent.size() < ct.capacity()) core::grow(sc.tangent, ct.capacity());
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
@@ -40,7 +76,12 @@ void make_contacts(const Model& m, State& st, Workspace& c, std::size_t nb) {
       ct.rec[k].coef[0] = coef[0], ct.rec[k].coef[1] = coef[1];
       ct.rec[k].no_tension = in.no_tension;
       if (m.rotation) tangent_begin(m, ct, k, effective_mass(ps.inv_mass[i], j >= 0 ? ps.inv_mass[j] : 0.0), r_eff);
-      point_slots(m, st, c, k, k);
+      if (j >= 0 && begins[q].at >= 0) {  // (its slot in row i is known: the partner's is looked up)
+        c.list.contact[begins[q].at] = k;
+        if (const std::int32_t s = c.list.slot(j, i); s >= 0) c.list.contact[s] = k;
+      } else {
+        point_slots(m, st, c, k, k);
+      }
       detail::Event& e = sc.events[first + sc.offsets[b] + q];
       e = detail::Event{};
       e.k = k, e.kind = begins[q].transit ? detail::Event::Transit : detail::Event::Begin, e.active0 = false;

@@ -59,6 +59,8 @@ void renumber(const Model& m, State& st, Workspace& c) {
   core::trim(r.order);  // (and what a spike of contacts left it given back)
 }
 
+bool scattered(State& st) { return Table(st.contacts).displaced() > (st.contacts.size() + st.particles.size()) / 32; }
+
 void prepare(const Model& m, State& st, Workspace& c) {
   if (c.ready) return;
   c.box = neighbor::Box::of(m).at(st.time);

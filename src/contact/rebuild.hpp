@@ -19,6 +19,10 @@ void rebuild(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x
 /// Renumber the contacts in the order the passes visit them (each row's pairs, then its walls),
 /// so that the passes stream through the contact records.
 void renumber(const Model& m, State& st, Workspace& c);
+/// Whether the new contacts that found no free slot near their place since the last renumbering
+/// (Table::take, Table::displaced) are more than one in 32 of the contacts and particles together
+/// (a renumbering reads every particle's row): then the passes gain from renumbering them.
+bool scattered(State& st);
 /// The two list slots (or the wall slot) of contact k: set to `value`.
 void point_slots(const Model& m, const State& st, Workspace& c, std::int32_t k, std::int32_t value);
 

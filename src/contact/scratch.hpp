@@ -40,6 +40,7 @@ struct Event {
 /// A particle pair (or particle-wall pair, j < 0) that touches at the step's end without a contact.
 struct Candidate {
   std::int32_t i, j;
+  std::int32_t at = -1;  // its slot in row i of the neighbour list (-1: a wall)
   bool transit = false;  // apart at the step's end: it touched only inside the step
 };
 

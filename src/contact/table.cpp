@@ -1,8 +1,11 @@
-// The contact slab (include/fracdem/contacts.hpp, contact/table.hpp): slots reused through a free
-// stack, arrays grown with headroom so that a run in steady state does not allocate.
+// The contact slab (include/fracdem/contacts.hpp, contact/table.hpp): free slots kept as bits, a
+// new contact placed near the contact visited before it, arrays grown with headroom so that a run
+// in steady state does not allocate.
 #include "contact/table.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <stdexcept>
 
 #include "core/capacity.hpp"
 #include "core/permute.hpp"
@@ -51,25 +54,73 @@ void Table::reserve(std::size_t n) {
   core::grow(c_.i, n, 0), core::grow(c_.j, n, 0);
   core::grow(c_.t_begin, n, 0.0), core::grow(c_.t_end, n, 0.0);
   core::grow(c_.law_state, n * static_cast<std::size_t>(c_.state_size), 0.0);
-  // new slots are taken lowest first
-  c_.free_slots_.reserve(n);
-  for (std::size_t k = n; k-- > had;) c_.free_slots_.push_back(static_cast<std::int32_t>(k));
+  core::grow(c_.free_bits_, (n + 63) / 64, std::uint64_t{0});
+  for (std::size_t k = had; k < n; ++k) set_free(k, true);
+}
+
+void Table::set_free(std::size_t k, bool free) {
+  const std::uint64_t bit = std::uint64_t{1} << (k & 63);
+  c_.free_bits_[k >> 6] = free ? c_.free_bits_[k >> 6] | bit : c_.free_bits_[k >> 6] & ~bit;
+}
+
+std::int64_t Table::free_in(std::size_t lo, std::size_t hi, bool last) const {
+  hi = std::min(hi, c_.capacity());
+  if (lo >= hi) return -1;
+  const std::size_t w0 = lo >> 6, w1 = (hi - 1) >> 6;
+  // the free bits of word w within [lo, hi)
+  const auto bits = [&](std::size_t w) {
+    std::uint64_t b = c_.free_bits_[w];
+    if (w == w0) b &= ~std::uint64_t{0} << (lo & 63);
+    if (w == w1 && (hi & 63) != 0) b &= ~(~std::uint64_t{0} << (hi & 63));
+    return b;
+  };
+  if (last) {
+    for (std::size_t w = w1 + 1; w-- > w0;)
+      if (const auto b = bits(w))
+        return static_cast<std::int64_t>(w * 64 + 63 - static_cast<std::size_t>(std::countl_zero(b)));
+  } else {
+    for (std::size_t w = w0; w <= w1; ++w)
+      if (const auto b = bits(w))
+        return static_cast<std::int64_t>(w * 64 + static_cast<std::size_t>(std::countr_zero(b)));
+  }
+  return -1;
+}
+
+std::int32_t Table::any_free() {
+  const std::size_t words = c_.free_bits_.size();
+  for (std::size_t q = 0; q < words; ++q) {
+    const std::size_t w = (c_.free_cursor_ + q) % words;
+    if (const auto b = c_.free_bits_[w]) {
+      c_.free_cursor_ = w;
+      return static_cast<std::int32_t>(w * 64 + static_cast<std::size_t>(std::countr_zero(b)));
+    }
+  }
+  throw std::logic_error("contact table: no free slot");
 }
 
 std::int32_t Table::allocate(std::int32_t a, std::int32_t b, std::int16_t law_index) {
-  if (c_.free_slots_.empty()) reserve(std::max<std::size_t>(64, c_.capacity() + c_.capacity() / 2));
-  const std::int32_t k = c_.free_slots_.back();
-  c_.free_slots_.pop_back();
+  if (free_count() == 0) reserve(std::max<std::size_t>(64, c_.capacity() + c_.capacity() / 2));
+  const std::int32_t k = any_free();
+  set_free(static_cast<std::size_t>(k), false);
   init(k, a, b, law_index);
   ++c_.live_;
   return k;
 }
 
-void Table::take(std::size_t n, std::vector<std::int32_t>& slots) {
-  if (c_.free_slots_.size() < n) reserve(std::max<std::size_t>(64, c_.capacity() + std::max(n, c_.capacity() / 2)));
-  slots.resize(n);
-  for (std::size_t q = 0; q < n; ++q) slots[q] = c_.free_slots_[c_.free_slots_.size() - 1 - q];
-  c_.free_slots_.resize(c_.free_slots_.size() - n);
+void Table::take(std::vector<std::int32_t>& slots) {
+  const std::size_t n = slots.size(), have = free_count();
+  if (have < n) reserve(std::max<std::size_t>(64, c_.capacity() + std::max(n - have, c_.capacity() / 2)));
+  for (auto& k : slots) {
+    std::int64_t at = -1;
+    if (k >= 0) {
+      const auto h = static_cast<std::size_t>(k);
+      at = free_in(h > kNear ? h - kNear : 0, h, true);
+      if (at < 0) at = free_in(h + 1, h + 1 + kNear, false);
+    }
+    if (at < 0) at = any_free(), ++c_.displaced_;
+    k = static_cast<std::int32_t>(at);
+    set_free(static_cast<std::size_t>(at), false);
+  }
   c_.live_ += n;
 }
 
@@ -85,7 +136,7 @@ void Table::init(std::int32_t k, std::int32_t a, std::int32_t b, std::int16_t la
 void Table::release(std::int32_t k) {
   detach_memory(k);
   c_.rec[k].status = ContactStatus::Free;
-  c_.free_slots_.push_back(k);
+  set_free(static_cast<std::size_t>(k), true);
   --c_.live_;
 }
 
@@ -163,19 +214,26 @@ void Table::compact(const std::vector<std::int32_t>& order, std::vector<std::int
   auto& from = scratch.from;
   auto& done = scratch.done;
   const std::size_t cap = c_.capacity(), n = order.size();
-  // the whole permutation: the live slots in `order`, then the free ones as they were
+  // the whole permutation: the live slots in `order`, a free place after every kGapEvery while
+  // the free slots last (they fill the free places in order), the rest after
+  const std::size_t gaps = std::min(n / kGapEvery, cap - n);
   renamed.assign(cap, -1);
-  from.resize(cap);
-  for (std::size_t q = 0; q < n; ++q) from[q] = order[q], renamed[order[q]] = static_cast<std::int32_t>(q);
-  std::size_t q = n;
-  for (std::size_t k = 0; k < cap; ++k)
-    if (renamed[k] < 0) from[q++] = static_cast<std::int32_t>(k);
+  from.assign(cap, -1);
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::size_t at = q + std::min(q / kGapEvery, gaps);
+    from[at] = order[q], renamed[order[q]] = static_cast<std::int32_t>(at);
+  }
+  for (std::size_t p = 0, old = 0; p < cap; ++p)
+    if (from[p] < 0) {
+      while (renamed[old] >= 0) ++old;
+      from[p] = static_cast<std::int32_t>(old++);
+    }
   const auto ss = static_cast<std::size_t>(c_.state_size);
   ContactRecord r_aside;
   std::int32_t i_aside = 0, j_aside = 0;
   double tb_aside = 0.0, te_aside = 0.0;
   double ls_aside[laws::kMaxStateSize];
-  core::permute(from, done, cap, [&](std::size_t to, std::size_t src) {  // index cap: the value set aside
+  const auto move = [&](std::size_t to, std::size_t src) {  // index cap: the value set aside
     (to == cap ? r_aside : c_.rec[to]) = src == cap ? r_aside : c_.rec[src];
     (to == cap ? i_aside : c_.i[to]) = src == cap ? i_aside : c_.i[src];
     (to == cap ? j_aside : c_.j[to]) = src == cap ? j_aside : c_.j[src];
@@ -183,10 +241,19 @@ void Table::compact(const std::vector<std::int32_t>& order, std::vector<std::int
     (to == cap ? te_aside : c_.t_end[to]) = src == cap ? te_aside : c_.t_end[src];
     for (std::size_t c = 0; c < ss; ++c)
       (to == cap ? ls_aside[c] : c_.law_state[to * ss + c]) = src == cap ? ls_aside[c] : c_.law_state[src * ss + c];
+  };
+  // (the records, 64 bytes at random: three quarters of the renumbering's time waited for them)
+  core::permute(from, done, cap, move, [&](std::size_t src) {
+    __builtin_prefetch(&c_.rec[src], 1);
+    __builtin_prefetch(&c_.t_begin[src], 1);
   });
-  c_.free_slots_.clear();
-  for (std::size_t k = cap; k-- > n;) c_.free_slots_.push_back(static_cast<std::int32_t>(k));
+  // every place free but the live ones' (none beyond the capacity)
+  std::fill(c_.free_bits_.begin(), c_.free_bits_.end(), ~std::uint64_t{0});
+  if (cap % 64 != 0) c_.free_bits_.back() = ~(~std::uint64_t{0} << (cap % 64));
+  for (std::size_t q = 0; q < n; ++q) set_free(q + std::min(q / kGapEvery, gaps), false);
+  c_.free_cursor_ = 0;
   c_.live_ = n;
+  c_.displaced_ = 0;
   // the history pools in the same order, so that the passes stream through them too
   compact_pool(Memory::Young, {{&c_.young_, c_.young_stride_}}, c_.free_young_, scratch);
   compact_pool(Memory::Old, {{&c_.old_heads_, c_.old_head_stride_}, {&c_.old_, c_.old_stride_}}, c_.free_old_, scratch);

@@ -11,14 +11,19 @@
 namespace fracdem::core {
 
 /// Apply a permutation in place: position q takes what was at from[q] (q < count). move(to, src)
-/// moves one element; index `count` stands for a value set aside.
-template <class Move>
-void permute(const std::vector<std::int32_t>& from, std::vector<std::uint8_t>& done, std::size_t count, Move&& move) {
+/// moves one element; index `count` stands for a value set aside. ahead(src) is told, kAhead moves
+/// before move reads it, each source a cycle will read (to ask the cache for it: a cycle's reads
+/// jump about an array that need not fit in the cache, and each would wait for memory).
+template <class Move, class Ahead>
+void permute(const std::vector<std::int32_t>& from, std::vector<std::uint8_t>& done, std::size_t count, Move&& move,
+             Ahead&& ahead) {
+  constexpr int kAhead = 16;
   done.assign(count, 0);
   for (std::size_t s0 = 0; s0 < count; ++s0) {
     if (done[s0] || static_cast<std::size_t>(from[s0]) == s0) continue;
     move(count, s0);  // s0's value aside
-    std::size_t at = s0;
+    std::size_t at = s0, lead = s0;
+    for (int q = 0; q < kAhead; ++q) ahead(lead = static_cast<std::size_t>(from[lead]));
     for (;;) {
       done[at] = 1;
       const auto src = static_cast<std::size_t>(from[at]);
@@ -26,10 +31,16 @@ void permute(const std::vector<std::int32_t>& from, std::vector<std::uint8_t>& d
         move(at, count);  // the value set aside
         break;
       }
+      ahead(lead = static_cast<std::size_t>(from[lead]));  // (past the cycle's end: it goes round again)
       move(at, src);
       at = src;
     }
   }
+}
+
+template <class Move>
+void permute(const std::vector<std::int32_t>& from, std::vector<std::uint8_t>& done, std::size_t count, Move&& move) {
+  permute(from, done, count, move, [](std::size_t) {});
 }
 
 /// The vector v permuted in place: v[q] takes what was at from[q] (from: a permutation of v's places).

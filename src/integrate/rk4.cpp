@@ -240,7 +240,7 @@ void step(const Model& m, State& st, contact::Workspace& c, Rk4Scratch& r) {
   const std::size_t n = ps.size();
   const double dt = m.dt, t0 = st.time, t1 = t0 + dt;
   contact::prepare(m, st, c);
-  if (c.renumber_due) contact::renumber(m, st, c);
+  if (c.renumber_due || contact::scattered(st)) contact::renumber(m, st, c);
   contact::box_for_step(c, t0, t1);
   contact::StepEnd& end = c.end;
   stages<L, Rot>(m, st, c, r);

@@ -12,11 +12,13 @@
 namespace fracdem::integrate {
 namespace {
 
-// Steps between renumberings of the contacts (besides every rebuild). New contacts take free
-// slots anywhere; renumbered, each thread's contacts lie together again, where two threads had
-// been writing records in the same cache lines: 8 rather than 32 ran the gas at N = 97 336 on two
-// threads 1.10x, on one 1.01x to 1.05x, at N = 10 648 0.98x to 0.99x (docs/performance.md).
-constexpr std::int64_t kRenumberEvery = 8;
+// Steps between renumberings of the contacts (besides every rebuild, and whenever new contacts
+// found no room near their place: contact::scattered). A new contact takes a free slot just
+// before the one the passes visit before it (contact::Table::take), so the slab stays nearly in
+// their order; renumbering restores it exactly. Every 32 steps rather than every 8 with new
+// contacts anywhere: the gas at N = 97 336 over 1500 steps 1.04x to 1.07x on one thread, 1.07x to
+// 1.10x on two (docs/performance.md).
+constexpr std::int64_t kRenumberEvery = 32;
 
 using contact::Geometry;
 
@@ -209,7 +211,7 @@ void step(const Model& m, State& st, contact::Workspace& c, VerletScratch& s) {
   if (moved) {
     if (const auto i = contact::first_nonfinite(end.x1, end.v1); i >= 0) contact::fail_nonfinite(m, st, c, i, t1);
     contact::rebuild(m, st, c, end.x1);
-  } else if (st.step % kRenumberEvery == 0) {
+  } else if (st.step % kRenumberEvery == 0 || contact::scattered(st)) {
     contact::renumber(m, st, c);
   }
 
