@@ -12,9 +12,12 @@ namespace fracdem::io {
 
 class BufferedWriter {
  public:
+  /// What a checkpoint is written through: 64 KiB, each a single write call. A mebibyte added 1 MB
+  /// to a run's peak of memory, which comes when its last checkpoint is written.
+  static constexpr std::size_t kCapacity = std::size_t{1} << 16;
   /// `capacity`: bytes held before they go to the file; a piece at least that long goes to the
   /// file at once, after what is held (never before it).
-  explicit BufferedWriter(std::FILE* file, std::size_t capacity = std::size_t{1} << 20);
+  explicit BufferedWriter(std::FILE* file, std::size_t capacity = kCapacity);
 
   void raw(const char* data, std::size_t n);
   template <class T>

@@ -66,12 +66,13 @@ TEST(BufferedWriter, RandomPiecesMatchTheirConcatenation) {
 }
 
 TEST(BufferedWriter, TheCheckpointsCapacityWithArraysOfRealSizes) {
-  // the default capacity (1 MiB) and the pieces a checkpoint writes: eight-byte values between
-  // arrays of 24 and 8 bytes a particle, for particle counts on both sides of each threshold
-  for (const std::size_t n : {21845u, 21846u, 43690u, 43691u, 65536u, 65537u, 131072u, 131073u}) {
+  // the checkpoint's capacity and the pieces a checkpoint writes: eight-byte values between
+  // arrays of 24, 8 and 4 bytes a particle, for particle counts on both sides of each threshold
+  const std::size_t cap = BufferedWriter::kCapacity;
+  for (const std::size_t n : {cap / 24, cap / 24 + 1, cap / 8, cap / 8 + 1, cap / 4, cap / 4 + 1, cap, cap + 1}) {
     std::vector<std::size_t> sizes;
     for (std::size_t bytes : {24 * n, 24 * n, 8 * n, 4 * n, 8 * n}) sizes.insert(sizes.end(), {8, 8, bytes});
-    expect_concatenation(sizes, std::size_t{1} << 20);
+    expect_concatenation(sizes, cap);
   }
 }
 
