@@ -16,7 +16,7 @@ namespace {
 // found no room near their place: contact::scattered). A new contact takes a free slot just
 // before the one the passes visit before it (contact::Table::take), so the slab stays nearly in
 // their order; renumbering restores it exactly. Every 32 steps rather than every 8 with new
-// contacts anywhere: the gas at N = 97 336 over 1500 steps 1.04x to 1.07x on one thread, 1.07x to
+// contacts anywhere: the gas at N = 97 336 over 1500 steps 1.03x to 1.07x on one thread, 1.07x to
 // 1.10x on two (docs/performance.md).
 constexpr std::int64_t kRenumberEvery = 32;
 
