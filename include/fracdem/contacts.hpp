@@ -107,7 +107,7 @@ class Contacts {
  private:
   friend class contact::Table;
   std::size_t live_ = 0;  // slots in use
-  // the free slots, a bit each (a new contact takes one just after the contact the passes visit
+  // the free slots, a bit each (a new contact takes one next to the contact the passes visit
   // before it: contact::Table::take), where a search for any free one starts, and how many
   // contacts found none near their place since the last renumbering
   std::vector<std::uint64_t> free_bits_;

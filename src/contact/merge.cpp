@@ -42,9 +42,9 @@ std::int32_t visited_before(const Workspace& c, std::size_t nw, std::int32_t i, 
 }
 
 // new contacts (the paper's eq. 12, 14), in row order: each particle's pairs, then its walls. Their slots are
-// taken at once, each just after the contact the passes visit before it where there is room (slot
-// numbers never change results: this keeps the passes streaming through the slab without a
-// renumbering), then each is set up on its own,
+// taken at once, each next to the contact the passes visit before it where there is room (slot
+// numbers never change results: this keeps the passes streaming through the slab between
+// renumberings), then each is set up on its own,
 // its event (a Begin or a Transit) in the room merge_blocks left for it at the end of the step's events
 void make_contacts(const Model& m, State& st, Workspace& c, std::size_t nb) {
   Contacts& ct = st.contacts;

@@ -220,7 +220,7 @@ void Table::compact(const std::vector<std::int32_t>& order, std::vector<std::int
   renamed.assign(cap, -1);
   from.assign(cap, -1);
   for (std::size_t q = 0; q < n; ++q) {
-    const std::size_t at = q + std::min(q / kGapEvery, gaps);
+    const std::size_t at = q + std::min(q / kGapEvery, gaps);  // (the q-th live place)
     from[at] = order[q], renamed[order[q]] = static_cast<std::int32_t>(at);
   }
   for (std::size_t p = 0, old = 0; p < cap; ++p)
@@ -250,7 +250,7 @@ void Table::compact(const std::vector<std::int32_t>& order, std::vector<std::int
   // every place free but the live ones' (none beyond the capacity)
   std::fill(c_.free_bits_.begin(), c_.free_bits_.end(), ~std::uint64_t{0});
   if (cap % 64 != 0) c_.free_bits_.back() = ~(~std::uint64_t{0} << (cap % 64));
-  for (std::size_t q = 0; q < n; ++q) set_free(q + std::min(q / kGapEvery, gaps), false);
+  for (const auto k : order) set_free(static_cast<std::size_t>(renamed[k]), false);
   c_.free_cursor_ = 0;
   c_.live_ = n;
   c_.displaced_ = 0;

@@ -44,9 +44,8 @@ TEST(Table, RenumberingLaysTheContactsOutInOrderWithRoomBetween) {
     CompactScratch scratch;
     Table(ct).compact(order, renamed, scratch);
     const std::size_t gaps = std::min(n / Table::kGapEvery, cap - n);
-    std::size_t at = 0;
     for (std::size_t q = 0; q < n; ++q) {
-      at = q + std::min(q / Table::kGapEvery, gaps);
+      const std::size_t at = q + std::min(q / Table::kGapEvery, gaps);
       ASSERT_TRUE(ct.is_live(at)) << q;
       EXPECT_EQ(ct.i[at], who[q]);
       EXPECT_EQ(ct.j[at], who[q] + 1);
