@@ -207,7 +207,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
     out.clear();
     const neighbor::Box box = c.box;  // a local copy: no reloads after the stores below
     const std::int32_t* partner = c.list.partner.data();
-    const std::int32_t* slot_contact = c.list.contact.data();
+    const std::int32_t* slot_contact = c.list.contacts();
     const std::int32_t* wall_contact = c.wall_contact.data();
     const Vec3* x = in.x1.data();
     const Vec3* v = in.vr.data();

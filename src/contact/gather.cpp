@@ -16,17 +16,18 @@ void gather(const Model& m, const State& st, const Workspace& c, const std::vect
   core::parallel_for(n, m.threads, [&](std::size_t i) {
     Vec3 sum = external[i], tq;
     // partners below i: i is the contact's j (+P e); above: its i (-P e); walls: -P e
-    for (std::int32_t s = list.row_begin(i); s < list.row_upper(i); ++s)
-      if (const std::int32_t k = list.contact[s]; k >= 0) {
+    for (std::int32_t s = list.row_begin(i), left = list.lower_contacts(i); left > 0 && s < list.row_upper(i); ++s)
+      if (const std::int32_t k = list.contact(s); k >= 0) {
         sum += sc.F[k];
         if (rot) sum += sc.tangent[k].F, tq += sc.tangent[k].Tj;
+        --left;
       }
     const auto own = [&](std::int32_t k) {
       sum -= sc.F[k];
       if (rot) sum -= sc.tangent[k].F, tq += sc.tangent[k].Ti;
     };
     for (std::int32_t s = list.row_upper(i); s < list.row_end(i); ++s)
-      if (const std::int32_t k = list.contact[s]; k >= 0) own(k);
+      if (const std::int32_t k = list.contact(s); k >= 0) own(k);
     for (std::size_t w = 0; w < nw; ++w)
       if (const std::int32_t k = c.wall_contact[i * nw + w]; k >= 0) own(k);
     f[i] = sum;
@@ -53,7 +54,7 @@ void resum_own(const Model& m, State& st, Workspace& c) {
       if (m.rotation) own -= sc.tangent[k].F, own_t += sc.tangent[k].Ti;
     };
     for (std::int32_t s = list.row_upper(i); s < list.row_end(i); ++s)
-      if (const std::int32_t k = list.contact[s]; k >= 0) add(k);
+      if (const std::int32_t k = list.contact(s); k >= 0) add(k);
     for (std::size_t w = 0; w < nw; ++w)
       if (const std::int32_t k = c.wall_contact[static_cast<std::size_t>(i) * nw + w]; k >= 0) add(k);
     sc.own[i] = own;

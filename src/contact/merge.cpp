@@ -32,7 +32,7 @@ std::int32_t visited_before(const Workspace& c, std::size_t nw, std::int32_t i, 
   }
   for (int back = 0;; ++back) {
     for (std::int32_t q = s; q-- > list.row_upper(row);)
-      if (const auto k = list.contact[q]; k >= 0) return k;
+      if (const auto k = list.contact(q); k >= 0) return k;
     if (row == 0 || back == kLookBack) return -1;
     --row;
     for (std::size_t v = nw; v-- > 0;)
@@ -77,8 +77,7 @@ void make_contacts(const Model& m, State& st, Workspace& c, std::size_t nb) {
       ct.rec[k].no_tension = in.no_tension;
       if (m.rotation) tangent_begin(m, ct, k, effective_mass(ps.inv_mass[i], j >= 0 ? ps.inv_mass[j] : 0.0), r_eff);
       if (j >= 0 && begins[q].at >= 0) {  // (its slot in row i is known: the partner's is looked up)
-        c.list.contact[begins[q].at] = k;
-        if (const std::int32_t s = c.list.slot(j, i); s >= 0) c.list.contact[s] = k;
+        c.list.point(i, j, k, begins[q].at);
       } else {
         point_slots(m, st, c, k, k);
       }
@@ -160,9 +159,7 @@ void rollback(State& st, Workspace& c) {
       const std::size_t nw = c.wall_contact.size() / std::max<std::size_t>(1, st.particles.size());
       c.wall_contact[static_cast<std::size_t>(i) * nw + wall_of(j)] = -1;
     } else {
-      const std::int32_t a = c.list.slot(i, j), b = c.list.slot(j, i);
-      if (a >= 0) c.list.contact[a] = -1;
-      if (b >= 0) c.list.contact[b] = -1;
+      c.list.point(i, j, -1);
     }
     Table(st.contacts).release(k);
   }

@@ -16,9 +16,7 @@ void point_slots(const Model& m, const State& st, Workspace& c, std::int32_t k, 
     c.wall_contact[static_cast<std::size_t>(i) * m.walls.size() + wall_of(j)] = value;
     return;
   }
-  const std::int32_t a = c.list.slot(i, j), b = c.list.slot(j, i);
-  if (a >= 0) c.list.contact[a] = value;
-  if (b >= 0) c.list.contact[b] = value;
+  c.list.point(i, j, value);
 }
 
 void rebuild(const Model& m, State& st, Workspace& c, const std::vector<Vec3>& x, bool renumber_now) {
@@ -44,15 +42,13 @@ void renumber(const Model& m, State& st, Workspace& c) {
   r.order.clear();
   for (std::size_t i = 0; i < n; ++i) {
     for (std::int32_t s = c.list.row_upper(i); s < c.list.row_end(i); ++s)
-      if (c.list.contact[s] >= 0) r.order.push_back(c.list.contact[s]);
+      if (c.list.contact(s) >= 0) r.order.push_back(c.list.contact(s));
     for (std::size_t w = 0; w < nw; ++w)
       if (c.wall_contact[i * nw + w] >= 0) r.order.push_back(c.wall_contact[i * nw + w]);
   }
   if (r.order.size() != ct.size()) throw std::logic_error("neighbour list: a contact's pair is not listed");
   Table(ct).compact(r.order, r.renamed, r.compact);
-  core::parallel_for(c.list.contact.size(), m.threads, [&](std::size_t s) {
-    if (const auto k = c.list.contact[s]; k >= 0) c.list.contact[s] = r.renamed[k];
-  });
+  c.list.rename(r.renamed, m.threads);
   for (auto& k : c.wall_contact)
     if (k >= 0) k = r.renamed[k];
   c.renumber_due = false;

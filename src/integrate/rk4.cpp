@@ -209,7 +209,7 @@ void stage_work(const Model& m, State& st, contact::Workspace& c, const Rk4Scrat
   const std::size_t n = st.particles.size(), nw = m.walls.size();
   core::parallel_for(n, m.threads, [&](std::size_t i) {
     double w = 0.0, ww = 0.0;
-    for (std::int32_t s = c.list.row_upper(i); s < c.list.row_end(i); ++s) stages_of(c.list.contact[s], w, ww);
+    for (std::int32_t s = c.list.row_upper(i); s < c.list.row_end(i); ++s) stages_of(c.list.contact(s), w, ww);
     for (std::size_t q = 0; q < nw; ++q) stages_of(c.wall_contact[i * nw + q], w, ww);
     sc.row_work[i] = w;
     sc.row_external[i] = ww + r.power[i] * dt / 6.0;

@@ -130,7 +130,7 @@ void closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratc
   const auto& list = c.list;
   // (the arrays by their data, in registers through the loop)
   const Vec3 *F = sc.F.data(), *v0 = ps.v.data();
-  const std::int32_t* slot_contact = list.contact.data();
+  const std::int32_t* slot_contact = list.contacts();
   Vec3 *own = sc.own.data(), *v1 = end.v1.data(), *x1 = end.x1.data();
   double* external_work = sc.row_external.data();  // (the moving walls' and events' already)
   const double *inv_mass = ps.inv_mass.data(), *mass = ps.mass.data();
@@ -147,10 +147,13 @@ void closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratc
       Vec3 f = fe + own[i];
       Vec3 tq;
       if constexpr (Rot) tq = sc.own_t[i];
-      for (std::int32_t q = list.row_begin(i), upper = list.row_upper(i); q < upper; ++q)
+      // (the partners below i, up to the last that holds a contact: in a gas, most rows hold none)
+      for (std::int32_t q = list.row_begin(i), upper = list.row_upper(i), left = list.lower_contacts(i);
+           left > 0 && q < upper; ++q)
         if (const std::int32_t k = slot_contact[q]; k >= 0) {
           f += F[k];
           if constexpr (Rot) f += sc.tangent[k].F, tq += sc.tangent[k].Tj;
+          --left;
         }
       own[i] = f;  // the pass's own sums become the forces at the step's end
       const Vec3 v = v1[i] + f * (0.5 * dt * inv_mass[i]);

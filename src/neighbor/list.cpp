@@ -1,6 +1,7 @@
 #include "neighbor/list.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 #include "core/parallel.hpp"
@@ -49,9 +50,10 @@ void List::build(const Box& box, const std::vector<Vec3>& x, const std::vector<d
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] = start_[i] + upper_[i];
   const std::size_t total = static_cast<std::size_t>(start_[n]);
   if (partner.capacity() < total) partner.reserve(total + total / 5);  // headroom: rebuilds rarely allocate
-  if (contact.capacity() < total) contact.reserve(total + total / 5);
+  if (contact_.capacity() < total) contact_.reserve(total + total / 5);
   partner.resize(total);
-  contact.assign(total, -1);
+  contact_.assign(total, -1);
+  lower_.assign(n, 0);
   core::parallel_for(n, threads, [&](std::size_t i) {
     std::int32_t* row = partner.data() + start_[i];
     std::int32_t k = 0;
@@ -76,13 +78,33 @@ std::int32_t List::slot(std::int32_t i, std::int32_t j) const {
 }
 
 void List::attach(const Contacts& c) {
-  std::fill(contact.begin(), contact.end(), -1);
+  std::fill(contact_.begin(), contact_.end(), -1);
+  std::fill(lower_.begin(), lower_.end(), 0);
   for (std::size_t k = 0; k < c.capacity(); ++k) {
     if (!c.is_live(k) || c.j[k] < 0) continue;
     const std::int32_t a = slot(c.i[k], c.j[k]), b = slot(c.j[k], c.i[k]);
     if (a < 0 || b < 0) throw std::logic_error("neighbour list: a contact's pair is not listed");
-    contact[a] = contact[b] = static_cast<std::int32_t>(k);
+    set(static_cast<std::size_t>(c.i[k]), a, static_cast<std::int32_t>(k));
+    set(static_cast<std::size_t>(c.j[k]), b, static_cast<std::int32_t>(k));
   }
+}
+
+void List::set(std::size_t i, std::int32_t s, std::int32_t k) {
+  std::int32_t& slot_k = contact_[static_cast<std::size_t>(s)];
+  if (s < upper_[i] && (slot_k >= 0) != (k >= 0))  // (atomic: another pair of row i may change at once)
+    std::atomic_ref<std::int32_t>(lower_[i]).fetch_add(k >= 0 ? 1 : -1, std::memory_order_relaxed);
+  slot_k = k;
+}
+
+void List::point(std::int32_t i, std::int32_t j, std::int32_t k, std::int32_t at) {
+  if (const std::int32_t a = at >= 0 ? at : slot(i, j); a >= 0) set(static_cast<std::size_t>(i), a, k);
+  if (const std::int32_t b = slot(j, i); b >= 0) set(static_cast<std::size_t>(j), b, k);
+}
+
+void List::rename(const std::vector<std::int32_t>& renamed, int threads) {
+  core::parallel_for(contact_.size(), threads, [&](std::size_t s) {
+    if (const auto k = contact_[s]; k >= 0) contact_[s] = renamed[static_cast<std::size_t>(k)];
+  });
 }
 
 }  // namespace fracdem::neighbor

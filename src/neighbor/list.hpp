@@ -30,6 +30,16 @@ class List {
   /// Point every pair contact's two slots at it (the rest -1). Throws std::logic_error if a
   /// contact's pair is not in the list (an engine invariant).
   void attach(const Contacts& contacts);
+  /// Point the pair (i, j)'s slots in both rows at contact k (-1: none); `at`, when known, is
+  /// j's slot in row i. Pairs apart may be pointed from several threads at once.
+  void point(std::int32_t i, std::int32_t j, std::int32_t k, std::int32_t at = -1);
+  /// Each slot's contact k renamed to renamed[k] (the contacts renumbered).
+  void rename(const std::vector<std::int32_t>& renamed, int threads);
+  std::int32_t contact(std::size_t s) const { return contact_[s]; }
+  const std::int32_t* contacts() const { return contact_.data(); }
+  /// How many of row i's slots below row_upper(i) hold a contact: a pass over what the partners
+  /// with lower ids found stops after them, and skips a row without any (most rows, in a gas).
+  std::int32_t lower_contacts(std::size_t i) const { return lower_[i]; }
   /// The squared displacement since the build beyond which the list is stale, at the box's time.
   double stale2(const Box& box) const {
     const double h = 0.5 * (skin - box.slid_since(built_at));
@@ -49,7 +59,6 @@ class List {
   Grid& cells() { return grid_; }
 
   std::vector<std::int32_t> partner;  // per slot
-  std::vector<std::int32_t> contact;  // per slot: the pair's contact, or -1
 
   std::vector<Vec3> x_ref;  // positions at the build
   double built_at = 0.0;    // the box's time at the build (Lees-Edwards images slide after it)
@@ -59,9 +68,12 @@ class List {
 
  private:
   std::int64_t key(std::int32_t j) const { return id_.empty() ? j : id_[j]; }
+  void set(std::size_t i, std::int32_t s, std::int32_t k);
+  std::vector<std::int32_t> contact_;  // per slot: the pair's contact, or -1
   std::vector<std::int32_t> start_, upper_;
-  std::vector<std::int64_t> id_;  // the ids at the build (empty: rows by index)
-  std::vector<Vec3> wrapped_;     // (Lees-Edwards) the positions wrapped into the box, for binning
+  std::vector<std::int32_t> lower_;  // per row: its lower slots holding a contact (lower_contacts)
+  std::vector<std::int64_t> id_;     // the ids at the build (empty: rows by index)
+  std::vector<Vec3> wrapped_;        // (Lees-Edwards) the positions wrapped into the box, for binning
   Grid grid_;
 };
 

@@ -12,8 +12,10 @@
 
 #include "checkpoint/checkpoint.hpp"
 #include "fracdem/simulation.hpp"
+#include "neighbor/list.hpp"
 #include "simulation/cache.hpp"
 #include "simulation/population.hpp"
+#include "support/lattice.hpp"
 #include "support/scenario_file.hpp"
 
 namespace fracdem {
@@ -72,6 +74,51 @@ TEST(Layout, SameBitsWhereverTheParticlesAreInMemory) {
       resorted.threads = 2;
       EXPECT_TRUE(run(resorted, shuffled(c.state, 2), k.steps) == reference) << label << ": re-sorted every 7 steps";
     }
+  }
+}
+
+// each row's count of the contacts in its lower slots (neighbor::List::lower_contacts, which lets
+// the closing pass stop early) matches what the slots hold after every step, through insertions,
+// removals, re-sorts, renumberings and events, on both integrators and two threads; returns the
+// pair contacts counted over the run
+std::int64_t lower_counts_checked(Spec spec, int steps, IntegratorKind integ) {
+  spec.integrator = integ;
+  Compiled c = compile(spec);
+  EXPECT_TRUE(c.ok());
+  Model m = c.model;
+  m.threads = 2, m.sort_every = 50;
+  State st = c.state;
+  std::int64_t counted = 0;
+  for (int n = 0; n < steps; ++n) {
+    step(m, st);
+    const neighbor::List& list = st.cache->contact.list;
+    std::int64_t pairs = 0, lower = 0;
+    for (std::size_t k = 0; k < st.contacts.capacity(); ++k) pairs += st.contacts.is_live(k) && st.contacts.j[k] >= 0;
+    for (std::size_t i = 0; i < list.rows(); ++i) {
+      std::int32_t held = 0;
+      for (auto s = list.row_begin(i); s < list.row_upper(i); ++s) held += list.contact(s) >= 0;
+      if (held != list.lower_contacts(i)) {
+        ADD_FAILURE() << "step " << n << " row " << i << ": " << list.lower_contacts(i) << " counted, " << held
+                      << " held";
+        return -1;
+      }
+      lower += held;
+    }
+    EXPECT_EQ(lower, pairs) << "step " << n;  // each pair contact in one row's lower slots
+    counted += lower;
+  }
+  return counted;
+}
+
+TEST(Layout, EachRowCountsTheContactsInItsLowerSlots) {
+  const std::string tests = FRACDEM_TEST_DATA;
+  for (const IntegratorKind integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+    SCOPED_TRACE(integ == IntegratorKind::RK4 ? "RK4" : "Verlet");
+    // a dense gas: 1.5 contacts per particle begin at once, and most end within 1000 steps
+    EXPECT_GT(lower_counts_checked(testing::lattice_gas(8, 1.0, 0.1, 3), 1000, integ), 100000);
+    EXPECT_GT(lower_counts_checked(spec_of(tests + "/scenarios/pour.yaml"), 3000, integ), 200);  // in and out
+    EXPECT_GT(lower_counts_checked(spec_of(tests + "/scenarios/walls3d.yaml"), 3000, integ), 1000);
+    EXPECT_GT(lower_counts_checked(spec_of(tests + "/scenarios/cohesive2d.yaml"), 3000, integ), 50000);
   }
 }
 
