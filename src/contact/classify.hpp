@@ -269,9 +269,15 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
                      pair_partners(ri, radius[j], g.overlap, box.relative_velocity(xi, x[j], u[j] - u[i]),
                                    Rot ? w1[i] : Vec3{}, Rot ? w1[j] : Vec3{}));
       }
-      if (nw > 0 && i < owned)  // (a ghost's walls are its owner's)
-        own -= wall_row<L, Rot>(m, st, sc, F, wall_contact + i * nw, i, xi, vi, u[i], Rot ? w1[i] : Vec3{}, pr,
-                                trapezoid, out, tangential);
+      if (nw > 0 && i < owned) {  // (a ghost's walls are its owner's)
+        // most particles touch no wall and begin to touch none: then their walls' pass is not called
+        bool quiet = true;
+        for (std::size_t w = 0; w < nw && quiet; ++w)
+          quiet = wall_contact[i * nw + w] < 0 && !(wall_overlap(m.walls[w], sc.poses1[w], ri, xi) > 0.0);
+        if (!quiet)
+          own -= wall_row<L, Rot>(m, st, sc, F, wall_contact + i * nw, i, xi, vi, u[i], Rot ? w1[i] : Vec3{}, pr,
+                                  trapezoid, out, tangential);
+      }
       sc.own[i] = own;
       if constexpr (Rot) sc.own_t[i] = own_t;
       sc.row_work[i] = out.work, sc.row_external[i] = out.wall_work;

@@ -48,22 +48,27 @@ double kick_drift(const Model& m, State& st, contact::Workspace& c, VerletScratc
   const double* inv_mass = ps.inv_mass.data();
   const neighbor::Box& box = c.box;
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
+    // (local copies: the stores below cannot make the compiler read them again)
+    const neighbor::Box box_here = box;
+    const double dt_here = dt, limit_here = limit;
+    const bool damped_here = damped;
     bool moved_here = false;
     double reach2 = 0.0;
     for (std::size_t i = b * contact::kRowsPerBlock, last = std::min(n, (b + 1) * contact::kRowsPerBlock); i < last;
          ++i) {
       const Vec3 a0 = f0[i] * inv_mass[i];
-      const Vec3 v = v0[i] + a0 * (0.5 * dt);
+      const Vec3 v = v0[i] + a0 * (0.5 * dt_here);
+      const Vec3 x = x0[i] + v * dt_here;
       v1[i] = v;
-      x1[i] = x0[i] + v * dt;
-      if (damped) vp[i] = v0[i] + a0 * dt;
-      if constexpr (Rot) w1[i] = ps.w[i] + ps.torque[i] * (0.5 * dt * ps.inv_inertia[i]);
-      const Vec3 d = box.separation(ref[i], x1[i]);
-      moved_here = moved_here || !(dot(d, d) <= limit);  // a non-finite position counts as moved
+      x1[i] = x;
+      if (damped_here) vp[i] = v0[i] + a0 * dt_here;
+      if constexpr (Rot) w1[i] = ps.w[i] + ps.torque[i] * (0.5 * dt_here * ps.inv_inertia[i]);
+      const Vec3 d = box_here.separation(ref[i], x);
+      moved_here = moved_here || !(dot(d, d) <= limit_here);  // a non-finite position counts as moved
       reach2 = std::max(reach2, dot(v, v));
     }
     s.kicks[b].moved = moved_here;
-    s.kicks[b].reach = std::sqrt(reach2) * dt;
+    s.kicks[b].reach = std::sqrt(reach2) * dt_here;
   });
   moved = m.neighbor == NeighborKind::LinkedCells;
   double reach = 0.0;
@@ -139,11 +144,16 @@ void closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratc
   const std::size_t owned = st.owned();
   const double split2 = c.split.reach * c.split.reach;
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
+    // (local copies: the stores below cannot make the compiler read them again)
+    const neighbor::Box box_here = box;
+    const double dt_here = dt, split2_here = split2;
+    const bool external_here = external;
+    const external::Force ext0_here = ext0, ext1_here = ext1;
     bool finite = true, split_moved = false;
     // (a ghost's end is its owner's: the owner sends it after the step)
     for (std::size_t i = b * contact::kRowsPerBlock, last = std::min(owned, (b + 1) * contact::kRowsPerBlock); i < last;
          ++i) {
-      const Vec3 fe = external ? ext1.at(i, mass[i]) : Vec3{};
+      const Vec3 fe = external_here ? ext1_here.at(i, mass[i]) : Vec3{};
       Vec3 f = fe + own[i];
       Vec3 tq;
       if constexpr (Rot) tq = sc.own_t[i];
@@ -156,20 +166,20 @@ void closing_kick(const Model& m, State& st, contact::Workspace& c, VerletScratc
           --left;
         }
       own[i] = f;  // the pass's own sums become the forces at the step's end
-      const Vec3 v = v1[i] + f * (0.5 * dt * inv_mass[i]);
+      const Vec3 v = v1[i] + f * (0.5 * dt_here * inv_mass[i]);
       v1[i] = v;
       if constexpr (Rot) {
-        const Vec3 w = end.w1[i] + tq * (0.5 * dt * ps.inv_inertia[i]);
+        const Vec3 w = end.w1[i] + tq * (0.5 * dt_here * ps.inv_inertia[i]);
         end.w1[i] = w, end.t1[i] = tq;
         finite = finite && std::isfinite(w.x + w.y + w.z);
       }
-      if (external) external_work[i] += 0.5 * dt * (dot(ext0.at(i, mass[i]), v0[i]) + dot(fe, v));
+      if (external_here) external_work[i] += 0.5 * dt_here * (dot(ext0_here.at(i, mass[i]), v0[i]) + dot(fe, v));
       finite = finite && std::isfinite(x1[i].x + x1[i].y + x1[i].z + v.x + v.y + v.z);
-      if (const double e = neighbor::wrap_particle(box, x1[i], v1[i], mass[i]); e != 0.0) [[unlikely]]
+      if (const double e = neighbor::wrap_particle(box_here, x1[i], v1[i], mass[i]); e != 0.0) [[unlikely]]
         external_work[i] += e;  // (the shear's work: what the boost gave it)
       if (split_from && i < owned) {
-        const Vec3 d = x1[i] + (v1[i] + f * (0.5 * dt * inv_mass[i])) * dt - split_from[i];
-        split_moved = split_moved || !(dot(d, d) <= split2);
+        const Vec3 d = x1[i] + (v1[i] + f * (0.5 * dt_here * inv_mass[i])) * dt_here - split_from[i];
+        split_moved = split_moved || !(dot(d, d) <= split2_here);
       }
     }
     s.kicks[b].nonfinite = !finite;
