@@ -12,10 +12,10 @@
 
 #include "checkpoint/checkpoint.hpp"
 #include "fracdem/simulation.hpp"
-#include "neighbor/list.hpp"
 #include "simulation/cache.hpp"
 #include "simulation/population.hpp"
 #include "support/lattice.hpp"
+#include "support/list_counts.hpp"
 #include "support/scenario_file.hpp"
 
 namespace fracdem {
@@ -77,11 +77,11 @@ TEST(Layout, SameBitsWhereverTheParticlesAreInMemory) {
   }
 }
 
-// each row's count of the contacts in its lower slots (neighbor::List::lower_contacts, which lets
-// the closing pass stop early) matches what the slots hold after every step, through insertions,
-// removals, re-sorts, renumberings and events, on both integrators and two threads; returns the
-// pair contacts counted over the run
-std::int64_t lower_counts_checked(Spec spec, int steps, IntegratorKind integ) {
+// each row's count of the contacts in its lower slots matches what the slots hold after every
+// step, through insertions, removals, re-sorts, renumberings and events, on both integrators and
+// two threads (support/list_counts.hpp); returns the pair contacts counted over the run and how
+// many particles left it
+std::pair<std::int64_t, std::int64_t> lower_counts_over(Spec spec, int steps, IntegratorKind integ) {
   spec.integrator = integ;
   Compiled c = compile(spec);
   EXPECT_TRUE(c.ok());
@@ -91,23 +91,11 @@ std::int64_t lower_counts_checked(Spec spec, int steps, IntegratorKind integ) {
   std::int64_t counted = 0;
   for (int n = 0; n < steps; ++n) {
     step(m, st);
-    const neighbor::List& list = st.cache->contact.list;
-    std::int64_t pairs = 0, lower = 0;
-    for (std::size_t k = 0; k < st.contacts.capacity(); ++k) pairs += st.contacts.is_live(k) && st.contacts.j[k] >= 0;
-    for (std::size_t i = 0; i < list.rows(); ++i) {
-      std::int32_t held = 0;
-      for (auto s = list.row_begin(i); s < list.row_upper(i); ++s) held += list.contact(s) >= 0;
-      if (held != list.lower_contacts(i)) {
-        ADD_FAILURE() << "step " << n << " row " << i << ": " << list.lower_contacts(i) << " counted, " << held
-                      << " held";
-        return -1;
-      }
-      lower += held;
-    }
-    EXPECT_EQ(lower, pairs) << "step " << n;  // each pair contact in one row's lower slots
-    counted += lower;
+    const std::int64_t here = testing::lower_counts_checked(st, "step " + std::to_string(n));
+    if (here < 0) return {-1, 0};
+    counted += here;
   }
-  return counted;
+  return {counted, st.particles_removed};
 }
 
 TEST(Layout, EachRowCountsTheContactsInItsLowerSlots) {
@@ -115,10 +103,12 @@ TEST(Layout, EachRowCountsTheContactsInItsLowerSlots) {
   for (const IntegratorKind integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
     SCOPED_TRACE(integ == IntegratorKind::RK4 ? "RK4" : "Verlet");
     // a dense gas: 1.5 contacts per particle begin at once, and most end within 1000 steps
-    EXPECT_GT(lower_counts_checked(testing::lattice_gas(8, 1.0, 0.1, 3), 1000, integ), 100000);
-    EXPECT_GT(lower_counts_checked(spec_of(tests + "/scenarios/pour.yaml"), 3000, integ), 200);  // in and out
-    EXPECT_GT(lower_counts_checked(spec_of(tests + "/scenarios/walls3d.yaml"), 3000, integ), 1000);
-    EXPECT_GT(lower_counts_checked(spec_of(tests + "/scenarios/cohesive2d.yaml"), 3000, integ), 50000);
+    EXPECT_GT(lower_counts_over(testing::lattice_gas(8, 1.0, 0.1, 3), 1000, integ).first, 100000);
+    const auto pour = lower_counts_over(spec_of(tests + "/scenarios/pour.yaml"), 12000, integ);
+    EXPECT_GT(pour.first, 1000);  // particles poured in, and out through the remove plane
+    EXPECT_GT(pour.second, 10);
+    EXPECT_GT(lower_counts_over(spec_of(tests + "/scenarios/walls3d.yaml"), 3000, integ).first, 1000);
+    EXPECT_GT(lower_counts_over(spec_of(tests + "/scenarios/cohesive2d.yaml"), 3000, integ).first, 50000);
   }
 }
 

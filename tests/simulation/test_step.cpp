@@ -6,6 +6,7 @@
 #include "checkpoint/checkpoint.hpp"
 #include "fracdem/simulation.hpp"
 #include "support/lattice.hpp"
+#include "support/list_counts.hpp"
 
 namespace fracdem {
 namespace {
@@ -46,6 +47,34 @@ TEST(Step, AFailedStepLeavesTheStateAsItWas) {
       EXPECT_TRUE(failed) << "the run never became unstable";
       EXPECT_GT(begun_before, 100);  // contacts were beginning all along
     }
+  }
+}
+
+// a step that fails once it has made new contacts takes them back, from the contact table and
+// from the neighbour list's slots and rows' counts (support/list_counts.hpp): two pairs begin in
+// the step, one of them overlapping by more than half a radius at its end
+TEST(Step, AFailedStepTakesItsNewContactsBack) {
+  for (auto integ : {IntegratorKind::Verlet, IntegratorKind::RK4}) {
+    Spec s;
+    s.dimension = 3;
+    s.step = 1e-5;
+    s.integrator = integ;
+    s.contact.kind = laws::Kind::SpringDashpot;
+    s.contact.contact_time = 1e-3;
+    s.contact.restitution = 0.9;
+    s.skin = 4e-3;  // (more than twice a step's travel)
+    // 0.1 mm apart, closing at 200 m/s: 1.9 mm of overlap at the step's end; and a slow pair
+    s.particles.push_back({1e-3, 1e-5, "g", {0, 0, 0}, {100, 0, 0}, {}, std::nullopt});
+    s.particles.push_back({1e-3, 1e-5, "g", {2.1e-3, 0, 0}, {-100, 0, 0}, {}, std::nullopt});
+    s.particles.push_back({1e-3, 1e-5, "g", {0, 0.01, 0}, {0.1, 0, 0}, {}, std::nullopt});
+    s.particles.push_back({1e-3, 1e-5, "g", {2.0005e-3, 0.01, 0}, {-0.1, 0, 0}, {}, std::nullopt});
+    const Compiled c = compile(s);
+    ASSERT_TRUE(c.ok()) << c.problems[0].where << ": " << c.problems[0].what;
+    State st = c.state;
+    EXPECT_THROW(step(c.model, st), UnstableError);
+    EXPECT_EQ(st.contacts.size(), 0u);
+    EXPECT_EQ(testing::lower_counts_checked(st, "after the failed step"), 0);
+    ASSERT_TRUE(st.cache && st.cache->contact.ready);  // (the list was checked, not skipped)
   }
 }
 
