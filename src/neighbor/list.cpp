@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <stdexcept>
 
 #include "core/parallel.hpp"
@@ -90,6 +91,7 @@ void List::attach(const Contacts& c) {
 }
 
 void List::set(std::size_t i, std::int32_t s, std::int32_t k) {
+  assert(start_[i] <= s && s < start_[i + 1]);  // (a slot of another row would skew both rows' counts)
   std::int32_t& slot_k = contact_[static_cast<std::size_t>(s)];
   if (s < upper_[i] && (slot_k >= 0) != (k >= 0))  // (atomic: another pair of row i may change at once)
     std::atomic_ref<std::int32_t>(lower_[i]).fetch_add(k >= 0 ? 1 : -1, std::memory_order_relaxed);
