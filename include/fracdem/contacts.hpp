@@ -7,7 +7,8 @@
 // The per-step values (overlap, force) are kept twice: [parity] for the last committed step and
 // [1 - parity] for the step in progress. A step writes the new values beside the old and commits
 // by flipping the parity, so a step that fails leaves the committed ones as they were. What every
-// step touches is one 64-byte record per contact; what only events touch is kept apart.
+// step touches is one 48-byte record per contact; what only events touch is kept apart, and so are
+// the law's coefficients where they depend on the pair (pair_coef).
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -25,15 +26,14 @@ enum class ContactStatus : std::uint8_t {
   Free = 255,    // not a contact
 };
 
-/// What a step reads and writes of every contact, in one cache line.
 /// Where a fractional contact's history lives: nowhere (another law), a History, or a slot of
 /// the young or the old pool (fractional::Caputo's young and old slots, contiguous doubles).
 enum class Memory : std::uint8_t { None = 0, General = 1, Young = 2, Old = 3 };
 
+/// What a step reads and writes of every contact.
 struct ContactRecord {
   double overlap[2] = {0.0, 0.0};  // m, at [parity] the last committed step's, at [1 - parity] the next
   double force[2] = {0.0, 0.0};    // P, N, likewise
-  double coef[2] = {0.0, 0.0};     // the law's coefficients for this pair (Interaction::coefficients)
   double max_overlap = 0.0;        // largest committed overlap before the last step, m
   std::int32_t memory = 0;         // fractional laws: where the history lives, Memory in the low two
                                    // bits, the slot in its pool above (Contacts::memory_kind/slot)
@@ -41,7 +41,7 @@ struct ContactRecord {
   ContactStatus status = ContactStatus::Free;
   std::uint8_t no_tension = 0;  // the law's no-tension rule applies
 };
-static_assert(sizeof(ContactRecord) == 64, "one cache line per contact");
+static_assert(sizeof(ContactRecord) == 48, "three records per two cache lines");
 
 namespace contact {
 class Table;  // the engine's operations on the table: slots taken and freed, memory attached, renumbering
@@ -57,8 +57,12 @@ class Contacts {
   std::vector<double> t_begin;     // located begin t*, s
   std::vector<double> t_end;       // located end while released, s
   std::vector<double> law_state;   // state_size doubles per slot, as the law declares
-  int state_size = 0;              // doubles of law state per slot (Model::contact_state_size), at most 32
-  int parity = 0;                  // which half of each record's overlap and force is committed
+  // the law's two coefficients (Interaction::coefficients) for each slot's pair, where some
+  // interaction's depend on the pair's masses or radii (Interaction::coefficients_per_pair); empty
+  // where none does: every contact's are then its interaction's, two per Model::interactions
+  std::vector<double> pair_coef, law_coef;
+  int state_size = 0;  // doubles of law state per slot (Model::contact_state_size), at most 32
+  int parity = 0;      // which half of each record's overlap and force is committed
 
   std::size_t size() const { return live_; }
   std::size_t capacity() const { return rec.size(); }
@@ -70,6 +74,14 @@ class Contacts {
   double largest_overlap(std::size_t k) const { return std::max(rec[k].max_overlap, overlap(k)); }
   double* state(std::size_t k) { return law_state.data() + k * static_cast<std::size_t>(state_size); }
   const double* state(std::size_t k) const { return law_state.data() + k * static_cast<std::size_t>(state_size); }
+  /// Contact k's two law coefficients: its pair's, or its law's where no law's depend on the pair.
+  const double* coefficients(std::size_t k) const {
+    return pair_coefficients_ ? pair_coef.data() + 2 * k : law_coef.data() + 2 * rec[k].law;
+  }
+  /// Whether each slot keeps its pair's coefficients (pair_coef), and contact k's.
+  bool has_pair_coefficients() const { return pair_coefficients_; }
+  double* pair_coefficients(std::size_t k) { return pair_coef.data() + 2 * k; }
+  const double* pair_coefficients(std::size_t k) const { return pair_coef.data() + 2 * k; }
 
   /// Live slots ordered by (i, j): a canonical order independent of slot numbers.
   std::vector<std::int32_t> ordered() const;
@@ -107,6 +119,7 @@ class Contacts {
  private:
   friend class contact::Table;
   std::size_t live_ = 0;  // slots in use
+  bool pair_coefficients_ = false;
   // the free slots, a bit each (a new contact takes one next to the contact the passes visit
   // before it: contact::Table::take), where a search for any free one starts, and how many
   // contacts found none near their place since the last renumbering

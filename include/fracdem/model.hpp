@@ -211,6 +211,10 @@ struct Interaction {
   /// every new contact).
   std::array<double, 2> coefficients(double m_eff, double r_eff = 1.0) const;
   void resolve();
+  /// Whether coefficients() depends on the pair (from (t_c, e) and m_eff, or on r_eff); where not,
+  /// it is fixed_coefficients() for every pair.
+  bool coefficients_per_pair() const { return by_contact_time || per_pair_; }
+  const double* fixed_coefficients() const { return resolved_.data(); }
   /// The contact time these parameters imply for m_eff, s (the scale a step is judged by);
   /// `speed` is the impact speed, used by the Hertz laws only.
   double implied_contact_time(double m_eff, double speed, double r_eff = 1.0) const;

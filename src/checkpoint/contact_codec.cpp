@@ -76,7 +76,12 @@ void read_history(ByteReader& r, const Model& m, Contacts& ct, std::int32_t k, s
 void read_contact_body(ByteReader& r, const Model& m, Contacts& ct, std::int32_t k, std::int16_t law,
                        ContactStatus status) {
   ct.rec[k].status = status;
-  ct.rec[k].coef[0] = r.get<double>(), ct.rec[k].coef[1] = r.get<double>();
+  // (where the pair does not change them they are its law's, as the model's fingerprint has checked)
+  const double c0 = r.get<double>(), c1 = r.get<double>();
+  if (ct.has_pair_coefficients()) {
+    double* coef = ct.pair_coefficients(static_cast<std::size_t>(k));
+    coef[0] = c0, coef[1] = c1;
+  }
   ct.rec[k].no_tension = m.interactions[law].no_tension;
   ct.rec[k].overlap[ct.parity] = r.get<double>(), ct.rec[k].force[ct.parity] = r.get<double>();
   ct.t_begin[k] = r.get<double>(), ct.t_end[k] = r.get<double>(), ct.rec[k].max_overlap = r.get<double>();

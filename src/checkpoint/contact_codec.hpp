@@ -48,7 +48,8 @@ struct ByteReader {
 /// Contact k's state after its partners (W: a core::ByteWriter or an io::BufferedWriter).
 template <class W>
 void put_contact(const Model& m, const Contacts& ct, std::size_t k, W& w) {
-  w.put(ct.rec[k].status), w.put(ct.rec[k].law), w.put(ct.rec[k].coef[0]), w.put(ct.rec[k].coef[1]);
+  const double* coef = ct.coefficients(k);
+  w.put(ct.rec[k].status), w.put(ct.rec[k].law), w.put(coef[0]), w.put(coef[1]);
   // the lagged maxima as they mean (the largest committed overlap), whether or not a step folded
   // the last one in already
   w.put(ct.overlap(k)), w.put(ct.force(k)), w.put(ct.t_begin[k]), w.put(ct.t_end[k]), w.put(ct.largest_overlap(k));

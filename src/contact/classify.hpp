@@ -37,6 +37,15 @@ struct Params {
   }
 };
 
+/// The law's coefficients every contact shares, where the model has one interaction and they do
+/// not depend on the pair: copied into `here` (a pass's local copy, kept in registers rather than
+/// read from the table for each contact). Else null.
+inline const double* shared_coefficients(const Model& m, const Contacts& ct, double (&here)[2]) {
+  if (m.interactions.size() != 1 || ct.has_pair_coefficients()) return nullptr;
+  here[0] = ct.law_coef[0], here[1] = ct.law_coef[1];
+  return here;
+}
+
 /// A contact with a moving wall in the trapezoid of the wall's work: the power of its normal force
 /// per newton, -e.v_w, at the step's start and end (contact/walls.hpp).
 struct MovingWall {
@@ -48,13 +57,13 @@ struct MovingWall {
 /// event, an end, or a flag; the trapezoidal work of a contact that goes on goes to out. Returns F.
 template <class L>
 [[gnu::always_inline]] inline Vec3 end_state(const Model& m, Contacts& ct, Vec3* F, std::size_t k, const Geometry& g,
-                                             double rmin, const MovingWall* wall, const Params& pr,
-                                             detail::Block& out) {
+                                             double rmin, const MovingWall* wall, const Params& pr, detail::Block& out,
+                                             const double* fixed = nullptr) {
   ContactRecord& r = ct.rec[k];
   const int p = pr.p, q = 1 - p;
   r.overlap[q] = g.overlap;
   if (r.status == ContactStatus::Touching && g.overlap > 0.0) [[likely]] {
-    const Force fc = L::force(m, ct, k, g, pr.dt);
+    const Force fc = L::force(m, ct, k, g, pr.dt, fixed);
     const double P = fc.P;
     if (!(P <= 0.0 && r.no_tension)) [[likely]] {
       const double P0 = r.force[p], d0 = r.overlap[p];
@@ -205,6 +214,8 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
   core::parallel_for_blocks(nb, m.threads, [&](std::size_t b) {
     detail::Block& out = sc.blocks[b];
     out.clear();
+    double fixed_here[2];
+    const double* fixed = shared_coefficients(m, ct, fixed_here);
     const neighbor::Box box = c.box;  // a local copy: no reloads after the stores below
     const std::int32_t* partner = c.list.partner.data();
     const std::int32_t* slot_contact = c.list.contacts();
@@ -263,7 +274,7 @@ void classify(const Model& m, State& st, Workspace& c, const ClassifyInputs& in)
           if (static_cast<std::size_t>(k) + kAhead < ct.capacity()) prefetch_memory(ct, k + kAhead);
         fold_maxima<L>(m, ct, k);
         const Geometry g = pair_geometry(ri, radius[j], d, box.relative_velocity(xi, x[j], v[j] - vi));
-        own -= end_state<L>(m, ct, F, k, g, std::min(ri, radius[j]), nullptr, pr, out);
+        own -= end_state<L>(m, ct, F, k, g, std::min(ri, radius[j]), nullptr, pr, out, fixed);
         if (Rot || vector)
           tangential(k, g,
                      pair_partners(ri, radius[j], g.overlap, box.relative_velocity(xi, x[j], u[j] - u[i]),

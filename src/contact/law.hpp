@@ -39,23 +39,26 @@ Force vector_force(const Model& m, const Interaction& it, const Contacts& c, std
 
 /// The force of contact k in trial geometry g, `h` after its newest committed history sample (used
 /// by a law with memory: at h = 0 the force is the committed one), for contacts that all follow law L.
+/// `fixed`: the law's coefficients where the caller holds them for every contact (a model of one
+/// interaction whose coefficients do not depend on the pair), else null: the table's.
 template <class L>
 struct Law {
   static constexpr bool kPeak = L::kPeak;      // a peak of the load cycle to keep (fold_maxima)
   static constexpr bool kMemory = L::kMemory;  // a history in a pool (prefetch_memory)
-  static Force force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
+  static Force force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h,
+                     const double* fixed = nullptr) {
     laws::ForceInput in{.overlap = g.overlap, .rate = g.rate};
     if constexpr (L::kMemory) {
       const Interaction& it = m.interactions[c.rec[k].law];
       if (it.overlap == Overlap::Vector) [[unlikely]]
-        return vector_force(m, it, c, k, g, h, L::of(c.rec[k].coef));
+        return vector_force(m, it, c, k, g, h, L::of(c.coefficients(k)));
       if (!(h > 0.0)) return {c.force(k), g.e * c.force(k)};
       in.caputo = memory_evaluate(*it.caputo, c, k, 0, h, g.overlap);
     }
     // the peak: the stored one (committed overlaps before the last step), the last committed
     // overlap, and the trial one
     if constexpr (L::kPeak) in.peak = std::max({c.state(k)[0], c.overlap(k), g.overlap});
-    const double P = L::of(c.rec[k].coef).force(in);
+    const double P = L::of(fixed ? fixed : c.coefficients(k)).force(in);
     return {P, g.e * P};
   }
   /// Fold the committed overlap d into the law's lagged state (a law with kPeak).
@@ -68,7 +71,8 @@ struct Law {
 struct AnyLaw {
   static constexpr bool kPeak = true;
   static constexpr bool kMemory = true;
-  static Force force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h) {
+  static Force force(const Model& m, const Contacts& c, std::size_t k, const Geometry& g, double h,
+                     const double* = nullptr) {
     return laws::visit(m.interactions[c.rec[k].law].kind, [&]<class L>() { return Law<L>::force(m, c, k, g, h); });
   }
   static void fold(const Model& m, const ContactRecord& r, double* state, double d) {

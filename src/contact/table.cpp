@@ -37,6 +37,13 @@ namespace fracdem::contact {
 
 void Table::lay_out(const Model& m) {
   c_.state_size = m.contact_state_size;
+  c_.pair_coefficients_ = false;
+  c_.law_coef.clear();
+  for (const auto& in : m.interactions) {
+    c_.pair_coefficients_ = c_.pair_coefficients_ || in.coefficients_per_pair();
+    c_.law_coef.insert(c_.law_coef.end(), in.fixed_coefficients(), in.fixed_coefficients() + 2);
+  }
+  if (c_.pair_coefficients_) core::grow(c_.pair_coef, 2 * c_.capacity(), 0.0);
   for (const auto& in : m.interactions)
     if (in.caputo) {
       const auto n = static_cast<std::size_t>(in.components);  // (the vector overlap's, side by side)
@@ -54,6 +61,7 @@ void Table::reserve(std::size_t n) {
   core::grow(c_.i, n, 0), core::grow(c_.j, n, 0);
   core::grow(c_.t_begin, n, 0.0), core::grow(c_.t_end, n, 0.0);
   core::grow(c_.law_state, n * static_cast<std::size_t>(c_.state_size), 0.0);
+  if (c_.pair_coefficients_) core::grow(c_.pair_coef, 2 * n, 0.0);
   core::grow(c_.free_bits_, (n + 63) / 64, std::uint64_t{0});
   for (std::size_t k = had; k < n; ++k) set_free(k, true);
 }
@@ -131,6 +139,7 @@ void Table::init(std::int32_t k, std::int32_t a, std::int32_t b, std::int16_t la
   c_.rec[k].status = ContactStatus::Touching;
   c_.t_begin[k] = c_.t_end[k] = 0.0;
   std::fill_n(c_.state(k), c_.state_size, 0.0);
+  if (c_.pair_coefficients_) c_.pair_coef[2 * k] = c_.pair_coef[2 * k + 1] = 0.0;
 }
 
 void Table::release(std::int32_t k) {
@@ -232,7 +241,8 @@ void Table::compact(const std::vector<std::int32_t>& order, std::vector<std::int
   ContactRecord r_aside;
   std::int32_t i_aside = 0, j_aside = 0;
   double tb_aside = 0.0, te_aside = 0.0;
-  double ls_aside[laws::kMaxStateSize];
+  double ls_aside[laws::kMaxStateSize], pc_aside[2];
+  const std::size_t pc = c_.pair_coefficients_ ? 2 : 0;
   const auto move = [&](std::size_t to, std::size_t src) {  // index cap: the value set aside
     (to == cap ? r_aside : c_.rec[to]) = src == cap ? r_aside : c_.rec[src];
     (to == cap ? i_aside : c_.i[to]) = src == cap ? i_aside : c_.i[src];
@@ -241,8 +251,10 @@ void Table::compact(const std::vector<std::int32_t>& order, std::vector<std::int
     (to == cap ? te_aside : c_.t_end[to]) = src == cap ? te_aside : c_.t_end[src];
     for (std::size_t c = 0; c < ss; ++c)
       (to == cap ? ls_aside[c] : c_.law_state[to * ss + c]) = src == cap ? ls_aside[c] : c_.law_state[src * ss + c];
+    for (std::size_t c = 0; c < pc; ++c)
+      (to == cap ? pc_aside[c] : c_.pair_coef[to * 2 + c]) = src == cap ? pc_aside[c] : c_.pair_coef[src * 2 + c];
   };
-  // (the records, 64 bytes at random: three quarters of the renumbering's time waited for them)
+  // (the records, 48 bytes at random: three quarters of the renumbering's time waited for them)
   core::permute(from, done, cap, move, [&](std::size_t src) {
     __builtin_prefetch(&c_.rec[src], 1);
     __builtin_prefetch(&c_.t_begin[src], 1);

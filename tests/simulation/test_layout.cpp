@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <numeric>
 #include <random>
 
@@ -135,6 +137,54 @@ TEST(Layout, RemovingManyAtOnceIsTheSameWhereverTheyAre) {
     } else {
       EXPECT_TRUE(bytes == reference) << "shuffled with seed " << seed;
     }
+  }
+}
+
+// The law's coefficients where they follow from each pair's masses (from t_c and e) are kept per
+// contact and follow it through renumberings and re-sorts: every live contact's are the closed
+// form k = m_eff (pi^2 + ln^2 e) / t_c^2, c = -2 m_eff ln e / t_c of its own pair. Where they are
+// given directly, no contact keeps any: each reads its law's.
+TEST(Layout, EachContactKeepsItsOwnPairsCoefficients) {
+  Spec spec = testing::lattice_gas(8, 1.0, 0.1, 3);
+  spec.contact.stiffness.reset(), spec.contact.damping.reset();
+  const double tc = 4e-5, e = 0.8;
+  spec.contact.contact_time = tc, spec.contact.restitution = e;
+  for (std::size_t p = 0; p < spec.particles.size(); ++p)
+    spec.particles[p].mass = *spec.particles[p].mass * (1.0 + 0.25 * static_cast<double>(p % 5));
+  Compiled c = compile(spec);
+  ASSERT_TRUE(c.ok()) << c.problems[0].what;
+  Model m = c.model;
+  m.threads = 2, m.sort_every = 7;
+  State st = c.state;
+  ASSERT_TRUE(st.contacts.has_pair_coefficients());
+  const double ln_e = std::log(e);
+  std::int64_t checked = 0;
+  for (int n = 0; n < 300; ++n) {
+    step(m, st);
+    const Contacts& ct = st.contacts;
+    for (std::size_t k = 0; k < ct.capacity(); ++k) {
+      if (!ct.is_live(k)) continue;
+      const double mi = 1.0 / st.particles.inv_mass[ct.i[k]], mj = 1.0 / st.particles.inv_mass[ct.j[k]];
+      const double m_eff = mi * mj / (mi + mj);
+      const double want_k = m_eff * (std::numbers::pi * std::numbers::pi + ln_e * ln_e) / (tc * tc);
+      const double want_c = -2.0 * m_eff * ln_e / tc;
+      ASSERT_NEAR(ct.coefficients(k)[0], want_k, 1e-12 * want_k) << "step " << n << ", contact " << k;
+      ASSERT_NEAR(ct.coefficients(k)[1], want_c, 1e-12 * want_c) << "step " << n << ", contact " << k;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100000);  // (1.5 contacts per particle begin at once)
+
+  Compiled given = compile(testing::lattice_gas(8, 1.0, 0.1, 3));
+  ASSERT_TRUE(given.ok());
+  State sg = given.state;
+  for (int n = 0; n < 20; ++n) step(given.model, sg);
+  EXPECT_FALSE(sg.contacts.has_pair_coefficients());
+  EXPECT_TRUE(sg.contacts.pair_coef.empty());
+  ASSERT_GT(sg.contacts.size(), 100u);
+  for (const std::int32_t k : sg.contacts.ordered()) {
+    EXPECT_EQ(sg.contacts.coefficients(static_cast<std::size_t>(k))[0], 6669.0);  // the lattice's k and c
+    EXPECT_EQ(sg.contacts.coefficients(static_cast<std::size_t>(k))[1], 0.01422);
   }
 }
 
