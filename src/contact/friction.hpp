@@ -99,7 +99,7 @@ inline double tangent_state(const Model& m, const Contacts& ct, std::size_t k, c
     xi = into_plane(at3(s0 + laws::friction::kXi), e) + (grown ? grown[0] : vt * h);
     double gt = in.tangential_damping;
     if (laws::traits(in.kind).per_pair) [[unlikely]]  // Mindlin's damping: c_t delta^(1/4)
-      gt = laws::HertzMindlin::tangential_damping(in, ct.pair_coefficients(k)[1]) *
+      gt = laws::HertzMindlin::tangential_damping(in, ct.coefficients(k)[1]) *
            std::sqrt(std::sqrt(std::max(g.overlap, 0.0)));
     t.F = laws::Tangential{in.friction, kt, gt}.force(xi, vt, P);
     work -= 0.5 * h * dot(at3(s0 + laws::friction::kFt) + t.F, vt);
