@@ -153,16 +153,10 @@ void merge_blocks(const Model& m, State& st, Workspace& c, double /*t0*/) {
 void rollback(State& st, Workspace& c) {
   Scratch& sc = c.pass;
   for (const auto& e : sc.events) sc.in_event[e.k] = 0;
+  // (the slots only: the list is kept, valid for the State's positions, or rebuilt)
+  const std::size_t walls = c.wall_contact.size() / std::max<std::size_t>(1, st.particles.size());
   for (auto k : sc.created) {
-    // the slots only: the list is kept (it is valid for the State's positions, or rebuilt)
-    const Contacts& ct = st.contacts;
-    const std::int32_t i = ct.i[k], j = ct.j[k];
-    if (j < 0) {
-      const std::size_t nw = c.wall_contact.size() / std::max<std::size_t>(1, st.particles.size());
-      c.wall_contact[static_cast<std::size_t>(i) * nw + wall_of(j)] = -1;
-    } else {
-      c.list.point(i, j, -1);
-    }
+    point_slots(st.contacts, walls, c, k, -1);
     Table(st.contacts).release(k);
   }
   sc.created.clear();

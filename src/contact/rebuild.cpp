@@ -9,11 +9,10 @@
 
 namespace fracdem::contact {
 
-void point_slots(const Model& m, const State& st, Workspace& c, std::int32_t k, std::int32_t value) {
-  const Contacts& ct = st.contacts;
+void point_slots(const Contacts& ct, std::size_t walls, Workspace& c, std::int32_t k, std::int32_t value) {
   const std::int32_t i = ct.i[k], j = ct.j[k];
   if (j < 0) {
-    c.wall_contact[static_cast<std::size_t>(i) * m.walls.size() + wall_of(j)] = value;
+    c.wall_contact[static_cast<std::size_t>(i) * walls + wall_of(j)] = value;
     return;
   }
   c.list.point(i, j, value);

@@ -23,7 +23,11 @@ void renumber(const Model& m, State& st, Workspace& c);
 /// (Table::take, Table::displaced) are more than one in 32 of the contacts and particles together
 /// (a renumbering reads every particle's row): then the passes gain from renumbering them.
 bool scattered(State& st);
-/// The two list slots (or the wall slot) of contact k: set to `value`.
-void point_slots(const Model& m, const State& st, Workspace& c, std::int32_t k, std::int32_t value);
+/// The two list slots (or the wall slot) of contact k: set to `value` (`walls`: the walls' count,
+/// the wall slots' stride).
+void point_slots(const Contacts& ct, std::size_t walls, Workspace& c, std::int32_t k, std::int32_t value);
+inline void point_slots(const Model& m, const State& st, Workspace& c, std::int32_t k, std::int32_t value) {
+  point_slots(st.contacts, m.walls.size(), c, k, value);
+}
 
 }  // namespace fracdem::contact

@@ -1012,7 +1012,8 @@ def main():
     ap.add_argument("--update", action="store_true")
     ARGS = ap.parse_args()
     ARGS.fracdem, ARGS.root = os.path.abspath(ARGS.fracdem), os.path.abspath(ARGS.root)
-    globals()["case_" + ARGS.case]()
+    from harness import with_temporaries
+    with_temporaries(ARGS.case, globals()["case_" + ARGS.case])
 
 
 if __name__ == "__main__":

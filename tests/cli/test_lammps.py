@@ -116,4 +116,5 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    from harness import with_temporaries
+    with_temporaries("lammps", main)

@@ -154,4 +154,5 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    from harness import with_temporaries
+    with_temporaries("lammps-compression", main)
