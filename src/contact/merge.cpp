@@ -72,12 +72,13 @@ void make_contacts(const Model& m, State& st, Workspace& c, std::size_t nb) {
       Table(ct).init(k, i, j, static_cast<std::int16_t>(law));
       const Interaction& in = m.interactions[law];
       const double r_eff = j >= 0 ? effective_radius(ps.radius[i], ps.radius[j]) : ps.radius[i];
+      const double m_eff = effective_mass(ps.inv_mass[i], j >= 0 ? ps.inv_mass[j] : 0.0);
       if (ct.has_pair_coefficients()) {
-        const auto coef = in.coefficients(effective_mass(ps.inv_mass[i], j >= 0 ? ps.inv_mass[j] : 0.0), r_eff);
+        const auto coef = in.coefficients(m_eff, r_eff);
         std::copy(coef.begin(), coef.end(), ct.pair_coefficients(static_cast<std::size_t>(k)));
       }
       ct.rec[k].no_tension = in.no_tension;
-      if (m.rotation) tangent_begin(m, ct, k, effective_mass(ps.inv_mass[i], j >= 0 ? ps.inv_mass[j] : 0.0), r_eff);
+      if (m.rotation) tangent_begin(m, ct, k, m_eff, r_eff);
       if (j >= 0 && begins[q].at >= 0) {  // (its slot in row i is known: the partner's is looked up)
         c.list.point(i, j, k, begins[q].at);
       } else {

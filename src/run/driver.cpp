@@ -54,8 +54,8 @@ void Driver::step(std::vector<ContactEvent>* events) {
 void Driver::finish() {
   if (finished_) return;
   finished_ = true;
-  // the steps' scratch given back before the last checkpoint's buffers are taken (it was the
-  // run's peak of memory); the State alone is written
+  // the steps' scratch given back before the last checkpoint's buffers are taken, so that they do
+  // not add to it; the State alone is written
   start_.state.cache.renew();
   // (a particle that left the domain stopped its step before that step's insertions)
   const State& st = start_.state;

@@ -86,8 +86,7 @@ TEST(External, CreepUnderConstantLoadFollowsTheExactSolution) {
     double worst = 0, peak = 0, lambda = 0;
     while (st.time < 0.02) {
       step(c.model, st);
-      if (st.contacts.size() == 1)
-        lambda = st.contacts.pair_coefficients(st.contacts.ordered()[0])[0] / m;  // (from t_c, e)
+      if (st.contacts.size() == 1) lambda = st.contacts.coefficients(st.contacts.ordered()[0])[0] / m;
       const double t = st.time;
       const double exact = 9.81 * t * t * fractional::mittag_leffler(2.0 - a, 3.0, -lambda * std::pow(t, 2.0 - a));
       worst = std::max(worst, std::abs((r - st.position(0).x) - exact));
